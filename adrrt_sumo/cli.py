@@ -1,0 +1,109 @@
+"""The ``adrrt`` command line. Errors become one line on stderr and exit code 2, no traceback."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+
+from adrrt_sumo.errors import AdrrtError
+
+__all__ = ["main"]
+
+EXIT_BAD_INPUT = 2
+
+
+def _cmd_nets(args: argparse.Namespace) -> int:
+    from adrrt_sumo.network.catalog import default_network, network_index
+
+    default = default_network()
+    for entry in network_index().values():
+        mark = "*" if entry.name == default else " "
+        print(f"{mark} {entry.name:<9} {entry.description}  [{entry.origin}]")
+    print("(* default; any other .net.xml or .net.xml.gz path works too)")
+    return 0
+
+
+def _cmd_route(args: argparse.Namespace) -> int:
+    from adrrt_sumo.network.lane_graph import load_lane_graph
+    from adrrt_sumo.route.route import plan_route
+    from adrrt_sumo.route.snapping import parse_place
+
+    if args.lane_change_penalty < 0:
+        raise AdrrtError(f"--lane-change-penalty must be >= 0, got {args.lane_change_penalty:g}")
+    lane_graph = load_lane_graph(args.net, vclass=args.vclass, lane_change_penalty_m=args.lane_change_penalty)
+    route = plan_route(
+        lane_graph, parse_place(args.origin), parse_place(args.destination), cost=args.cost,
+        allow_u_turns=args.allow_u_turns, forbidden_edges=args.forbid or (),
+    )
+    if args.plot:
+        from adrrt_sumo.report.plots import plot_route
+
+        plot_route(lane_graph, route, args.plot)
+    if args.json:
+        data = route.to_dict()
+        if not args.with_geometry:
+            data.pop("reference_path")
+        print(json.dumps(data, indent=2))
+        return 0
+    for anchor, word in ((route.origin, "from"), (route.destination, "to")):
+        snap = f" (snapped {anchor.snap_distance_m:.1f} m)" if anchor.snap_distance_m > 0 else ""
+        pos = f" at {anchor.pos_m:.1f} m" if anchor.pos_m is not None else ""
+        print(f"{word:>4} {anchor.query} -> edge {anchor.edge}{pos}{snap}")
+    events = [(t.at_m, 0, t) for t in route.turns if t.kind != "straight"]
+    events += [(c.earliest_m, 1, c) for c in route.lane_changes]
+    for _, _, ev in sorted(events, key=lambda e: (e[0], e[1])):
+        if hasattr(ev, "junction"):
+            light = f", signal {ev.tls}" if ev.tls else ""
+            print(f"{ev.at_m:8.1f} m  {ev.kind:<12} at junction {ev.junction} into {ev.to_edge}{light}")
+        else:
+            print(f"{ev.earliest_m:8.1f} m  lane change {ev.side} on {ev.edge}: lane {ev.from_index} -> "
+                  f"{ev.to_index} before {ev.latest_m:.1f} m ({ev.reason})")
+    straight = sum(1 for t in route.turns if t.kind == "straight")
+    print(f"{len(route.edges)} edges, {len(route.turns)} junctions ({straight} straight), "
+          f"{len(route.lane_changes)} lane changes")
+    print(f"length {route.length_m:.1f} m, free-flow time {route.time_s:.1f} s")
+    if args.plot:
+        print(f"plot written to {args.plot}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="adrrt", description="Route and maneuver planning in SUMO (AD-RRT*).")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("nets", help="list the networks known by name")
+    p.set_defaults(func=_cmd_nets)
+
+    p = sub.add_parser("route", help="lane-level A* route with turns and lane changes")
+    p.add_argument("--net", default="grid", help="network name (see `adrrt nets`) or .net.xml path")
+    p.add_argument("--from", dest="origin", required=True, help="edge id, lane id, or x,y in metres")
+    p.add_argument("--to", dest="destination", required=True, help="edge id, lane id, or x,y in metres")
+    p.add_argument("--cost", choices=["distance", "time"], default="distance")
+    p.add_argument("--vclass", default="passenger", help="SUMO vehicle class (default passenger)")
+    p.add_argument("--lane-change-penalty", type=float, default=10.0, metavar="M",
+                   help="cost of one lane change in metres (default 10)")
+    p.add_argument("--allow-u-turns", action="store_true")
+    p.add_argument("--forbid", nargs="*", metavar="EDGE", help="edges the route must not use")
+    p.add_argument("--json", action="store_true", help="print the route as JSON")
+    p.add_argument("--with-geometry", action="store_true", help="with --json: include the reference path")
+    p.add_argument("--plot", metavar="FILE.png", help="draw the network and the route")
+    p.set_defaults(func=_cmd_route)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except AdrrtError as exc:
+        print(f"adrrt: error: {exc.message}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("adrrt: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,66 @@
+"""Typed errors. Every one carries a one-line message that names the file, id or value at fault;
+the CLI prints that line and exits with code 2."""
+
+from __future__ import annotations
+
+__all__ = [
+    "AdrrtError",
+    "NetworkError",
+    "NetworkFileNotFound",
+    "NotASumoNetwork",
+    "UnknownNetworkName",
+    "VehicleClassError",
+    "RouteError",
+    "UnknownEdge",
+    "UnknownLane",
+    "PositionFarFromLane",
+    "NoRoute",
+]
+
+
+class AdrrtError(Exception):
+    """Base of all adrrt-sumo errors."""
+
+    def __init__(self, message: str) -> None:
+        super().__init__(message)
+        self.message = message
+
+
+class NetworkError(AdrrtError):
+    """A road network could not be found or read."""
+
+
+class NetworkFileNotFound(NetworkError):
+    pass
+
+
+class NotASumoNetwork(NetworkError):
+    pass
+
+
+class UnknownNetworkName(NetworkError):
+    pass
+
+
+class VehicleClassError(NetworkError):
+    """The vehicle class is not a SUMO class, or no lane of the network allows it."""
+
+
+class RouteError(AdrrtError):
+    """A route query could not be answered."""
+
+
+class UnknownEdge(RouteError):
+    pass
+
+
+class UnknownLane(RouteError):
+    pass
+
+
+class PositionFarFromLane(RouteError):
+    pass
+
+
+class NoRoute(RouteError):
+    """The destination cannot be reached from the origin under the given restrictions."""

@@ -1,0 +1,1 @@
+"""Reports and plots (matplotlib is imported only when a plot is asked for)."""

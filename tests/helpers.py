@@ -1,0 +1,39 @@
+"""Shared test helpers: real SUMO networks (the shipped ones and DRT from the SUMO wheel)."""
+
+from __future__ import annotations
+
+import functools
+import random
+
+import pytest
+
+from adrrt_sumo.network.lane_graph import load_lane_graph
+
+SHIPPED = ["grid", "arterial", "spider", "random"]
+ROUTING_NETS = SHIPPED + ["drt"]
+
+
+@functools.lru_cache(maxsize=None)
+def lane_graph(name: str, penalty: float = 10.0):
+    return load_lane_graph(name, lane_change_penalty_m=penalty)
+
+
+@pytest.fixture(params=ROUTING_NETS)
+def net_name(request) -> str:
+    return request.param
+
+
+def od_pairs(graph, count: int, seed: int) -> list[tuple[str, str]]:
+    """Distinct seeded random origin/destination lane ids on distinct edges (lane ids give enough distinct
+    pairs even on the small arterial)."""
+    rng = random.Random(seed)
+    lanes = sorted(graph.graph.nodes)
+    nodes = graph.graph.nodes
+    pairs: dict[tuple[str, str], None] = {}
+    for _ in range(50 * count):
+        if len(pairs) == count:
+            break
+        a, b = rng.choice(lanes), rng.choice(lanes)
+        if nodes[a]["edge"] != nodes[b]["edge"]:
+            pairs[(a, b)] = None
+    return list(pairs)
