@@ -136,62 +136,66 @@ def build_lane_graph(
     graph = nx.DiGraph()
     edge_lanes: dict[str, tuple[str, ...]] = {}
     edge_end: dict[str, tuple[float, float]] = {}
-    add_node = graph.add_node
+    lane_ids: dict[Any, str] = {}  # sumolib Lane -> id (Lane.getID() is slow: it searches the edge)
+    node_rows = []
     for edge in net.getEdges(withInternal=False):
         if edge.getFunction() != "":
             continue
-        allowed = [lane for lane in edge.getLanes() if lane.allows(vclass)]
-        if not allowed:
-            continue
         eid = edge.getID()
         length = edge.getLength()
-        edge_lanes[eid] = tuple(lane.getID() for lane in allowed)
-        end = allowed[0].getShape()[-1]
-        edge_end[eid] = (end[0], end[1])
-        for lane in allowed:
-            speed = lane.getSpeed()
-            add_node(lane.getID(), edge=eid, index=lane.getIndex(), length_m=length, speed_mps=speed,
-                     width_m=lane.getWidth())
-    if graph.number_of_nodes() == 0:
+        ids = []
+        for index, lane in enumerate(edge.getLanes()):
+            if not lane.allows(vclass):
+                continue
+            lid = f"{eid}_{index}"
+            lane_ids[lane] = lid
+            ids.append(lid)
+            node_rows.append((lid, {"edge": eid, "index": index, "length_m": length,
+                                    "speed_mps": lane.getSpeed(), "width_m": lane.getWidth()}))
+            if len(ids) == 1:
+                end = lane.getShape()[-1]
+                edge_end[eid] = (end[0], end[1])
+        if ids:
+            edge_lanes[eid] = tuple(ids)
+    if not node_rows:
         path = getattr(net, "adrrt_path", "the network")
         raise VehicleClassError(f"no lane of {path} allows vehicle class {vclass!r}")
+    graph.add_nodes_from(node_rows)
+    nodes = dict(node_rows)
 
     via_cache: dict[str, Any] = {}
-    add_edge = graph.add_edge
-    nodes = graph.nodes
-    for eid, lane_ids in edge_lanes.items():
-        edge = net.getEdge(eid)
-        junction = edge.getToNode().getID()
-        for lane in edge.getLanes():
-            from_id = lane.getID()
-            if from_id not in nodes:
+    arcs: dict[tuple[str, str], dict[str, Any]] = {}
+    for lane, from_id in lane_ids.items():
+        junction = lane.getEdge().getToNode().getID()
+        for conn in lane.getOutgoing():
+            to_id = lane_ids.get(conn.getToLane())
+            if to_id is None or not conn.allows(vclass):
                 continue
-            for conn in lane.getOutgoing():
-                to_lane = conn.getToLane()
-                to_id = to_lane.getID()
-                if to_id not in nodes or not conn.allows(vclass):
-                    continue
-                via_id = conn.getViaLaneID()
-                via, via_len, via_time = _via_chain(net, via_id, via_cache) if via_id else ((), 0.0, 0.0)
-                to_data = nodes[to_id]
-                length_m = via_len + to_data["length_m"]
-                time_s = via_time + to_data["length_m"] / to_data["speed_mps"]
-                old = graph.get_edge_data(from_id, to_id)
-                if old is not None and old["length_m"] <= length_m:
-                    continue
-                add_edge(from_id, to_id, kind="connection", dir=conn.getDirection(), junction=junction,
-                         via=via, via_length_m=via_len, length_m=length_m, time_s=time_s,
-                         tls=conn.getTLSID() or "")
-        # lane changes between adjacent allowed lanes (indices differ by one)
-        by_index = {nodes[lid]["index"]: lid for lid in lane_ids}
+            via_id = conn.getViaLaneID()
+            via, via_len, via_time = _via_chain(net, via_id, via_cache) if via_id else ((), 0.0, 0.0)
+            to_data = nodes[to_id]
+            length_m = via_len + to_data["length_m"]
+            old = arcs.get((from_id, to_id))
+            if old is not None and old["length_m"] <= length_m:
+                continue
+            arcs[(from_id, to_id)] = {
+                "kind": "connection", "dir": conn.getDirection(), "junction": junction, "via": via,
+                "via_length_m": via_len, "length_m": length_m,
+                "time_s": via_time + to_data["length_m"] / to_data["speed_mps"], "tls": conn.getTLSID() or "",
+            }
+    for ids in edge_lanes.values():
+        by_index = {nodes[lid]["index"]: lid for lid in ids}
         for idx, lid in by_index.items():
-            right = by_index.get(idx + 1)
-            if right is None:
+            left = by_index.get(idx + 1)
+            if left is None:
                 continue
-            for a, b, side in ((lid, right, "left"), (right, lid, "right")):
-                speed = nodes[b]["speed_mps"]
-                add_edge(a, b, kind="lane_change", dir=side, junction="", via=(), via_length_m=0.0,
-                         length_m=lane_change_penalty_m, time_s=lane_change_penalty_m / speed, tls="")
+            for a, b, side in ((lid, left, "left"), (left, lid, "right")):
+                arcs[(a, b)] = {
+                    "kind": "lane_change", "dir": side, "junction": "", "via": (), "via_length_m": 0.0,
+                    "length_m": lane_change_penalty_m, "time_s": lane_change_penalty_m / nodes[b]["speed_mps"],
+                    "tls": "",
+                }
+    graph.add_edges_from((u, v, data) for (u, v), data in arcs.items())
     return LaneGraph(graph, net, vclass, float(lane_change_penalty_m), edge_lanes, edge_end)
 
 
