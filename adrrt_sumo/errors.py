@@ -15,6 +15,10 @@ __all__ = [
     "UnknownLane",
     "PositionFarFromLane",
     "NoRoute",
+    "PlanningError",
+    "InvalidProblem",
+    "ProblemFileError",
+    "InvalidRequest",
 ]
 
 
@@ -64,3 +68,20 @@ class PositionFarFromLane(RouteError):
 
 class NoRoute(RouteError):
     """The destination cannot be reached from the origin under the given restrictions."""
+
+
+class PlanningError(AdrrtError):
+    """A planning problem or request is malformed."""
+
+
+class InvalidProblem(PlanningError):
+    """The problem is ill-posed: start or goal in collision or out of bounds, non-finite numbers,
+    degenerate or self-intersecting polygons."""
+
+
+class ProblemFileError(PlanningError):
+    """A problem file could not be read or does not follow the documented format."""
+
+
+class InvalidRequest(PlanningError):
+    """A planner request is malformed: unknown planner, negative budget, bad parameter."""

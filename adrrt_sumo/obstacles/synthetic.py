@@ -1,0 +1,95 @@
+"""Seeded synthetic worlds: random boxes in a corridor, and the paper's six scenario layouts.
+
+Every world is a ``PlanningProblem``; the same seed always gives the same world.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import shapely
+
+from adrrt_sumo.planner.problem import PlanningProblem
+
+__all__ = ["box_polygon", "corridor_world", "PAPER_SCENARIOS", "paper_scenario"]
+
+
+def box_polygon(cx: float, cy: float, length_m: float, width_m: float, heading_rad: float = 0.0):
+    """Corners of an oriented box, counter-clockwise."""
+    c, s = math.cos(heading_rad), math.sin(heading_rad)
+    hl, hw = length_m / 2, width_m / 2
+    return [(cx + c * dx - s * dy, cy + s * dx + c * dy) for dx, dy in ((-hl, -hw), (hl, -hw), (hl, hw), (-hl, hw))]
+
+
+def _place_boxes(rng, n, centres_fn, size_l, size_w, start, goal, clearance_m, rotate):
+    boxes = []
+    tries = 0
+    while len(boxes) < n:
+        tries += 1
+        if tries > 200 * n:
+            raise RuntimeError(f"could not place {n} boxes clear of start and goal")
+        cx, cy = centres_fn()
+        length, width = rng.uniform(*size_l), rng.uniform(*size_w)
+        heading = rng.uniform(0, math.pi) if rotate else 0.0
+        poly = box_polygon(cx, cy, length, width, heading)
+        shape = shapely.Polygon(poly)
+        if shape.distance(shapely.Point(start)) <= clearance_m or shape.distance(shapely.Point(goal)) <= clearance_m:
+            continue
+        boxes.append(poly)
+    return boxes
+
+
+def corridor_world(n_boxes: int, seed: int, *, length_m: float = 200.0, width_m: float = 60.0,
+                   robot_radius_m: float = 1.0) -> PlanningProblem:
+    """A ``length_m`` x ``width_m`` corridor with ``n_boxes`` axis-aligned boxes of 4-12 m by 2-8 m
+    (uniform centres), grown by ``robot_radius_m``; start and goal at the two ends, mid-width."""
+    rng = np.random.default_rng(seed)
+    start, goal = (2.0, width_m / 2), (length_m - 2.0, width_m / 2)
+    boxes = _place_boxes(rng, n_boxes, lambda: (rng.uniform(0, length_m), rng.uniform(0, width_m)),
+                         (4, 12), (2, 8), start, goal, robot_radius_m + 0.5, rotate=False)
+    return PlanningProblem.create((0, 0, length_m, width_m), start, goal, boxes, robot_radius_m=robot_radius_m,
+                                  name=f"corridor-{n_boxes}-seed{seed}")
+
+
+# Paper scenarios (section 4): a 100 m x 100 m map, start at (5, 5), goal at (95, 95), square-ish
+# obstacles of 2-6 m side (rotated at random), robot radius 0.5 m. Densities follow the text:
+# (share of obstacles, centre of a Gaussian cluster along the start-goal diagonal in [0, 1], its spread).
+MAP_M = 100.0
+PAPER_SCENARIOS: dict[str, dict] = {
+    "S1": {"n": 50, "text": "dense near the start", "clusters": [(0.8, 0.15, 0.08), (0.2, None, None)]},
+    "S2": {"n": 50, "text": "sparse along the whole way", "clusters": [(1.0, None, None)]},
+    "S3": {"n": 68, "text": "sparse", "clusters": [(1.0, None, None)]},
+    "S4": {"n": 70, "text": "the whole region equally dense", "clusters": [(1.0, None, None)]},
+    "S5": {"n": 80, "text": "dense in the middle", "clusters": [(0.8, 0.5, 0.09), (0.2, None, None)]},
+    "S6": {"n": 85, "text": "dense near start, middle and destination",
+           "clusters": [(0.3, 0.15, 0.07), (0.3, 0.5, 0.07), (0.3, 0.85, 0.07), (0.1, None, None)]},
+    "S100": {"n": 100, "text": "100 obstacles, uniform (Table I's last row)", "clusters": [(1.0, None, None)]},
+}
+
+
+def paper_scenario(name: str, seed: int = 0) -> PlanningProblem:
+    """One of the paper's scenario layouts (see ``PAPER_SCENARIOS``), seeded."""
+    spec = PAPER_SCENARIOS[name]
+    rng = np.random.default_rng(seed)
+    start, goal = (5.0, 5.0), (95.0, 95.0)
+    n = spec["n"]
+    counts = [int(round(share * n)) for share, _, _ in spec["clusters"]]
+    counts[-1] += n - sum(counts)
+    boxes = []
+    size = (2.0, 6.0)
+    # S2/S3 are "sparse": smaller obstacles; S4 "equally dense": the standard size
+    if name in ("S2", "S3"):
+        size = (2.0, 4.0)
+    for (share, centre, spread), count in zip(spec["clusters"], counts):
+        if centre is None:
+            fn = lambda: (rng.uniform(0, MAP_M), rng.uniform(0, MAP_M))  # noqa: E731
+        else:
+            def fn(c=centre, s=spread):
+                t = rng.normal(c, s)
+                base = np.array(start) + t * (np.array(goal) - np.array(start))
+                off = rng.normal(0, s * MAP_M * 0.8, 2)
+                return tuple(np.clip(base + off, 0, MAP_M))
+        boxes += _place_boxes(rng, count, fn, size, size, start, goal, 1.5, rotate=True)
+    return PlanningProblem.create((0, 0, MAP_M, MAP_M), start, goal, boxes, robot_radius_m=0.5,
+                                  name=f"{name}: {spec['text']} (N={n})")

@@ -1,0 +1,256 @@
+"""AD-RRT* (Angle-based Directed RRT*): RRT* with samples bounded to a connectivity region that follows
+the global path. Our reading of the paper's Algorithm 1 (step numbers in brackets):
+
+- [4] ``A_length`` is ``visibility_m`` when the layer before gives one (the closed loop passes its
+  perception range), else ``D_scale = E / m`` with E the map's larger side and m ``expansion_factor``.
+- [3, 5] The region is a circular sector with its apex at the start, its axis pointing at the guide path
+  ``A_length`` ahead of the apex, radius ``A_length``, half-angle ``initial_angle_deg`` (0: a ray, made
+  usable by a lateral band of ``band_m``).
+- [6] Bounded Sample: ``guide_bias`` of the samples lie on the guide path itself between the apex's
+  projection and ``A_length`` ahead (the paper's "the angle uses the global path for the initial
+  angle"); the rest are uniform in the sector.
+- [15-18] "Time taken high" is read as ``stall_samples`` samples in a row without progress (a count, not
+  the clock, so that a seed always gives the same path); then the angle grows by ``angle_increase_deg``
+  on both sides, up to a full disc (plain RRT* within the radius). A full disc that still makes no
+  progress for ``stall_samples`` doubles the radius, so that the region can always grow to the whole map
+  (the apex may have moved into a pocket the disc cannot leave).
+- Section 3: when a tree node gets ``advance_fraction * A_length`` further along the guide, the apex
+  moves to it and the angle drops back to its initial value.
+- [12-13] Once a path exists the region becomes the one between init and destination: the informed
+  ellipse of points that can still shorten the path (with ``path_bias`` of the samples drawn near the
+  current best path, in the manner of RRT*-Smart), and [19] Prune Path drops every node whose
+  cost-to-come plus straight line to the goal exceeds the best cost.
+- [2, guide] Without a guide in the problem, A* over an occupancy grid (cells of ``guide_cell_m``)
+  provides it; its time counts in the planner's time.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from adrrt_sumo.planner import _kernels as _k
+from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
+from adrrt_sumo.planner.guide import grid_guide
+from adrrt_sumo.planner.sampling import sample_box, sample_informed, sample_near_path, sample_sector
+
+__all__ = ["ADRRTStar", "ADRRTStarParams", "SectorRegion", "project_on_polyline"]
+
+
+@dataclass(frozen=True)
+class ADRRTStarParams:
+    """AD-RRT*'s hyper-parameters (see the module docstring for where each enters Algorithm 1)."""
+
+    visibility_m: float | None = None
+    expansion_factor: float = 4.0
+    initial_angle_deg: float = 0.0
+    angle_increase_deg: float = 15.0
+    band_m: float | None = None  # None: Steer's step
+    stall_samples: int = 64
+    advance_fraction: float = 0.5
+    guide_bias: float = 0.3
+    path_bias: float = 0.5
+    path_sigma_m: float | None = None  # None: half the step
+    prune: bool = True
+    guide_cell_m: float | None = None  # None: 1/100 of the map's larger side
+
+
+@dataclass(frozen=True)
+class SectorRegion:
+    """The connectivity region at one moment: apex (x, y), axis (rad, CCW from east), radius, half-angle
+    and lateral band, all in metres and radians."""
+
+    apex: tuple[float, float]
+    axis_rad: float
+    length_m: float
+    half_angle_rad: float
+    band_m: float
+
+    def contains(self, pts: np.ndarray, tol: float = 1e-9) -> np.ndarray:
+        """Whether points lie in the region (the sector widened sideways by the band)."""
+        pts = np.asarray(pts, dtype=float).reshape(-1, 2)
+        c, s = math.cos(self.axis_rad), math.sin(self.axis_rad)
+        rel = pts - np.asarray(self.apex)
+        # undo the lateral shift: any shift within +-band along the normal is allowed
+        normal = np.array([-s, c])
+        lat = rel @ normal
+        along = rel @ np.array([c, s])
+        shifts = np.clip(lat, -self.band_m, self.band_m)
+        core = rel - shifts[:, None] * normal
+        r = np.hypot(core[:, 0], core[:, 1])
+        ang = np.abs((np.arctan2(core[:, 1], core[:, 0]) - self.axis_rad + math.pi) % (2 * math.pi) - math.pi)
+        in_sector = (r <= self.length_m + tol) & ((ang <= self.half_angle_rad + 1e-7) | (r <= tol))
+        del along
+        return in_sector
+
+
+def project_on_polyline(poly: np.ndarray, cum: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """Arc length along ``poly`` of each point's closest point on it."""
+    a = poly[:-1]
+    d = poly[1:] - a
+    L2 = np.maximum((d**2).sum(axis=1), 1e-18)
+    rel = pts[:, None, :] - a[None, :, :]
+    t = np.clip((rel * d[None]).sum(axis=2) / L2[None], 0.0, 1.0)
+    closest = a[None] + t[..., None] * d[None]
+    dist2 = ((pts[:, None, :] - closest) ** 2).sum(axis=2)
+    k = np.argmin(dist2, axis=1)
+    return cum[k] + t[np.arange(len(pts)), k] * np.sqrt(L2[k])
+
+
+class ADRRTStar(SamplingPlanner):
+    """AD-RRT* on the shared RRT* core. ``record_samples`` keeps every batch with the region it came from
+    (for tests and figures)."""
+
+    name = "ad-rrt-star"
+
+    def __init__(self, core: CoreParams | None = None, params: ADRRTStarParams | None = None,
+                 record_samples: bool = False) -> None:
+        super().__init__(core)
+        self.params = params or ADRRTStarParams()
+        self.record_samples = record_samples
+
+    # set-up ---------------------------------------------------------------------------------------------
+    def _begin(self, problem, checker, rng, step_m) -> None:
+        p = self.params
+        xmin, ymin, xmax, ymax = problem.bounds
+        size = max(xmax - xmin, ymax - ymin)
+        self._problem = problem
+        self._step = step_m
+        guide = None
+        if problem.guide is not None:
+            guide = np.asarray(problem.guide, dtype=float)
+            self._guide_source = "problem"
+        else:
+            cell = p.guide_cell_m or size / 100.0
+            for _ in range(3):  # a grid too coarse to see a narrow gap: halve the cells (twice at most)
+                guide = grid_guide(problem.start, problem.goal, problem.bounds, checker, cell)
+                if guide is not None:
+                    break
+                cell /= 2
+            self._guide_source = f"grid A* ({cell:g} m cells)"
+        if guide is None:  # no grid path: fall back on the straight line (the angle will widen)
+            guide = np.array([problem.start, problem.goal], dtype=float)
+            self._guide_source = "straight line (grid A* found none)"
+        if np.linalg.norm(guide[-1] - np.asarray(problem.goal)) > 1e-9:
+            guide = np.vstack([guide, problem.goal])
+        self.guide = guide
+        self._cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(guide, axis=0).T))])
+        self.length_m = p.visibility_m or size / p.expansion_factor
+        self._max_length = 2.0 * math.hypot(xmax - xmin, ymax - ymin)
+        self.band_m = p.band_m if p.band_m is not None else step_m
+        self._apex = np.asarray(problem.start, dtype=float)
+        self._s_apex = 0.0
+        self._angle = math.radians(p.initial_angle_deg)
+        self._stall = 0
+        self._solved = False
+        self._best_path = None
+        self._c_best = math.inf
+        self._history: list[tuple[int, SectorRegion]] = []
+        self._samples_seen = 0
+        self.recorded: list[tuple[np.ndarray, object]] = []
+        self.widenings = 0
+        self.lengthenings = 0
+        self.advances = 0
+        self.pruned = 0
+        self._region = self._make_region()
+
+    def _guide_point(self, s: float) -> np.ndarray:
+        s = min(max(s, 0.0), self._cum[-1])
+        return np.array([np.interp(s, self._cum, self.guide[:, 0]), np.interp(s, self._cum, self.guide[:, 1])])
+
+    def _make_region(self) -> SectorRegion:
+        target = self._guide_point(self._s_apex + self.length_m)
+        d = target - self._apex
+        if np.hypot(*d) < 1e-9:
+            d = np.asarray(self._problem.goal) - self._apex
+        axis = math.atan2(d[1], d[0]) if np.hypot(*d) > 1e-12 else 0.0
+        region = SectorRegion((float(self._apex[0]), float(self._apex[1])), axis, self.length_m, self._angle, self.band_m)
+        self._history.append((self._samples_seen, region))
+        return region
+
+    @property
+    def region(self):
+        """The current sampling region: a ``SectorRegion`` while searching, the string "informed" after."""
+        return "informed" if self._solved else self._region
+
+    # sampling ---------------------------------------------------------------------------------------------
+    def _draw(self, rng, k: int) -> np.ndarray:
+        if self._solved:
+            n_path = int(rng.binomial(k, self.params.path_bias)) if self._best_path is not None else 0
+            sigma = self.params.path_sigma_m or self._step / 2
+            pts = np.vstack([
+                sample_near_path(rng, n_path, self._best_path, sigma) if n_path else np.zeros((0, 2)),
+                sample_informed(rng, k - n_path, self._problem.start, self._problem.goal, self._c_best),
+            ])
+            region = ("informed", self._c_best)
+        else:
+            r = self._region
+            if r.half_angle_rad >= math.pi and r.length_m >= self._max_length:  # the whole map: plain RRT*
+                pts = sample_box(rng, k, self._problem.bounds)
+            else:
+                n_guide = int(rng.binomial(k, self.params.guide_bias))
+                on_guide = self._guide_samples(rng, n_guide, r)
+                pts = np.vstack([on_guide, sample_sector(rng, k - len(on_guide), r.apex, r.axis_rad, r.length_m,
+                                                         r.half_angle_rad, r.band_m)])
+            region = r
+        if self.record_samples:
+            self.recorded.append((pts.copy(), region))
+        self._samples_seen += k
+        return pts
+
+    def _guide_samples(self, rng, k: int, region: SectorRegion) -> np.ndarray:
+        """Points on the guide between the apex's arc length and ``A_length`` ahead, kept when inside
+        the region (the guide can bend out of a narrow sector)."""
+        if k == 0:
+            return np.zeros((0, 2))
+        s = self._s_apex + rng.random(k) * self.length_m
+        pts = np.column_stack([np.interp(s, self._cum, self.guide[:, 0]), np.interp(s, self._cum, self.guide[:, 1])])
+        return pts[region.contains(pts)]
+
+    # between batches -------------------------------------------------------------------------------------
+    def _after_batch(self, tree, samples, accepted, best_cost, improved) -> None:
+        p = self.params
+        if improved:
+            self._solved = True
+            self._c_best = best_cost
+            node, _ = _k.best_goal(tree.arrays, *self._problem.goal)
+            path = tree.path_to(int(node))
+            self._best_path = np.vstack([path, self._problem.goal])
+            if p.prune:
+                removed = _k.prune_tree(tree.arrays, self._problem.goal[0], self._problem.goal[1], best_cost)
+                if removed:
+                    _k.rebuild_grid(tree.arrays)
+                    self.pruned += int(removed)
+            return
+        if self._solved:
+            return
+        new = accepted[accepted >= 0]
+        if len(new):
+            s = project_on_polyline(self.guide, self._cum, tree.X[new])
+            best = int(np.argmax(s))
+            if s[best] >= self._s_apex + p.advance_fraction * self.length_m:
+                self._apex = tree.X[new[best]].copy()
+                self._s_apex = float(s[best])
+                self._angle = math.radians(p.initial_angle_deg)
+                self._stall = 0
+                self.advances += 1
+                self._region = self._make_region()
+                return
+        self._stall += len(samples)
+        if self._stall >= p.stall_samples:
+            self._stall = 0
+            if self._angle < math.pi:
+                self._angle = min(math.pi, self._angle + math.radians(p.angle_increase_deg))
+                self.widenings += 1
+            elif self.length_m < self._max_length:
+                self.length_m = min(2.0 * self.length_m, self._max_length)
+                self.lengthenings += 1
+            self._region = self._make_region()
+
+    def _extras(self) -> dict:
+        return {"guide_source": self._guide_source, "widenings": self.widenings, "lengthenings": self.lengthenings,
+                "advances": self.advances,
+                "pruned": self.pruned, "A_length_m": self.length_m,
+                "guide": self.guide.round(4).tolist(), "regions": self._history}

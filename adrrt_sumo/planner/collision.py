@@ -1,0 +1,186 @@
+"""Exact collision checking of states and straight motions against polygons, batched with numpy.
+
+The seam: planners see only a ``CollisionChecker`` (state valid? motion valid? many motions valid?), never
+the obstacles, so the same planners run against a synthetic scenario or live SUMO traffic.
+
+A motion is tested as a segment against every polygon edge (closed segments: touching is a collision),
+never by sampling points along it. Motion checks assume both endpoints are valid states (as OMPL's
+``checkMotion`` does): then a segment that crosses no obstacle or boundary edge lies in free space.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+import shapely
+
+from adrrt_sumo.planner import _kernels as _k
+from adrrt_sumo.planner.problem import PlanningProblem
+
+__all__ = ["CollisionChecker", "PolygonCollisionChecker"]
+
+
+@runtime_checkable
+class CollisionChecker(Protocol):
+    """What a planner may ask about the world. Points are (x, y) in metres."""
+
+    def state_valid(self, p: np.ndarray) -> bool: ...
+
+    def states_valid(self, points: np.ndarray) -> np.ndarray: ...
+
+    def motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool: ...
+
+    def motions_valid(self, a: np.ndarray, bs: np.ndarray) -> np.ndarray: ...
+
+
+def _rings(geom: shapely.Geometry) -> list[np.ndarray]:
+    out = []
+    for poly in getattr(geom, "geoms", [geom]):
+        if poly.is_empty:
+            continue
+        out.append(np.asarray(poly.exterior.coords)[:, :2])
+        out.extend(np.asarray(r.coords)[:, :2] for r in poly.interiors)
+    return out
+
+
+class PolygonCollisionChecker:
+    """Checks against fixed polygons (obstacles) inside an axis-aligned box, optionally within a
+    drivable polygon.
+
+    ``obstacles`` are closed regions to avoid; ``space`` (default: ``bounds`` as a box) is where states
+    may lie. Both as shapely geometries in metres. A grid of cells is classified once (free, blocked,
+    mixed) and lists the edges and polygons that touch each cell; point queries test only the polygons of
+    a mixed cell, segment queries only the edges in the cells the segment's box covers. The tests run in
+    compiled loops (``_kernels``); a batch of motions from one point is one call.
+    """
+
+    def __init__(self, bounds, obstacles=(), space: shapely.Geometry | None = None,
+                 cell_m: float | None = None) -> None:
+        self.bounds = tuple(float(v) for v in bounds)
+        box = shapely.box(*self.bounds)
+        self._space = space if space is not None and not space.equals(box) else None
+        self.obstacles = tuple(obstacles)
+        edges_a: list[np.ndarray] = []
+        edges_b: list[np.ndarray] = []
+        poly_edge_ptr = [0]
+        for poly in self.obstacles:
+            for ring in _rings(poly):
+                edges_a.append(ring[:-1])
+                edges_b.append(ring[1:])
+            poly_edge_ptr.append(poly_edge_ptr[-1] + sum(len(r) - 1 for r in _rings(poly)))
+        space_lo = poly_edge_ptr[-1]
+        if self._space is not None:
+            for ring in _rings(self._space):
+                edges_a.append(ring[:-1])
+                edges_b.append(ring[1:])
+        a = np.vstack(edges_a) if edges_a else np.zeros((0, 2))
+        b = np.vstack(edges_b) if edges_b else np.zeros((0, 2))
+        space_hi = len(a)
+        self._edges = (a, b)
+        self._build(cell_m, a, b, np.asarray(poly_edge_ptr, dtype=np.int64), space_lo, space_hi)
+
+    @classmethod
+    def for_problem(cls, problem: PlanningProblem) -> PolygonCollisionChecker:
+        return cls(problem.bounds, problem.grown_obstacles, problem.space)
+
+    @property
+    def edge_count(self) -> int:
+        return len(self._edges[0])
+
+    def _build(self, cell_m, a, b, poly_edge_ptr, space_lo, space_hi) -> None:
+        xmin, ymin, xmax, ymax = self.bounds
+        area = (xmax - xmin) * (ymax - ymin)
+        h = float(cell_m or max(0.5, np.sqrt(area / 6000.0)))
+        ncx, ncy = max(1, int(np.ceil((xmax - xmin) / h))), max(1, int(np.ceil((ymax - ymin) / h)))
+        ix, iy = np.meshgrid(np.arange(ncx), np.arange(ncy), indexing="ij")
+        boxes = shapely.box(xmin + ix * h, ymin + iy * h, xmin + (ix + 1) * h, ymin + (iy + 1) * h).ravel()
+        blocked = shapely.union_all(self.obstacles) if self.obstacles else shapely.Polygon()
+        if self._space is not None:
+            blocked = shapely.union(blocked, shapely.difference(shapely.box(*self.bounds), self._space))
+        state = np.zeros(len(boxes), dtype=np.int8)
+        if not blocked.is_empty:
+            shapely.prepare(blocked)
+            touch = shapely.intersects(blocked, boxes)
+            inside = touch & shapely.contains_properly(blocked, boxes)
+            state[touch] = 2
+            state[inside] = 1
+        self._blocked = blocked
+
+        def csr(lo_x, lo_y, hi_x, hi_y):
+            """Cells covered by each box -> CSR (ptr, idx) of box indices per cell."""
+            i0 = np.clip(((lo_x - xmin) / h).astype(np.int64), 0, ncx - 1)
+            i1 = np.clip(((hi_x - xmin) / h).astype(np.int64), 0, ncx - 1)
+            j0 = np.clip(((lo_y - ymin) / h).astype(np.int64), 0, ncy - 1)
+            j1 = np.clip(((hi_y - ymin) / h).astype(np.int64), 0, ncy - 1)
+            cells, items = [], []
+            for e in range(len(lo_x)):
+                ii, jj = np.meshgrid(np.arange(i0[e], i1[e] + 1), np.arange(j0[e], j1[e] + 1), indexing="ij")
+                c = (ii * ncy + jj).ravel()
+                cells.append(c)
+                items.append(np.full(len(c), e))
+            if not cells:
+                return np.zeros(ncx * ncy + 1, dtype=np.int64), np.zeros(0, dtype=np.int64)
+            cells_a = np.concatenate(cells)
+            items_a = np.concatenate(items)
+            order = np.argsort(cells_a, kind="stable")
+            counts = np.bincount(cells_a, minlength=ncx * ncy)
+            ptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+            return ptr, items_a[order].astype(np.int64)
+
+        ex0, ex1 = np.minimum(a[:, 0], b[:, 0]), np.maximum(a[:, 0], b[:, 0])
+        ey0, ey1 = np.minimum(a[:, 1], b[:, 1]), np.maximum(a[:, 1], b[:, 1])
+        edge_ptr, edge_idx = csr(ex0, ey0, ex1, ey1)
+        if self.obstacles:
+            pb = shapely.bounds(np.asarray(self.obstacles, dtype=object))
+            poly_ptr, poly_idx = csr(pb[:, 0], pb[:, 1], pb[:, 2], pb[:, 3])
+        else:
+            poly_ptr, poly_idx = np.zeros(ncx * ncy + 1, dtype=np.int64), np.zeros(0, dtype=np.int64)
+        cell_space = np.zeros(ncx * ncy, dtype=np.bool_)
+        if space_hi > space_lo:
+            sp_ptr, sp_idx = csr(ex0[space_lo:], ey0[space_lo:], ex1[space_lo:], ey1[space_lo:])
+            cell_space = np.diff(sp_ptr) > 0
+        self._cd = (
+            np.asarray(self.bounds, dtype=np.float64),
+            np.asarray([h, ncx, ncy], dtype=np.float64),
+            state,
+            np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
+            np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]),
+            edge_ptr, edge_idx, poly_ptr, poly_idx, poly_edge_ptr,
+            np.asarray([space_lo, space_hi], dtype=np.int64),
+            cell_space,
+            np.zeros(len(a) + 1, dtype=np.int64),  # stamp[0] counter, stamp[1:] per-edge marks
+        )
+
+    def kernel_data(self) -> tuple:
+        """The arrays the compiled planner core reads (see ``_kernels``)."""
+        return self._cd
+
+    # the CollisionChecker interface ----------------------------------------------------------------------
+    def state_valid(self, p) -> bool:
+        """Inside the space and outside every obstacle."""
+        return bool(_k.point_free(self._cd, float(p[0]), float(p[1])))
+
+    def states_valid(self, points) -> np.ndarray:
+        pts = np.ascontiguousarray(np.asarray(points, dtype=np.float64).reshape(-1, 2))
+        return _k.points_free(self._cd, pts)
+
+    def motion_valid(self, a, b) -> bool:
+        """The closed segment a-b touches no obstacle or boundary edge (a and b valid states)."""
+        return bool(_k.segment_free(self._cd, float(a[0]), float(a[1]), float(b[0]), float(b[1])))
+
+    def motions_valid(self, a, bs) -> np.ndarray:
+        """Segments from one valid point ``a`` to each valid point of ``bs`` (k, 2): one call."""
+        qs = np.ascontiguousarray(np.asarray(bs, dtype=np.float64).reshape(-1, 2))
+        return _k.segments_free_from(self._cd, float(a[0]), float(a[1]), qs)
+
+    def segments_valid(self, a, b) -> np.ndarray:
+        """Independent segments a[i]-b[i] ((k, 2) each, valid endpoints) -> (k,) bool."""
+        a = np.asarray(a, dtype=np.float64).reshape(-1, 2)
+        b = np.asarray(b, dtype=np.float64).reshape(-1, 2)
+        return np.array([self.motion_valid(p, q) for p, q in zip(a, b)], dtype=bool)
+
+    def path_valid(self, path) -> bool:
+        """Every vertex a valid state and every segment a valid motion."""
+        path = np.asarray(path, dtype=np.float64).reshape(-1, 2)
+        return bool(self.states_valid(path).all()) and bool(self.segments_valid(path[:-1], path[1:]).all())

@@ -1,0 +1,68 @@
+"""The global path for a stand-alone 2D problem: A* over an occupancy grid of the map, then shortened.
+
+The grid is implicit: a cell is free when its centre is a valid state, a move when its segment is a
+valid motion, both asked of the collision checker, so the guide is itself a collision-free path.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from adrrt_sumo.planner import _kernels as _k
+from adrrt_sumo.planner.collision import PolygonCollisionChecker
+
+__all__ = ["grid_guide", "shortcut"]
+
+
+def shortcut(path: np.ndarray, checker: PolygonCollisionChecker) -> np.ndarray:
+    """Greedy shortcutting: from each kept vertex jump to the farthest later vertex in straight sight."""
+    path = np.asarray(path, dtype=float)
+    if len(path) <= 2:
+        return path.copy()
+    out = [path[0]]
+    i = 0
+    n = len(path)
+    while i < n - 1:
+        ok = checker.motions_valid(path[i], path[i + 1:])
+        # farthest visible vertex; path[i+1] is always visible (it was a valid motion)
+        j = i + 1 + int(np.flatnonzero(ok)[-1]) if ok.any() else i + 1
+        out.append(path[j])
+        i = j
+    return np.asarray(out)
+
+
+def grid_guide(start, goal, bounds, checker: PolygonCollisionChecker, cell_m: float) -> np.ndarray | None:
+    """A collision-free polyline start -> goal through grid cell centres (shortened), or None."""
+    xmin, ymin, xmax, ymax = bounds
+    ncx = max(1, int(np.ceil((xmax - xmin) / cell_m)))
+    ncy = max(1, int(np.ceil((ymax - ymin) / cell_m)))
+
+    def cell(p):
+        return (int(np.clip((p[0] - xmin) // cell_m, 0, ncx - 1)), int(np.clip((p[1] - ymin) // cell_m, 0, ncy - 1)))
+
+    def centre(ij):
+        return np.array([xmin + (ij[0] + 0.5) * cell_m, ymin + (ij[1] + 0.5) * cell_m])
+
+    def attach(p):
+        """A free cell near p whose centre p can see (the own cell first, then rings around it)."""
+        ci, cj = cell(p)
+        for ring in range(0, 4):
+            for i in range(ci - ring, ci + ring + 1):
+                for j in range(cj - ring, cj + ring + 1):
+                    if max(abs(i - ci), abs(j - cj)) != ring or not (0 <= i < ncx and 0 <= j < ncy):
+                        continue
+                    c = centre((i, j))
+                    if checker.state_valid(c) and checker.motion_valid(p, c):
+                        return (i, j)
+        return None
+
+    s, g = attach(np.asarray(start, float)), attach(np.asarray(goal, float))
+    if s is None or g is None:
+        return None
+    cells = _k.grid_astar(checker.kernel_data(), float(xmin), float(ymin), float(cell_m), ncx, ncy, s[0], s[1], g[0], g[1])
+    if len(cells) == 0:
+        return None
+    pts = np.vstack([np.asarray(start, float)[None, :], xmin + (cells[:, 0:1] + 0.5) * cell_m * np.array([[1, 0]]) +
+                     np.array([[0, ymin]]) + (cells[:, 1:2] + 0.5) * cell_m * np.array([[0, 1]]),
+                     np.asarray(goal, float)[None, :]])
+    return shortcut(pts, checker)

@@ -1,0 +1,238 @@
+"""A 2D planning problem (frozen) and its JSON file format.
+
+JSON format
+-----------
+::
+
+    {
+      "bounds": [xmin, ymin, xmax, ymax],          # metres; the robot's centre stays inside
+      "start": [x, y],
+      "goal": [x, y],
+      "obstacles": [[[x, y], [x, y], ...], ...],   # simple polygons (>= 3 vertices), any orientation
+      "robot_radius_m": 1.0,                       # optional, default 0: obstacles are grown by it
+      "goal_tolerance_m": 2.0,                     # optional, default 2: how near a tree node must come
+      "guide": [[x, y], ...],                      # optional global path (e.g. the route's reference path)
+      "drivable": [[x, y], ...],                   # optional outer ring of the drivable area
+      "name": "S1"                                 # optional
+    }
+
+Obstacles are grown by ``robot_radius_m`` with mitred corners (a box grows into a box), which contains the
+exact Minkowski sum with the robot's disc; the grown polygons are *the* obstacles for every planner, the
+collision checker and the optimum oracle alike. A drivable area shrinks by the radius.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+import shapely
+from shapely.validation import explain_validity
+
+from adrrt_sumo.errors import InvalidProblem, ProblemFileError
+
+__all__ = ["PlanningProblem", "load_problem", "save_problem", "problem_from_dict", "problem_to_dict"]
+
+DEFAULT_GOAL_TOLERANCE_M = 2.0
+
+
+def _point(value: Any, what: str) -> tuple[float, float]:
+    try:
+        x, y = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise InvalidProblem(f"{what} must be [x, y], got {value!r}") from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise InvalidProblem(f"{what} has a non-finite coordinate: {value!r}")
+    return (x, y)
+
+
+def _ring(value: Any, what: str, min_points: int) -> tuple[tuple[float, float], ...]:
+    if not isinstance(value, (list, tuple)) or len(value) < min_points:
+        raise InvalidProblem(f"{what} needs at least {min_points} [x, y] points, got {value!r:.80}")
+    return tuple(_point(p, f"{what} point {i}") for i, p in enumerate(value))
+
+
+@dataclass(frozen=True, eq=False)
+class PlanningProblem:
+    """Start, goal and free space of a 2D path-planning problem (metres).
+
+    Construct with ``PlanningProblem.create`` (validates). ``grown_obstacles`` are the obstacles the
+    planners must avoid (grown by the robot radius); ``free_space`` is the drivable region (bounds,
+    intersected with the shrunken drivable area) minus them.
+    """
+
+    bounds: tuple[float, float, float, float]
+    start: tuple[float, float]
+    goal: tuple[float, float]
+    obstacles: tuple[tuple[tuple[float, float], ...], ...] = ()
+    robot_radius_m: float = 0.0
+    goal_tolerance_m: float = DEFAULT_GOAL_TOLERANCE_M
+    guide: tuple[tuple[float, float], ...] | None = None
+    drivable: tuple[tuple[float, float], ...] | None = None
+    name: str = ""
+    _grown: tuple[shapely.Polygon, ...] = field(default=(), repr=False)
+
+    @classmethod
+    def create(
+        cls,
+        bounds,
+        start,
+        goal,
+        obstacles=(),
+        *,
+        robot_radius_m: float = 0.0,
+        goal_tolerance_m: float = DEFAULT_GOAL_TOLERANCE_M,
+        guide=None,
+        drivable=None,
+        name: str = "",
+    ) -> PlanningProblem:
+        """Validate and build. Raises ``InvalidProblem`` naming the bad value."""
+        try:
+            b = tuple(float(v) for v in bounds)
+        except (TypeError, ValueError):
+            raise InvalidProblem(f"bounds must be [xmin, ymin, xmax, ymax], got {bounds!r}") from None
+        if len(b) != 4 or not all(math.isfinite(v) for v in b):
+            raise InvalidProblem(f"bounds must be 4 finite numbers [xmin, ymin, xmax, ymax], got {bounds!r}")
+        if not (b[0] < b[2] and b[1] < b[3]):
+            raise InvalidProblem(f"bounds {list(b)} are empty: need xmin < xmax and ymin < ymax")
+        radius = float(robot_radius_m)
+        tol = float(goal_tolerance_m)
+        if not (math.isfinite(radius) and radius >= 0):
+            raise InvalidProblem(f"robot_radius_m must be finite and >= 0, got {robot_radius_m!r}")
+        if not (math.isfinite(tol) and tol >= 0):
+            raise InvalidProblem(f"goal_tolerance_m must be finite and >= 0, got {goal_tolerance_m!r}")
+        s = _point(start, "start")
+        g = _point(goal, "goal")
+        polys = []
+        grown = []
+        for i, ob in enumerate(obstacles):
+            ring = _ring(ob, f"obstacle {i}", 3)
+            poly = shapely.Polygon(ring)
+            if poly.area <= 1e-12:
+                raise InvalidProblem(f"obstacle {i} is degenerate (zero area)")
+            if not poly.is_valid:
+                raise InvalidProblem(f"obstacle {i} is not a simple polygon: {explain_validity(poly)}")
+            polys.append(ring)
+            grown.append(shapely.buffer(poly, radius, join_style="mitre", mitre_limit=2.0) if radius > 0
+                         else shapely.orient_polygons(poly))
+        gd = _ring(guide, "guide", 2) if guide is not None else None
+        dr = None
+        if drivable is not None:
+            dr = _ring(drivable, "drivable", 3)
+            dpoly = shapely.Polygon(dr)
+            if not dpoly.is_valid or dpoly.area <= 0:
+                raise InvalidProblem(f"drivable area is not a simple polygon: {explain_validity(dpoly)}")
+        problem = cls(b, s, g, tuple(polys), radius, tol, gd, dr, str(name), tuple(grown))
+        for what, p in (("start", s), ("goal", g)):
+            if not problem.point_free(p):
+                where = "outside the bounds or drivable area" if not problem.point_in_space(p) else "inside an obstacle"
+                raise InvalidProblem(f"{what} {list(p)} is {where}")
+        return problem
+
+    @property
+    def grown_obstacles(self) -> tuple[shapely.Polygon, ...]:
+        return self._grown
+
+    @cached_property
+    def space(self) -> shapely.Polygon:
+        """The region the robot's centre may occupy, before obstacles: bounds, cut by the drivable area."""
+        box = shapely.box(*self.bounds)
+        if self.drivable is None:
+            return box
+        shrunk = shapely.Polygon(self.drivable).buffer(-self.robot_radius_m) if self.robot_radius_m else \
+            shapely.Polygon(self.drivable)
+        return shapely.intersection(box, shrunk)
+
+    @cached_property
+    def free_space(self) -> shapely.Geometry:
+        if not self._grown:
+            return self.space
+        return shapely.difference(self.space, shapely.union_all(self._grown))
+
+    @cached_property
+    def free_area_m2(self) -> float:
+        return float(self.free_space.area)
+
+    def point_in_space(self, p) -> bool:
+        return bool(shapely.covers(self.space, shapely.Point(p)))
+
+    def point_free(self, p) -> bool:
+        """True when ``p`` lies in the space and in no grown obstacle's interior or boundary."""
+        pt = shapely.Point(p)
+        return self.point_in_space(p) and not any(shapely.intersects(g, pt) for g in self._grown)
+
+    @property
+    def straight_line_m(self) -> float:
+        return math.dist(self.start, self.goal)
+
+
+def problem_from_dict(data: Any, source: str = "problem") -> PlanningProblem:
+    """Build from the JSON structure; errors name ``source`` and the key at fault."""
+    if not isinstance(data, dict):
+        raise ProblemFileError(f"{source}: the top level must be a JSON object")
+    missing = [k for k in ("bounds", "start", "goal") if k not in data]
+    if missing:
+        raise ProblemFileError(f"{source}: missing key(s) {', '.join(missing)}")
+    known = {"bounds", "start", "goal", "obstacles", "robot_radius_m", "goal_tolerance_m", "guide", "drivable",
+             "name"}
+    unknown = sorted(set(data) - known)
+    if unknown:
+        raise ProblemFileError(f"{source}: unknown key(s) {', '.join(unknown)}")
+    obstacles = data.get("obstacles", [])
+    if not isinstance(obstacles, list):
+        raise ProblemFileError(f"{source}: obstacles must be a list of polygons")
+    try:
+        return PlanningProblem.create(
+            data["bounds"], data["start"], data["goal"], obstacles,
+            robot_radius_m=data.get("robot_radius_m", 0.0), goal_tolerance_m=data.get("goal_tolerance_m",
+                                                                                     DEFAULT_GOAL_TOLERANCE_M),
+            guide=data.get("guide"), drivable=data.get("drivable"), name=data.get("name", ""),
+        )
+    except InvalidProblem as exc:
+        raise InvalidProblem(f"{source}: {exc.message}") from None
+
+
+def problem_to_dict(problem: PlanningProblem) -> dict[str, Any]:
+    out: dict[str, Any] = {
+        "name": problem.name,
+        "bounds": list(problem.bounds),
+        "start": list(problem.start),
+        "goal": list(problem.goal),
+        "robot_radius_m": problem.robot_radius_m,
+        "goal_tolerance_m": problem.goal_tolerance_m,
+        "obstacles": [[list(p) for p in ring] for ring in problem.obstacles],
+    }
+    if problem.guide is not None:
+        out["guide"] = [list(p) for p in problem.guide]
+    if problem.drivable is not None:
+        out["drivable"] = [list(p) for p in problem.drivable]
+    return out
+
+
+def load_problem(path: str | os.PathLike[str]) -> PlanningProblem:
+    """Read a problem file. Raises ``ProblemFileError`` (missing, not JSON, bad keys) or ``InvalidProblem``."""
+    name = os.fspath(path)
+    try:
+        with open(name, encoding="utf-8") as f:
+            data = json.load(f)
+    except FileNotFoundError:
+        raise ProblemFileError(f"problem file not found: {name}") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise ProblemFileError(f"{name} is not valid JSON: {exc}") from None
+    except OSError as exc:
+        raise ProblemFileError(f"{name}: {exc.strerror}") from None
+    return problem_from_dict(data, name)
+
+
+def save_problem(problem: PlanningProblem, path: str | os.PathLike[str]) -> None:
+    """Write a problem file (atomically: a temporary file renamed into place)."""
+    tmp = f"{os.fspath(path)}.tmp"
+    with open(tmp, "w", encoding="utf-8") as f:
+        json.dump(problem_to_dict(problem), f, indent=1)
+        f.write("\n")
+    os.replace(tmp, path)
