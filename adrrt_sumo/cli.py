@@ -69,6 +69,41 @@ def _cmd_route(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_plan(args: argparse.Namespace) -> int:
+    import math
+
+    from adrrt_sumo.planner.api import plan
+    from adrrt_sumo.planner.problem import load_problem
+
+    problem = load_problem(args.problem)
+    result = plan(problem, args.planner, time_budget_s=args.time_budget, max_nodes=args.max_nodes,
+                  seed=args.seed, smooth=args.smooth)
+    if args.plot:
+        from adrrt_sumo.report.plots import plot_plan
+
+        plot_plan(problem, result, args.plot)
+    if args.json:
+        data = result.to_dict()
+        print(json.dumps(data))
+    else:
+        print(f"{result.planner}: {result.status.value}{' (' + result.message + ')' if result.message else ''}")
+        if result.solved:
+            print(f"cost {result.cost_m:.3f} m (straight line {problem.straight_line_m:.3f} m), "
+                  f"{len(result.path)} waypoints")
+            if args.smooth:
+                print(f"shortcut {result.extras['smoothed_cost_m']:.3f} m, max curvature "
+                      f"{result.extras['max_curvature_per_m']:.3f} -> "
+                      f"{result.extras['smoothed_max_curvature_per_m']:.3f} 1/m")
+        ttf = "-" if result.time_to_first_s is None else f"{result.time_to_first_s * 1000:.2f} ms"
+        print(f"nodes {result.nodes}, samples {result.samples}, first solution {ttf}, "
+              f"elapsed {result.elapsed_s * 1000:.1f} ms, seed {result.seed}")
+        if args.plot:
+            print(f"plot written to {args.plot}")
+    if result.status.name == "INVALID_PROBLEM":
+        return EXIT_BAD_INPUT
+    return 0 if result.solved and math.isfinite(result.cost_m) else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="adrrt", description="Route and maneuver planning in SUMO (AD-RRT*).")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -90,6 +125,18 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--with-geometry", action="store_true", help="with --json: include the reference path")
     p.add_argument("--plot", metavar="FILE.png", help="draw the network and the route")
     p.set_defaults(func=_cmd_route)
+
+    p = sub.add_parser("plan", help="plan a 2D problem file with RRT* or AD-RRT*",
+                       description="Exit code 0: solved; 1: no solution within the budget; 2: bad input.")
+    p.add_argument("problem", metavar="PROBLEM.json")
+    p.add_argument("--planner", default="ad-rrt-star", help="ad-rrt-star (default) or rrt-star")
+    p.add_argument("--time-budget", type=float, default=1.0, metavar="S", help="seconds (default 1)")
+    p.add_argument("--max-nodes", type=int, default=200_000, metavar="N")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--smooth", action="store_true", help="also shortcut the path and report its curvature")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--plot", metavar="FILE.png")
+    p.set_defaults(func=_cmd_plan)
     return parser
 
 

@@ -508,3 +508,13 @@ def warm_up() -> None:
     prune_tree(tree.arrays, 9.0, 9.0, 1e9)
     rebuild_grid(tree.arrays)
     grid_astar(cd, 0.0, 0.0, 1.0, 10, 10, 1, 1, 8, 8)
+    # and one short run of each planner, so the first timed run finds every code path warm
+    from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
+    from adrrt_sumo.planner.problem import PlanningProblem
+    from adrrt_sumo.planner.result import Termination
+    from adrrt_sumo.planner.rrt_star import RRTStar
+
+    problem = PlanningProblem.create((0, 0, 20, 10), (1, 5), (19, 5), [[(8, 2), (12, 2), (12, 8), (8, 8)]])
+    small = PolygonCollisionChecker.for_problem(problem)
+    for planner in (ADRRTStar(), RRTStar()):
+        planner.solve(problem, small, Termination(time_budget_s=1.0, max_samples=600))

@@ -6,9 +6,9 @@ the global path. Our reading of the paper's Algorithm 1 (step numbers in bracket
 - [3, 5] The region is a circular sector with its apex at the start, its axis pointing at the guide path
   ``A_length`` ahead of the apex, radius ``A_length``, half-angle ``initial_angle_deg`` (0: a ray, made
   usable by a lateral band of ``band_m``).
-- [6] Bounded Sample: ``guide_bias`` of the samples lie on the guide path itself between the apex's
-  projection and ``A_length`` ahead (the paper's "the angle uses the global path for the initial
-  angle"); the rest are uniform in the sector.
+- [5-6] The region is the sector plus the piece of the guide from the apex's projection to ``A_length``
+  ahead; Bounded Sample puts ``guide_bias`` of the samples on that piece (the paper's "the angle uses the
+  global path for the initial angle") and the rest uniformly in the sector.
 - [15-18] "Time taken high" is read as ``stall_samples`` samples in a row without progress (a count, not
   the clock, so that a seed always gives the same path); then the angle grows by ``angle_increase_deg``
   on both sides, up to a full disc (plain RRT* within the radius). A full disc that still makes no
@@ -49,7 +49,7 @@ class ADRRTStarParams:
     angle_increase_deg: float = 15.0
     band_m: float | None = None  # None: Steer's step
     stall_samples: int = 64
-    advance_fraction: float = 0.5
+    advance_fraction: float = 0.3
     guide_bias: float = 0.3
     path_bias: float = 0.5
     path_sigma_m: float | None = None  # None: half the step
@@ -67,6 +67,7 @@ class SectorRegion:
     length_m: float
     half_angle_rad: float
     band_m: float
+    guide_piece: tuple[tuple[float, float], ...] = ()
 
     def contains(self, pts: np.ndarray, tol: float = 1e-9) -> np.ndarray:
         """Whether points lie in the region (the sector widened sideways by the band)."""
@@ -83,6 +84,12 @@ class SectorRegion:
         ang = np.abs((np.arctan2(core[:, 1], core[:, 0]) - self.axis_rad + math.pi) % (2 * math.pi) - math.pi)
         in_sector = (r <= self.length_m + tol) & ((ang <= self.half_angle_rad + 1e-7) | (r <= tol))
         del along
+        if len(self.guide_piece) >= 2:
+            piece = np.asarray(self.guide_piece)
+            cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(piece, axis=0).T))])
+            s = project_on_polyline(piece, cum, pts)
+            on = np.column_stack([np.interp(s, cum, piece[:, 0]), np.interp(s, cum, piece[:, 1])])
+            in_sector |= np.hypot(*(on - pts).T) <= 1e-6
         return in_sector
 
 
@@ -166,7 +173,11 @@ class ADRRTStar(SamplingPlanner):
         if np.hypot(*d) < 1e-9:
             d = np.asarray(self._problem.goal) - self._apex
         axis = math.atan2(d[1], d[0]) if np.hypot(*d) > 1e-12 else 0.0
-        region = SectorRegion((float(self._apex[0]), float(self._apex[1])), axis, self.length_m, self._angle, self.band_m)
+        s0, s1 = self._s_apex, min(self._s_apex + self.length_m, self._cum[-1])
+        inner = (self._cum > s0) & (self._cum < s1)
+        piece = np.vstack([self._guide_point(s0), self.guide[inner], self._guide_point(s1)])
+        region = SectorRegion((float(self._apex[0]), float(self._apex[1])), axis, self.length_m, self._angle,
+                              self.band_m, tuple(map(tuple, piece.tolist())))
         self._history.append((self._samples_seen, region))
         return region
 
@@ -201,13 +212,12 @@ class ADRRTStar(SamplingPlanner):
         return pts
 
     def _guide_samples(self, rng, k: int, region: SectorRegion) -> np.ndarray:
-        """Points on the guide between the apex's arc length and ``A_length`` ahead, kept when inside
-        the region (the guide can bend out of a narrow sector)."""
+        """Points on the guide between the apex's arc length and ``A_length`` ahead (the region's guide
+        piece)."""
         if k == 0:
             return np.zeros((0, 2))
-        s = self._s_apex + rng.random(k) * self.length_m
-        pts = np.column_stack([np.interp(s, self._cum, self.guide[:, 0]), np.interp(s, self._cum, self.guide[:, 1])])
-        return pts[region.contains(pts)]
+        s = self._s_apex + rng.random(k) * min(self.length_m, self._cum[-1] - self._s_apex)
+        return np.column_stack([np.interp(s, self._cum, self.guide[:, 0]), np.interp(s, self._cum, self.guide[:, 1])])
 
     # between batches -------------------------------------------------------------------------------------
     def _after_batch(self, tree, samples, accepted, best_cost, improved) -> None:

@@ -10,25 +10,9 @@ import numpy as np
 
 from adrrt_sumo.planner import _kernels as _k
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
+from adrrt_sumo.planner.smoothing import shortcut
 
-__all__ = ["grid_guide", "shortcut"]
-
-
-def shortcut(path: np.ndarray, checker: PolygonCollisionChecker) -> np.ndarray:
-    """Greedy shortcutting: from each kept vertex jump to the farthest later vertex in straight sight."""
-    path = np.asarray(path, dtype=float)
-    if len(path) <= 2:
-        return path.copy()
-    out = [path[0]]
-    i = 0
-    n = len(path)
-    while i < n - 1:
-        ok = checker.motions_valid(path[i], path[i + 1:])
-        # farthest visible vertex; path[i+1] is always visible (it was a valid motion)
-        j = i + 1 + int(np.flatnonzero(ok)[-1]) if ok.any() else i + 1
-        out.append(path[j])
-        i = j
-    return np.asarray(out)
+__all__ = ["grid_guide"]
 
 
 def grid_guide(start, goal, bounds, checker: PolygonCollisionChecker, cell_m: float) -> np.ndarray | None:

@@ -113,10 +113,13 @@ class PlanningProblem:
         for i, ob in enumerate(obstacles):
             ring = _ring(ob, f"obstacle {i}", 3)
             poly = shapely.Polygon(ring)
-            if poly.area <= 1e-12:
-                raise InvalidProblem(f"obstacle {i} is degenerate (zero area)")
+            pts = np.asarray(ring)
+            if np.linalg.matrix_rank(pts - pts.mean(axis=0), tol=1e-9) < 2:
+                raise InvalidProblem(f"obstacle {i} is degenerate (all its points on one line)")
             if not poly.is_valid:
                 raise InvalidProblem(f"obstacle {i} is not a simple polygon: {explain_validity(poly)}")
+            if poly.area <= 1e-12:
+                raise InvalidProblem(f"obstacle {i} is degenerate (zero area)")
             polys.append(ring)
             grown.append(shapely.buffer(poly, radius, join_style="mitre", mitre_limit=2.0) if radius > 0
                          else shapely.orient_polygons(poly))

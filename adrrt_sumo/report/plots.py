@@ -62,3 +62,78 @@ def plot_route(lane_graph: LaneGraph, route: Route, out_path: str | os.PathLike[
     fig.tight_layout()
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
+
+
+def draw_problem(ax, problem) -> None:
+    """Obstacles (grown in light red, original in dark), bounds, start and goal on a matplotlib axis."""
+    from matplotlib.patches import Polygon as MplPolygon
+
+    for poly in problem.grown_obstacles:
+        ax.add_patch(MplPolygon(list(poly.exterior.coords), closed=True, fc="#f4c2c2", ec="none"))
+    for ring in problem.obstacles:
+        ax.add_patch(MplPolygon(ring, closed=True, fc="#8b1a1a", ec="none"))
+    if problem.drivable is not None:
+        xy = list(problem.drivable) + [problem.drivable[0]]
+        ax.plot(*zip(*xy), color="0.3", lw=1)
+    xmin, ymin, xmax, ymax = problem.bounds
+    ax.plot([xmin, xmax, xmax, xmin, xmin], [ymin, ymin, ymax, ymax, ymin], color="0.2", lw=1)
+    ax.plot(*problem.start, "o", color="green", ms=8, zorder=5)
+    ax.plot(*problem.goal, "*", color="black", ms=12, zorder=5)
+    ax.set_aspect("equal")
+    ax.set_xlim(xmin - 1, xmax + 1)
+    ax.set_ylim(ymin - 1, ymax + 1)
+
+
+def draw_sector(ax, region, **style) -> None:
+    """AD-RRT*'s connectivity region (a ``SectorRegion``) as an outline."""
+    import math
+
+    import numpy as np
+
+    a0, a1 = region.axis_rad - region.half_angle_rad, region.axis_rad + region.half_angle_rad
+    arc = np.linspace(a0, a1, 60)
+    ax_, ay_ = region.apex
+    n = (-math.sin(region.axis_rad) * region.band_m, math.cos(region.axis_rad) * region.band_m)
+    pts = [(ax_ - n[0], ay_ - n[1])]
+    pts += [(ax_ + region.length_m * math.cos(t) - n[0] * (t < region.axis_rad) + n[0] * (t >= region.axis_rad),
+             ay_ + region.length_m * math.sin(t) - n[1] * (t < region.axis_rad) + n[1] * (t >= region.axis_rad))
+            for t in arc]
+    pts += [(ax_ + n[0], ay_ + n[1]), pts[0]]
+    ax.plot(*zip(*pts), **({"color": "tab:purple", "lw": 1.2, "ls": "--"} | style))
+
+
+def draw_result(ax, result, *, tree_colour="tab:blue", path_colour="crimson", label=None) -> None:
+    """A planner's tree and best path."""
+    from matplotlib.collections import LineCollection
+
+    if result.tree is not None and len(result.tree.xy) > 1:
+        ax.add_collection(LineCollection(result.tree.segments(), colors=tree_colour, linewidths=0.3, alpha=0.6))
+    if result.solved:
+        ax.plot(result.path[:, 0], result.path[:, 1], color=path_colour, lw=2.2, zorder=4,
+                label=label or f"{result.planner}: {result.cost_m:.2f} m, {result.nodes} nodes")
+
+
+def plot_plan(problem, result, out_path, title: str | None = None) -> None:
+    """One planner run over its problem: obstacles, tree, path, guide and last sector (AD-RRT*)."""
+    plt = pyplot()
+    xmin, ymin, xmax, ymax = problem.bounds
+    w = 11
+    fig, ax = plt.subplots(figsize=(w, max(3.0, w * (ymax - ymin) / (xmax - xmin)) + 0.8))
+    draw_problem(ax, problem)
+    draw_result(ax, result)
+    guide = result.extras.get("guide")
+    if guide:
+        ax.plot(*zip(*guide), color="tab:green", lw=1, ls=":", label="guide (global path)")
+    regions = result.extras.get("regions")
+    if regions:
+        draw_sector(ax, regions[-1][1], label="last connectivity region")
+    smoothed = result.extras.get("smoothed_path")
+    if smoothed:
+        ax.plot(*zip(*smoothed), color="orange", lw=1.5, label=f"shortcut: {result.extras['smoothed_cost_m']:.2f} m")
+    ax.set_title(title or f"{problem.name or 'problem'}: {result.planner} ({result.status.value})")
+    ax.legend(loc="upper left", fontsize=8)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,68 @@
+"""One call to plan: ``plan(problem, planner="ad-rrt-star", ...)`` -> ``PlanResult``."""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from adrrt_sumo.errors import InvalidRequest
+from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
+from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
+from adrrt_sumo.planner.collision import CollisionChecker, PolygonCollisionChecker
+from adrrt_sumo.planner.problem import PlanningProblem, load_problem
+from adrrt_sumo.planner.result import PlanResult, PlanStatus, Termination
+from adrrt_sumo.planner.rrt_star import RRTStar
+from adrrt_sumo.planner.smoothing import max_curvature, path_length, shortcut
+
+__all__ = ["PLANNERS", "make_planner", "plan", "plan_file"]
+
+PLANNERS: dict[str, type[SamplingPlanner]] = {"ad-rrt-star": ADRRTStar, "rrt-star": RRTStar}
+
+
+def make_planner(name: str, core: CoreParams | None = None) -> SamplingPlanner:
+    """A planner by name (``ad-rrt-star`` or ``rrt-star``)."""
+    if name not in PLANNERS:
+        raise InvalidRequest(f"unknown planner {name!r}; choose from {', '.join(PLANNERS)}")
+    return PLANNERS[name](core)
+
+
+def plan(
+    problem: PlanningProblem,
+    planner: str | SamplingPlanner = "ad-rrt-star",
+    *,
+    time_budget_s: float = 1.0,
+    max_nodes: int = 200_000,
+    seed: int = 0,
+    smooth: bool = False,
+    checker: CollisionChecker | None = None,
+    termination: Termination | None = None,
+) -> PlanResult:
+    """Plan from ``problem.start`` to ``problem.goal``.
+
+    Stops at ``time_budget_s`` or ``max_nodes`` (or ``termination``) and returns the best path so far.
+    A start or goal that the checker rejects gives status ``INVALID_PROBLEM`` (a checker for live traffic
+    may reject what the problem file allowed). With ``smooth``, ``extras`` holds the shortcut path
+    (``smoothed_path``, ``smoothed_cost_m``) and ``max_curvature_per_m`` of both.
+
+    Raises ``InvalidRequest`` for an unknown planner or a bad budget.
+    """
+    algo = make_planner(planner) if isinstance(planner, str) else planner
+    term = termination or Termination(time_budget_s=time_budget_s, max_nodes=max_nodes)
+    checker = checker or PolygonCollisionChecker.for_problem(problem)
+    for what, p in (("start", problem.start), ("goal", problem.goal)):
+        if not checker.state_valid(np.asarray(p, dtype=float)):
+            return PlanResult(algo.name, PlanStatus.INVALID_PROBLEM, np.zeros((0, 2)), float("inf"), 0, 0, None,
+                              0.0, (), seed, message=f"{what} {list(p)} is not a valid state for the checker")
+    result = algo.solve(problem, checker, term, seed=seed)
+    if smooth and result.solved:
+        short = shortcut(result.path, checker)
+        result.extras.update(smoothed_path=short.round(4).tolist(), smoothed_cost_m=path_length(short),
+                             max_curvature_per_m=max_curvature(result.path),
+                             smoothed_max_curvature_per_m=max_curvature(short))
+    return result
+
+
+def plan_file(path: str | os.PathLike[str], planner: str = "ad-rrt-star", **kwargs) -> PlanResult:
+    """``plan`` on a problem file (see ``adrrt_sumo.planner.problem`` for the format)."""
+    return plan(load_problem(path), planner, **kwargs)
