@@ -7,8 +7,9 @@ the global path. Our reading of the paper's Algorithm 1 (step numbers in bracket
   ``A_length`` ahead of the apex, radius ``A_length``, half-angle ``initial_angle_deg`` (0: a ray, made
   usable by a lateral band of ``band_m``).
 - [5-6] The region is the sector plus the piece of the guide from the apex's projection to ``A_length``
-  ahead; Bounded Sample puts ``guide_bias`` of the samples on that piece (the paper's "the angle uses the
-  global path for the initial angle") and the rest uniformly in the sector.
+  ahead; Bounded Sample puts ``guide_bias`` of the samples on that piece, within two steps ahead of the
+  tree's front along it (the paper's "the angle uses the global path for the initial angle"), and the
+  rest uniformly in the sector.
 - [15-18] "Time taken high" is read as ``stall_samples`` samples in a row without progress (a count, not
   the clock, so that a seed always gives the same path); then the angle grows by ``angle_increase_deg``
   on both sides, up to a full disc (plain RRT* within the radius). A full disc that still makes no
@@ -93,8 +94,8 @@ class SectorRegion:
         return in_sector
 
 
-def project_on_polyline(poly: np.ndarray, cum: np.ndarray, pts: np.ndarray) -> np.ndarray:
-    """Arc length along ``poly`` of each point's closest point on it."""
+def project_on_polyline(poly: np.ndarray, cum: np.ndarray, pts: np.ndarray, with_distance: bool = False):
+    """Arc length along ``poly`` of each point's closest point on it (and the distance to it)."""
     a = poly[:-1]
     d = poly[1:] - a
     L2 = np.maximum((d**2).sum(axis=1), 1e-18)
@@ -103,7 +104,9 @@ def project_on_polyline(poly: np.ndarray, cum: np.ndarray, pts: np.ndarray) -> n
     closest = a[None] + t[..., None] * d[None]
     dist2 = ((pts[:, None, :] - closest) ** 2).sum(axis=2)
     k = np.argmin(dist2, axis=1)
-    return cum[k] + t[np.arange(len(pts)), k] * np.sqrt(L2[k])
+    rows = np.arange(len(pts))
+    s = cum[k] + t[rows, k] * np.sqrt(L2[k])
+    return (s, np.sqrt(dist2[rows, k])) if with_distance else s
 
 
 class ADRRTStar(SamplingPlanner):
@@ -149,6 +152,7 @@ class ADRRTStar(SamplingPlanner):
         self.band_m = p.band_m if p.band_m is not None else step_m
         self._apex = np.asarray(problem.start, dtype=float)
         self._s_apex = 0.0
+        self._s_front = 0.0
         self._angle = math.radians(p.initial_angle_deg)
         self._stall = 0
         self._solved = False
@@ -212,11 +216,13 @@ class ADRRTStar(SamplingPlanner):
         return pts
 
     def _guide_samples(self, rng, k: int, region: SectorRegion) -> np.ndarray:
-        """Points on the guide between the apex's arc length and ``A_length`` ahead (the region's guide
-        piece)."""
+        """Points on the region's guide piece, within two steps ahead of the tree's front (the farthest
+        arc length a node near the guide has reached), so the tree follows the guide."""
         if k == 0:
             return np.zeros((0, 2))
-        s = self._s_apex + rng.random(k) * min(self.length_m, self._cum[-1] - self._s_apex)
+        end = min(self._s_apex + self.length_m, self._cum[-1])
+        lo = min(max(self._s_front, self._s_apex), end)
+        s = lo + rng.random(k) * (min(lo + 2 * self._step, end) - lo)
         return np.column_stack([np.interp(s, self._cum, self.guide[:, 0]), np.interp(s, self._cum, self.guide[:, 1])])
 
     # between batches -------------------------------------------------------------------------------------
@@ -238,7 +244,10 @@ class ADRRTStar(SamplingPlanner):
             return
         new = accepted[accepted >= 0]
         if len(new):
-            s = project_on_polyline(self.guide, self._cum, tree.X[new])
+            s, dist = project_on_polyline(self.guide, self._cum, tree.X[new], with_distance=True)
+            near_guide = dist <= 0.25 * self._step
+            if near_guide.any():
+                self._s_front = max(self._s_front, float(s[near_guide].max()))
             best = int(np.argmax(s))
             if s[best] >= self._s_apex + p.advance_fraction * self.length_m:
                 self._apex = tree.X[new[best]].copy()

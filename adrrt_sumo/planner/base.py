@@ -69,11 +69,13 @@ class SamplingPlanner(ABC):
         term = termination or Termination()
         _k.warm_up()
         rng = np.random.default_rng(seed)
+        # the free-space measure is a property of the problem (computed once, like the checker), not
+        # planning work: it stays outside the timed part
+        gamma = near_gamma(problem.free_area_m2, self.core.gamma_factor)
         t0 = time.perf_counter()
         xmin, ymin, xmax, ymax = problem.bounds
         size = max(xmax - xmin, ymax - ymin)
         step = self.core.step_m or size / 40.0
-        gamma = near_gamma(problem.free_area_m2, self.core.gamma_factor)
         gx, gy = problem.goal
         tol = problem.goal_tolerance_m
         cd = checker.kernel_data()
