@@ -104,6 +104,54 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     return 0 if result.solved and math.isfinite(result.cost_m) else 1
 
 
+def _print_summary(summary, out_dir) -> None:
+    s = summary
+    print(f"{s.scenario} [{s.driver}, seed {s.seed}]: {s.outcome}{' (' + s.reason + ')' if s.reason else ''}")
+    if s.travel_time_s is not None:
+        print(f"travel time {s.travel_time_s:.1f} s, distance {s.distance_m:.1f} m of {s.route_length_m:.1f} m")
+    print(f"lane changes {s.lane_changes}, turns {s.turns_made}/{s.turns_on_route}, collisions sumo {s.collisions_sumo}"
+          f" own {s.collisions_own}, min gap {s.min_gap_m if s.min_gap_m is not None else '-'} m, "
+          f"min TTC {s.min_ttc_s if s.min_ttc_s is not None else '-'} s")
+    if s.replans:
+        print(f"replans {s.replans} ({s.replans_failed} failed), planning p50 {s.planning_time_p50_ms} ms "
+              f"p95 {s.planning_time_p95_ms} ms max {s.planning_time_max_ms} ms, nodes/plan {s.nodes_per_plan_mean}")
+    print(f"{s.sim_time_s:.1f} s simulated in {s.wall_time_s:.1f} s; outputs in {out_dir}")
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from adrrt_sumo.scenario import load_scenario
+    from adrrt_sumo.sim.closed_loop import prepare_run, run_scenario
+
+    scenario = load_scenario(args.scenario)
+    planner = args.planner or scenario.planner.name
+    prepared = prepare_run(scenario, planner)  # bad input fails here, before anything is written
+    seed = scenario.seed if args.seed is None else args.seed
+    out = Path(args.out) if args.out else Path("results") / f"{scenario.name}-{planner}-seed{seed}"
+    summary = run_scenario(scenario, out, planner=planner, seed=seed, prepared=prepared)
+    _print_summary(summary, out)
+    if args.baseline and planner != "sumo":
+        # libsumo runs one simulation per process (a second start in the same process can crash), so the
+        # baseline runs in a child process
+        import subprocess
+
+        base_out = out / "baseline-sumo"
+        subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "run", str(args.scenario), "--planner", "sumo",
+                        "--seed", str(seed), "--out", str(base_out)], check=False)
+    return 0 if summary.outcome == "arrived" and not (summary.collisions_sumo or summary.collisions_own) else 1
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    args.scenario = str(Path(__file__).resolve().parents[1] / "scenarios" / "arterial_overtake.toml")
+    args.planner = None
+    args.seed = None
+    args.baseline = True
+    return _cmd_run(args)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="adrrt", description="Route and maneuver planning in SUMO (AD-RRT*).")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -137,6 +185,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true")
     p.add_argument("--plot", metavar="FILE.png")
     p.set_defaults(func=_cmd_plan)
+
+    p = sub.add_parser("run", help="run a closed-loop scenario in SUMO",
+                       description="Exit code 0: arrived without collision; 1: not; 2: bad input.")
+    p.add_argument("scenario", metavar="SCENARIO.toml")
+    p.add_argument("--planner", help="ad-rrt-star, rrt-star, or sumo (SUMO's own driver)")
+    p.add_argument("--seed", type=int)
+    p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME-PLANNER-seedK)")
+    p.add_argument("--baseline", action="store_true", help="also drive the trip with SUMO's own driver")
+    p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("demo", help="the default scenario end to end (lane changes on the arterial), with the "
+                                    "SUMO-driver baseline")
+    p.add_argument("--out", metavar="DIR")
+    p.set_defaults(func=_cmd_demo)
     return parser
 
 

@@ -19,6 +19,8 @@ __all__ = [
     "InvalidProblem",
     "ProblemFileError",
     "InvalidRequest",
+    "ScenarioError",
+    "SimulationError",
 ]
 
 
@@ -85,3 +87,11 @@ class ProblemFileError(PlanningError):
 
 class InvalidRequest(PlanningError):
     """A planner request is malformed: unknown planner, negative budget, bad parameter."""
+
+
+class ScenarioError(AdrrtError):
+    """A scenario file is missing, malformed, or names something that does not exist."""
+
+
+class SimulationError(AdrrtError):
+    """SUMO failed during a run (the run's summary records it)."""

@@ -8,7 +8,9 @@ the visibility-graph oracle), median and max time to the first solution, and med
 largest budget. Our planners run once per world for the largest budget and are read off their cost trace
 at the smaller ones (they are anytime); OMPL's RRTstar, InformedRRTstar and BITstar (when the ``ompl``
 package is installed) run once per budget, plus once until their first solution, with our exact checker
-as their state validity checker and motion validator (Python callbacks).
+as their state validity checker and motion validator (Python callbacks). OMPL's time to the first
+solution is the smallest budget of the ladder 2, 5, 10, 20, 50, 100, 200, 500 ms, 1, 2 s at which a
+separate run returned a path (an upper bound: OMPL hands its path over only when solve() returns).
 """
 
 from __future__ import annotations
@@ -31,6 +33,9 @@ from adrrt_sumo.planner.rrt_star import RRTStar  # noqa: E402
 from analysis.machine import describe  # noqa: E402
 
 
+TTF_LADDER_S = (0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0)
+
+
 def ompl_runner(name: str):
     from ompl import base as ob
     from ompl import geometric as og
@@ -38,7 +43,7 @@ def ompl_runner(name: str):
 
     ou.setLogLevel(ou.LOG_NONE)
 
-    def run(problem, checker, budget_s: float, until_first: bool):
+    def run(problem, checker, budget_s: float, until_first: bool = False):
         space = ob.RealVectorStateSpace(2)
         b = ob.RealVectorBounds(2)
         xmin, ymin, xmax, ymax = problem.bounds
@@ -143,8 +148,16 @@ def main() -> None:
                     ratios[b].append(cost / opt)
                     if b == big:
                         nodes.append(nv)
-                cost, el, _ = run(w, c, big, until_first=True)
-                ttf.append(el if math.isfinite(cost) else math.inf)
+                # OMPL's RRTstar family hands its path to the problem definition only when solve()
+                # returns, so the first-solution time is found on a ladder of budgets (an upper bound)
+                ttf.append(math.inf)
+                for rung in TTF_LADDER_S:
+                    if rung > big:
+                        break
+                    cost, el, _ = run(w, c, rung, until_first=False)
+                    if math.isfinite(cost):
+                        ttf[-1] = rung
+                        break
             report(f"ompl {name}", args.budgets, ratios, ttf, nodes)
 
 

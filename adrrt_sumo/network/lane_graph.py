@@ -182,6 +182,7 @@ def build_lane_graph(
                 "kind": "connection", "dir": conn.getDirection(), "junction": junction, "via": via,
                 "via_length_m": via_len, "length_m": length_m,
                 "time_s": via_time + to_data["length_m"] / to_data["speed_mps"], "tls": conn.getTLSID() or "",
+                "tl_link": conn.getTLLinkIndex() if conn.getTLSID() else -1,
             }
     for ids in edge_lanes.values():
         by_index = {nodes[lid]["index"]: lid for lid in ids}
@@ -193,7 +194,7 @@ def build_lane_graph(
                 arcs[(a, b)] = {
                     "kind": "lane_change", "dir": side, "junction": "", "via": (), "via_length_m": 0.0,
                     "length_m": lane_change_penalty_m, "time_s": lane_change_penalty_m / nodes[b]["speed_mps"],
-                    "tls": "",
+                    "tls": "", "tl_link": -1,
                 }
     graph.add_edges_from((u, v, data) for (u, v), data in arcs.items())
     return LaneGraph(graph, net, vclass, float(lane_change_penalty_m), edge_lanes, edge_end)

@@ -137,3 +137,41 @@ def plot_plan(problem, result, out_path, title: str | None = None) -> None:
     fig.tight_layout()
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
+
+
+def plot_run(lane_graph, route, rows, summary, out_path) -> None:
+    """The ego's driven path over the network, coloured by speed, with lane changes and turns marked."""
+    plt = pyplot()
+    from matplotlib.collections import LineCollection
+
+    xs = [r["x_m"] for r in rows]
+    ys = [r["y_m"] for r in rows]
+    span_x = (max(xs) - min(xs) + 80) if xs else 1.0
+    span_y = (max(ys) - min(ys) + 80) if ys else 1.0
+    fig, ax = plt.subplots(figsize=(11, min(9.0, max(3.5, 11 * span_y / span_x + 1.0))))
+    lines = [lane_graph.shape_of(lane) for lane in lane_graph.graph.nodes]
+    ax.add_collection(LineCollection(lines, colors="0.8", linewidths=0.7))
+    rp = route.reference_path
+    ax.plot(rp.x_m, rp.y_m, color="0.4", lw=1, ls="--", label="route reference path")
+    if xs:
+        sc = ax.scatter(xs, ys, c=[r["speed_mps"] for r in rows], s=4, cmap="viridis", zorder=3)
+        fig.colorbar(sc, ax=ax, label="speed [m/s]", shrink=0.7)
+        changes = [(r["x_m"], r["y_m"]) for a, r in zip(rows, rows[1:])
+                   if r.get("lane_index") is not None and a.get("lane_index") is not None
+                   and r.get("edge") == a.get("edge") and r["lane_index"] != a["lane_index"]]
+        if changes:
+            ax.plot(*zip(*changes), "D", color="magenta", ms=6, label="lane change", zorder=4)
+        pad = 40
+        ax.set_xlim(min(xs) - pad, max(xs) + pad)
+        ax.set_ylim(min(ys) - pad, max(ys) + pad)
+    for turn in route.turns:
+        if turn.kind != "straight":
+            x, y = rp.position_at(turn.at_m)
+            ax.annotate(turn.kind, (x, y), fontsize=8, color="tab:red")
+    ax.set_aspect("equal")
+    ax.set_title(f"{summary.scenario} ({summary.driver}, seed {summary.seed}): {summary.outcome}"
+                 f"{', ' + format(summary.travel_time_s, '.1f') + ' s' if summary.travel_time_s else ''}")
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=100)
+    plt.close(fig)

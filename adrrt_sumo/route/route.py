@@ -54,12 +54,14 @@ class Turn:
     via: tuple[str, ...]
     tls: str
     lanes_ok: tuple[int, ...]
+    tl_link: int = -1
 
     def to_dict(self) -> dict[str, Any]:
         return {
             "junction": self.junction, "dir": self.dir, "kind": self.kind, "at_m": round(self.at_m, 3),
             "from_edge": self.from_edge, "to_edge": self.to_edge, "from_lane": self.from_lane,
-            "to_lane": self.to_lane, "via": list(self.via), "tls": self.tls, "lanes_ok": list(self.lanes_ok),
+            "to_lane": self.to_lane, "via": list(self.via), "tls": self.tls, "tl_link": self.tl_link,
+            "lanes_ok": list(self.lanes_ok),
         }
 
 
@@ -289,6 +291,7 @@ def _assemble(lane_graph: LaneGraph, path: list[str], cost: float, cost_kind: st
                 junction=data["junction"], dir=data["dir"], kind=TURN_WORDS.get(data["dir"], data["dir"]),
                 at_m=s, from_edge=edge, to_edge=to_edge, from_lane=seg[-1], to_lane=segments[i + 1][0],
                 via=data["via"], tls=data["tls"], lanes_ok=_lanes_ok(lane_graph, edge, to_edge),
+                tl_link=data["tl_link"],
             )
             turns.append(next_turn)
             for via in data["via"]:

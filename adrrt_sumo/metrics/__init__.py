@@ -1,0 +1,1 @@
+"""Safety and performance figures of a run."""

@@ -1,0 +1,70 @@
+"""Per-step safety checks: SUMO's collision reports (deduplicated) and our own exact footprint overlap,
+and the gap and time-to-collision to the vehicle ahead."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import shapely
+
+from adrrt_sumo.obstacles.live import VehicleState
+
+__all__ = ["CollisionLog", "footprint_overlaps", "gap_and_ttc"]
+
+
+@dataclass
+class CollisionLog:
+    """Collision events involving the ego, each counted once however many steps the overlap lasts."""
+
+    ego_id: str
+    sumo_events: list[dict] = field(default_factory=list)
+    own_events: list[dict] = field(default_factory=list)
+    _sumo_active: set = field(default_factory=set)
+    _own_active: set = field(default_factory=set)
+
+    def record_sumo(self, time_s: float, collisions) -> None:
+        now = set()
+        for c in collisions:
+            if self.ego_id not in (c.collider, c.victim):
+                continue
+            other = c.victim if c.collider == self.ego_id else c.collider
+            now.add(other)
+            if other not in self._sumo_active:
+                self.sumo_events.append({"time_s": round(time_s, 3), "other": other, "type": c.type,
+                                         "lane": c.lane})
+        self._sumo_active = now
+
+    def record_own(self, time_s: float, overlapping: list[str]) -> None:
+        now = set(overlapping)
+        for other in sorted(now - self._own_active):
+            self.own_events.append({"time_s": round(time_s, 3), "other": other})
+        self._own_active = now
+
+
+def footprint_overlaps(ego: shapely.Polygon, others: list[VehicleState]) -> list[str]:
+    """Ids of the vehicles whose box overlaps the ego's (exact polygon test)."""
+    hits = []
+    for v in others:
+        if abs(v.x_m - ego.centroid.x) > 15 or abs(v.y_m - ego.centroid.y) > 15:
+            continue
+        if ego.intersects(v.footprint()):
+            hits.append(v.id)
+    return hits
+
+
+def gap_and_ttc(ego_s_m: float, ego_speed_mps: float, ego_length_m: float,
+                leaders: list[tuple[float, float, float]]) -> tuple[float, float]:
+    """Bumper-to-bumper gap (m) and time to collision (s) to the nearest leader along the ego's path.
+
+    ``leaders`` holds (arc length of the leader's centre on the ego's path, its length, its speed).
+    Returns (inf, inf) with no leader; TTC is inf when not closing in.
+    """
+    best_gap, best_ttc = math.inf, math.inf
+    for s, length, speed in leaders:
+        gap = s - ego_s_m - 0.5 * (length + ego_length_m)
+        if gap < best_gap:
+            best_gap = gap
+            closing = ego_speed_mps - speed
+            best_ttc = gap / closing if closing > 1e-6 and gap > 0 else (0.0 if gap <= 0 else math.inf)
+    return best_gap, best_ttc

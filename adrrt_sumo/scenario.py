@@ -1,0 +1,223 @@
+"""Closed-loop scenarios: a TOML file, validated once, into frozen dataclasses.
+
+Format (every key but ``net``, ``ego.from`` and ``ego.to`` has a default)::
+
+    name = "arterial-slow-and-stopped"
+    description = "..."
+    net = "arterial"                 # index name or .net.xml path (relative to the file)
+    step_length_s = 0.1
+    duration_s = 150.0               # simulated time limit
+    seed = 1                         # SUMO's and the traffic generator's seed (``--seed`` overrides)
+
+    [ego]
+    from = "W_J1"                    # edge id, lane id or "x,y" (as for `adrrt route`)
+    to = "J2_E"
+    depart_s = 2.0                   # when the ego enters
+    depart_speed_mps = 8.0
+    length_m = 4.5
+    width_m = 1.8
+    max_speed_mps = 13.89
+    max_accel_mps2 = 2.0
+    comfort_decel_mps2 = 3.0
+    max_lat_accel_mps2 = 2.5
+    min_turn_radius_m = 5.0
+
+    [traffic]                        # background traffic (randomTrips), seeded
+    density_veh_per_h_per_km = 0.0   # insertion density; 0: none
+    end_s = 150.0
+
+    [[vehicles]]                     # scripted vehicles (slow or stopped ones)
+    id = "slow"
+    route = ["W_J1", "J1_J2"]
+    depart_s = 0.0
+    depart_lane = 1
+    depart_pos_m = 60.0
+    max_speed_mps = 4.0              # a slow vehicle
+    stop_lane = 1                    # optional: stop on the first route edge ...
+    stop_pos_m = 120.0               # ... at this position, for stop_duration_s
+    stop_duration_s = 1000.0
+
+    [planner]
+    name = "ad-rrt-star"             # or "rrt-star"
+    replan_hz = 5.0
+    time_budget_s = 0.03
+    lookahead_m = 35.0
+    perception_radius_m = 80.0
+    prediction_horizon_s = 1.0
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tomllib
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+from adrrt_sumo.errors import ScenarioError
+
+__all__ = ["EgoSpec", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "Scenario", "load_scenario"]
+
+
+@dataclass(frozen=True)
+class EgoSpec:
+    origin: str
+    destination: str
+    depart_s: float = 2.0
+    depart_speed_mps: float = 8.0
+    length_m: float = 4.5
+    width_m: float = 1.8
+    max_speed_mps: float = 13.89
+    max_accel_mps2: float = 2.0
+    comfort_decel_mps2: float = 3.0
+    max_lat_accel_mps2: float = 2.5
+    min_turn_radius_m: float = 5.0
+
+
+@dataclass(frozen=True)
+class TrafficSpec:
+    density_veh_per_h_per_km: float = 0.0
+    end_s: float = 150.0
+
+
+@dataclass(frozen=True)
+class ScriptedVehicle:
+    id: str
+    route: tuple[str, ...]
+    depart_s: float = 0.0
+    depart_lane: int = 0
+    depart_pos_m: float = 0.0
+    max_speed_mps: float = 13.89
+    stop_lane: int | None = None
+    stop_pos_m: float | None = None
+    stop_duration_s: float = 1000.0
+
+
+@dataclass(frozen=True)
+class PlannerSpec:
+    name: str = "ad-rrt-star"
+    replan_hz: float = 5.0
+    time_budget_s: float = 0.03
+    lookahead_m: float = 35.0
+    perception_radius_m: float = 80.0
+    prediction_horizon_s: float = 1.0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str
+    net: str
+    ego: EgoSpec
+    description: str = ""
+    step_length_s: float = 0.1
+    duration_s: float = 150.0
+    seed: int = 1
+    traffic: TrafficSpec = field(default_factory=TrafficSpec)
+    vehicles: tuple[ScriptedVehicle, ...] = ()
+    planner: PlannerSpec = field(default_factory=PlannerSpec)
+    source: str = ""
+
+    def with_overrides(self, **changes: Any) -> Scenario:
+        return replace(self, **changes)
+
+
+_NUMBER = (int, float)
+
+
+def _take(table: dict, cls, where: str, renames: dict[str, str] | None = None, required=()) -> Any:
+    renames = renames or {}
+    known = {renames.get(f.name, f.name): f for f in fields(cls)}
+    unknown = sorted(set(table) - set(known))
+    if unknown:
+        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)} (known: {', '.join(sorted(known))})")
+    for key in required:
+        if key not in table:
+            raise ScenarioError(f"{where}: missing key {key!r}")
+    kwargs = {}
+    for key, value in table.items():
+        f = known[key]
+        kwargs[f.name] = _check(value, f, f"{where}.{key}")
+    return cls(**kwargs)
+
+
+def _check(value: Any, f, where: str) -> Any:
+    t = f.type if isinstance(f.type, str) else getattr(f.type, "__name__", str(f.type))
+    if t == "float":
+        if isinstance(value, bool) or not isinstance(value, _NUMBER) or not math.isfinite(value):
+            raise ScenarioError(f"{where} must be a finite number, got {value!r}")
+        if value < 0:
+            raise ScenarioError(f"{where} must be >= 0, got {value!r}")
+        return float(value)
+    if t == "int":
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ScenarioError(f"{where} must be an integer, got {value!r}")
+        return value
+    if t == "int | None":
+        if value is not None and (isinstance(value, bool) or not isinstance(value, int) or value < 0):
+            raise ScenarioError(f"{where} must be a non-negative integer, got {value!r}")
+        return value
+    if t == "float | None":
+        if value is not None and (isinstance(value, bool) or not isinstance(value, _NUMBER) or value < 0):
+            raise ScenarioError(f"{where} must be a number >= 0, got {value!r}")
+        return None if value is None else float(value)
+    if t == "str":
+        if not isinstance(value, str) or not value:
+            raise ScenarioError(f"{where} must be a non-empty string, got {value!r}")
+        return value
+    if t == "tuple[str, ...]":
+        if not isinstance(value, list) or not value or not all(isinstance(v, str) and v for v in value):
+            raise ScenarioError(f"{where} must be a non-empty list of edge ids, got {value!r}")
+        return tuple(value)
+    return value
+
+
+def load_scenario(path: str | os.PathLike[str]) -> Scenario:
+    """Read and validate a scenario file. Raises ``ScenarioError`` naming the file and key at fault."""
+    name = os.fspath(path)
+    try:
+        with open(name, "rb") as f:
+            raw = tomllib.load(f)
+    except FileNotFoundError:
+        raise ScenarioError(f"scenario file not found: {name}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"{name} is not valid TOML: {exc}") from None
+    except OSError as exc:
+        raise ScenarioError(f"{name}: {exc.strerror}") from None
+    top_known = {"name", "description", "net", "step_length_s", "duration_s", "seed", "ego", "traffic", "vehicles",
+                 "planner"}
+    unknown = sorted(set(raw) - top_known)
+    if unknown:
+        raise ScenarioError(f"{name}: unknown key(s) {', '.join(unknown)}")
+    if "net" not in raw or not isinstance(raw["net"], str):
+        raise ScenarioError(f"{name}: missing key 'net' (a network name or .net.xml path)")
+    if "ego" not in raw or not isinstance(raw["ego"], dict):
+        raise ScenarioError(f"{name}: missing table [ego]")
+    ego = _take(raw["ego"], EgoSpec, f"{name}: ego", {"origin": "from", "destination": "to"}, ("from", "to"))
+    traffic = _take(raw.get("traffic", {}), TrafficSpec, f"{name}: traffic")
+    vehicles = raw.get("vehicles", [])
+    if not isinstance(vehicles, list):
+        raise ScenarioError(f"{name}: vehicles must be an array of tables [[vehicles]]")
+    scripted = tuple(_take(v, ScriptedVehicle, f"{name}: vehicles[{i}]", required=("id", "route"))
+                     for i, v in enumerate(vehicles))
+    planner = _take(raw.get("planner", {}), PlannerSpec, f"{name}: planner")
+    from adrrt_sumo.planner.api import PLANNERS
+
+    if planner.name not in PLANNERS:
+        raise ScenarioError(f"{name}: planner.name {planner.name!r} is not one of {', '.join(PLANNERS)}")
+    if planner.replan_hz < 5.0:
+        raise ScenarioError(f"{name}: planner.replan_hz must be at least 5, got {planner.replan_hz:g}")
+    net = raw["net"]
+    if net.endswith((".net.xml", ".net.xml.gz")) and not os.path.isabs(net):
+        net = str(Path(name).resolve().parent / net)
+    scalars = {}
+    for key, kind in (("step_length_s", float), ("duration_s", float), ("seed", int)):
+        if key in raw:
+            v = raw[key]
+            if isinstance(v, bool) or not isinstance(v, (int, float) if kind is float else int) or v <= 0:
+                raise ScenarioError(f"{name}: {key} must be a positive {'number' if kind is float else 'integer'},"
+                                    f" got {v!r}")
+            scalars[key] = kind(v)
+    return Scenario(name=str(raw.get("name", Path(name).stem)), net=net, ego=ego,
+                    description=str(raw.get("description", "")), traffic=traffic, vehicles=scripted,
+                    planner=planner, source=name, **scalars)

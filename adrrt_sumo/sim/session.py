@@ -1,0 +1,55 @@
+"""One libsumo simulation (one per process), always closed, also on errors."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import libsumo
+
+from adrrt_sumo.errors import SimulationError
+from adrrt_sumo.sumo_home import sumo_binary, sumo_environ
+
+__all__ = ["SumoSession"]
+
+
+class SumoSession:
+    """``with SumoSession(...) as traci:`` starts SUMO through libsumo with the options the closed loop
+    needs (collisions reported and not teleported, junction collisions checked, minGap not counted, the
+    sublane model so a lateral offset survives) and closes it on exit.
+
+    ``traci`` is the libsumo module itself.
+    """
+
+    def __init__(self, net_path: Path, *, route_files: list[Path] = (), step_length_s: float = 0.1, seed: int = 1,
+                 fcd_path: Path | None = None, lateral_resolution_m: float = 0.8, end_s: float | None = None) -> None:
+        self.args = [str(sumo_binary("sumo")), "-n", str(net_path), "--step-length", f"{step_length_s:g}",
+                     "--seed", str(seed), "--no-step-log", "true", "--no-warnings", "true",
+                     "--collision.action", "warn", "--collision.check-junctions", "true",
+                     "--collision.mingap-factor", "0", "--lateral-resolution", f"{lateral_resolution_m:g}",
+                     "--time-to-teleport", "-1", "--default.action-step-length", f"{step_length_s:g}"]
+        if route_files:
+            self.args += ["-r", ",".join(str(p) for p in route_files)]
+        if fcd_path is not None:
+            self.args += ["--fcd-output", str(fcd_path)]
+        if end_s is not None:
+            self.args += ["--end", f"{end_s:g}"]
+        self._open = False
+
+    def __enter__(self):
+        for key, value in sumo_environ().items():
+            os.environ.setdefault(key, value)
+        try:
+            libsumo.start(self.args)
+        except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
+            raise SimulationError(f"SUMO did not start: {exc}") from None
+        self._open = True
+        return libsumo
+
+    def __exit__(self, *exc) -> None:
+        if self._open:
+            try:
+                libsumo.close()
+            except (libsumo.TraCIException, libsumo.FatalTraCIError):
+                pass
+            self._open = False
