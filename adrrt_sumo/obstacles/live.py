@@ -130,7 +130,10 @@ class DrivableArea:
                 poly = shapely.Polygon([(x, y) for x, y, *_ in shape])
                 if poly.is_valid and poly.area > 0:
                     pieces.append(poly)
-        self.area = shapely.union_all(pieces)
+        # a morphological closing (grow, then shrink, by 0.5 m) seals the slits left where a lane's flat cap
+        # meets a junction's outline: shrunk by the ego's radius, a slit would become a wall across the road
+        self.area = shapely.buffer(shapely.buffer(shapely.union_all(pieces), 0.5, join_style="mitre"), -0.5,
+                                   join_style="mitre")
         shapely.prepare(self.area)
 
     def around(self, xmin: float, ymin: float, xmax: float, ymax: float) -> shapely.Geometry:

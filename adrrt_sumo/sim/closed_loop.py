@@ -39,7 +39,7 @@ from adrrt_sumo.scenario import Scenario
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.sim.traffic import generate_background_traffic
 from adrrt_sumo.metrics.safety import CollisionLog, footprint_overlaps, gap_and_ttc
-from adrrt_sumo.trajectory.path import DrivePath, resample, smooth_polyline
+from adrrt_sumo.trajectory.path import DrivePath, chaikin, resample, smooth_polyline
 from adrrt_sumo.trajectory.speed import IDM, curvature_speed_limit
 
 __all__ = ["RunSummary", "prepare_run", "run_scenario", "EGO_ID"]
@@ -226,7 +226,8 @@ class _Loop:
         self.rows = rows
         self.lg = prepared.lane_graph
         self.route = prepared.route
-        self.ref = DrivePath.from_points(prepared.route.reference_path.xy)
+        # the reference path, with its corners (lane ends meeting internal lanes) rounded for driving
+        self.ref = DrivePath.from_points(resample(chaikin(resample(prepared.route.reference_path.xy, 2.0), 3), 1.0))
         self.dt = self.sc.step_length_s
         self.idm = IDM(max_accel_mps2=self.sc.ego.max_accel_mps2, comfort_decel_mps2=self.sc.ego.comfort_decel_mps2)
         self.collisions = CollisionLog(EGO_ID)
@@ -281,6 +282,7 @@ class _Loop:
         depart_time = None
         last_plan = -math.inf
         last_lane = None
+        candidate_lane, candidate_steps = None, 0
         odometer = 0.0
         prev_xy = None
         min_gap, min_ttc = math.inf, math.inf
@@ -318,10 +320,16 @@ class _Loop:
             if prev_xy is not None:
                 odometer += math.dist(prev_xy, xy)
             prev_xy = xy
-            if lane is not None and last_lane is not None and lane[0] == last_lane[0] and lane[1] != last_lane[1]:
-                self.summary.lane_changes += 1
+            # a lane change counts once the ego has been in the new lane of the same edge for 1 s
             if lane is not None:
-                last_lane = lane
+                if lane == candidate_lane:
+                    candidate_steps += 1
+                else:
+                    candidate_lane, candidate_steps = lane, 1
+                if candidate_steps * self.dt >= 1.0 - 1e-9 and candidate_lane != last_lane:
+                    if last_lane is not None and candidate_lane[0] == last_lane[0]:
+                        self.summary.lane_changes += 1
+                    last_lane = candidate_lane
             min_gap, min_ttc = min(min_gap, gap), min(min_ttc, ttc)
             speed = ego.v if ego else traci.vehicle.getSpeed(EGO_ID)
             stuck_since = (stuck_since or t) if speed < 0.1 else None
@@ -409,14 +417,14 @@ class _Loop:
         leaders = self._leaders(ego, others)
         gap, ttc = gap_and_ttc(ego.s, ego.v, sc.ego.length_m, leaders)
         v_limit = min(sc.ego.max_speed_mps, self._speed_limit(s_route))
-        look = ego.v ** 2 / (2 * sc.ego.comfort_decel_mps2) + 10.0
-        kappa = ego.path.max_curvature_between(ego.s, ego.s + look)
-        v_des = min(v_limit, curvature_speed_limit(kappa, sc.ego.max_lat_accel_mps2))
+        v_des = min(v_limit, self._curve_cap(ego))
         lead = min(leaders, key=lambda l: l[0]) if leaders else None
         a = self.idm.accel(ego.v, v_des, None if lead is None else gap, 0.0 if lead is None else lead[2])
         stop_gap = self._red_light_gap(s_route, ego.v)
         if stop_gap is not None:
-            a = min(a, self.idm.accel(ego.v, v_des, stop_gap, 0.0))
+            # a constant deceleration that ends at the stop line (1 m before it), or IDM when closer
+            need = -ego.v ** 2 / (2 * max(stop_gap - 1.0, 0.1)) if stop_gap > 1.5 else -self.idm.max_decel_mps2
+            a = min(a, max(need, -self.idm.max_decel_mps2)) if ego.v > 0.05 else min(a, 0.0)
         v_new = min(max(0.0, ego.v + a * self.dt), sc.ego.max_speed_mps)
         ego.a = (v_new - ego.v) / self.dt
         ego.v = v_new
@@ -442,6 +450,20 @@ class _Loop:
                           "ttc_s": round(ttc, 2) if math.isfinite(ttc) else None, "replanned": planned})
         done = s_route >= self.ref.length_m - 1.0
         return done, gap, ttc, (nx, ny), (edge, lane_index), last_plan
+
+    def _curve_cap(self, ego: _Ego) -> float:
+        """Highest speed from which every point ahead can be reached at its lateral-acceleration bound
+        with comfortable braking: min over points i of sqrt(v_i^2 + 2 b d_i)."""
+        b = self.sc.ego.comfort_decel_mps2
+        reach = ego.v ** 2 / (2 * b) + 15.0
+        path = ego.path
+        m = (path.s_m >= ego.s) & (path.s_m <= ego.s + reach)
+        if not m.any():
+            return math.inf
+        k = path.curvature_per_m[m]
+        d = path.s_m[m] - ego.s
+        v_curve = np.sqrt(self.sc.ego.max_lat_accel_mps2 / np.maximum(k, 1e-9))
+        return float(np.min(np.sqrt(v_curve ** 2 + 2 * b * d)))
 
     def _turn_positions(self):
         if not hasattr(self, "_turn_pos"):
@@ -578,7 +600,8 @@ class _Loop:
         if target is not self.ref:
             rs, _ = self.ref.project(*target.xy[-1])
             rest = np.vstack([rest, self.ref.piece(rs, self.ref.length_m)])
-        pts = np.vstack([kept, smooth[1:], rest[1:]])
+        ahead = chaikin(resample(np.vstack([kept[-1:], smooth[1:], rest[1:]]), 2.0), 2)
+        pts = np.vstack([kept, ahead[1:]])
         ego.path = DrivePath.from_points(resample(pts, 1.0))
         ego.s, _ = ego.path.project(*ego.path.pose_at(0.0)[:2])
         ego.s = 0.0

@@ -10,7 +10,9 @@ import numpy as np
 from adrrt_sumo.planner.collision import CollisionChecker
 from adrrt_sumo.planner.smoothing import shortcut
 
-__all__ = ["DrivePath", "chaikin", "smooth_polyline", "resample"]
+__all__ = ["DrivePath", "chaikin", "smooth_polyline", "resample", "CURVATURE_SPAN_M"]
+
+CURVATURE_SPAN_M = 4.0
 
 
 def resample(points: np.ndarray, step_m: float) -> np.ndarray:
@@ -61,8 +63,8 @@ def smooth_polyline(path: np.ndarray, checker: CollisionChecker | None, step_m: 
 
 @dataclass(frozen=True, eq=False)
 class DrivePath:
-    """Points (n, 2) with cumulative distance ``s_m``, heading (rad CCW from east) and Menger curvature
-    (1/m) per point."""
+    """Points (n, 2) with cumulative distance ``s_m``, heading (rad CCW from east) and curvature (1/m)
+    per point (Menger curvature over points about ``CURVATURE_SPAN_M`` apart)."""
 
     xy: np.ndarray
     s_m: np.ndarray
@@ -79,12 +81,17 @@ class DrivePath:
         h = np.arctan2(d[:, 1], d[:, 0]) if len(d) else np.zeros(0)
         h = np.concatenate([h, h[-1:]]) if len(h) else np.zeros(1)
         k = np.zeros(len(pts))
-        if len(pts) >= 3:
-            a, b, c = pts[:-2], pts[1:-1], pts[2:]
+        # Menger curvature over a stencil of about CURVATURE_SPAN_M, so that densely sampled vertices do
+        # not turn small kinks into spikes
+        spacing = s[-1] / max(len(pts) - 1, 1)
+        w = max(1, int(round(CURVATURE_SPAN_M / 2 / max(spacing, 1e-6))))
+        if len(pts) >= 2 * w + 1:
+            a, b, c = pts[:-2 * w], pts[w:-w], pts[2 * w:]
             ab, bc, ca = (np.hypot(*(b - a).T), np.hypot(*(c - b).T), np.hypot(*(a - c).T))
             cross = np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
             den = ab * bc * ca
-            k[1:-1] = np.where(den > 1e-12, 2 * cross / np.maximum(den, 1e-300), 0.0)
+            k[w:-w] = np.where(den > 1e-12, 2 * cross / np.maximum(den, 1e-300), 0.0)
+            k[:w], k[-w:] = k[w], k[-w - 1]
         return cls(pts, s, h, k)
 
     @property
