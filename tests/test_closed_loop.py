@@ -1,0 +1,165 @@
+"""Short real closed-loop runs in SUMO (libsumo, each in its own process as libsumo requires)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def adrrt(*args: str, timeout: float = 600) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def run(scenario: Path, out: Path, *extra: str) -> tuple[dict, pd.DataFrame]:
+    res = adrrt("run", str(scenario), "--out", str(out), *extra)
+    assert res.returncode in (0, 1), res.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    return summary, pd.read_csv(out / "trajectory.csv")
+
+
+def test_lane_changes_around_slow_and_stopped_vehicles(tmp_path):
+    summary, traj = run(ROOT / "scenarios" / "arterial_overtake.toml", tmp_path)
+    assert summary["outcome"] == "arrived", summary["reason"]
+    assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0
+    assert summary["lane_changes"] >= 2
+    assert summary["replans"] > 0 and summary["planning_time_p50_ms"] is not None
+    # the stopped car stands in lane 0 of J1_J2 at 160 m: the ego passes it in another lane
+    passing = traj[(traj.edge == "J1_J2") & (traj.route_s_m.between(500 + 150, 500 + 170))]
+    assert len(passing) > 0 and (passing.lane_index >= 1).all()
+    for name in ("summary.json", "trajectory.csv", "fcd.xml", "path.png"):
+        assert (tmp_path / name).stat().st_size > 0
+
+
+def test_left_turn_at_a_signal_after_two_lane_changes(tmp_path):
+    summary, traj = run(ROOT / "scenarios" / "arterial_left_turn.toml", tmp_path)
+    assert summary["outcome"] == "arrived", summary["reason"]
+    assert summary["turns_made"] == 1 and summary["turns_on_route"] == 1
+    assert summary["lane_changes"] >= 2
+    assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0
+    assert traj.edge.iloc[-1] == "J1_N1"
+    before_turn = traj[traj.edge == "W_J1"]
+    assert before_turn.lane_index.iloc[0] == 0 and before_turn.lane_index.iloc[-1] == 2
+
+
+def test_follower_brakes_for_the_ego(tmp_path):
+    scenario = tmp_path / "follow.toml"
+    scenario.write_text(textwrap.dedent("""
+        name = "follower"
+        net = "arterial"
+        duration_s = 200.0
+        [ego]
+        from = "W_J1_0"
+        to = "J1_J2"
+        depart_s = 1.0
+        [[vehicles]]
+        id = "block0"
+        route = ["W_J1", "J1_J2"]
+        depart_lane = 0
+        depart_pos_m = 195.0
+        stop_lane = 0
+        stop_pos_m = 200.0
+        stop_duration_s = 25.0
+        [[vehicles]]
+        id = "block1"
+        route = ["W_J1", "J1_J2"]
+        depart_lane = 1
+        depart_pos_m = 195.0
+        stop_lane = 1
+        stop_pos_m = 200.0
+        stop_duration_s = 25.0
+        [[vehicles]]
+        id = "follower"
+        route = ["W_J1", "J1_J2"]
+        depart_s = 4.0
+        depart_lane = 0
+        depart_pos_m = 0.0
+    """))
+    out = tmp_path / "out"
+    summary, traj = run(scenario, out)
+    assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0
+    assert summary["outcome"] == "arrived", summary["reason"]
+    # the ego waited behind the two stopped cars (no safe gap to pass) ...
+    assert traj.speed_mps.min() < 0.5
+    # ... and the follower, whose only leader was the ego, slowed down behind it and never reached it
+    import xml.etree.ElementTree as ET
+
+    follower_speed, gaps = [], []
+    for step in ET.parse(out / "fcd.xml").getroot():
+        vs = {v.get("id"): v for v in step}
+        if "follower" in vs and "ego" in vs and vs["follower"].get("lane") == "W_J1_0":
+            follower_speed.append(float(vs["follower"].get("speed")))
+            gaps.append(float(vs["ego"].get("x")) - float(vs["follower"].get("x")))
+    assert follower_speed and max(follower_speed) > 8.0 and min(follower_speed) < 1.0
+    assert min(gaps) > 4.5  # front-bumper distance greater than a car length: no contact
+
+
+def test_deliberate_overlap_is_reported_by_both_checks(tmp_path):
+    res = subprocess.run([sys.executable, str(ROOT / "tests" / "scripts" / "overlap_probe.py"), str(tmp_path)],
+                         capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    seen = json.loads(res.stdout.strip().splitlines()[-1])
+    assert any(e["other"] == "parked" for e in seen["sumo"])
+    assert [e["other"] for e in seen["own"]] == ["parked"]  # counted once while the overlap lasts
+    assert seen["own_steps"] == 5
+
+
+def bad(args, culprit, out: Path | None = None):
+    res = adrrt(*args)
+    assert res.returncode == 2, (args, res.stdout, res.stderr)
+    lines = res.stderr.strip().splitlines()
+    assert len(lines) == 1 and culprit in lines[0] and "Traceback" not in res.stderr, res.stderr
+    if out is not None:
+        assert not out.exists()
+
+
+def test_bad_scenarios_exit_2_and_write_nothing(tmp_path):
+    base = (ROOT / "scenarios" / "arterial_left_turn.toml").read_text()
+    cases = {
+        "unknown_edge": (base.replace('to = "J1_N1"', 'to = "J9_X"'), "'J9_X'"),
+        "unreachable": (base.replace('from = "W_J1_0"', 'from = "J1_W"').replace('to = "J1_N1"', 'to = "J2_E"'),
+                        "no route"),
+        "missing_net": (base.replace('net = "arterial"', 'net = "nowhere.net.xml"'), "nowhere.net.xml"),
+        "bad_planner": (base + '\n[planner]\nname = "rrt"\n', "'rrt'"),
+        "bad_key": (base.replace("depart_s = 1.0", "depart_time = 1.0"), "depart_time"),
+        "malformed": ("name = \n", "not valid TOML"),
+        "slow_replan": (base + '\n[planner]\nreplan_hz = 2.0\n', "replan_hz"),
+    }
+    for name, (text, culprit) in cases.items():
+        path = tmp_path / f"{name}.toml"
+        path.write_text(text)
+        out = tmp_path / f"out_{name}"
+        bad(["run", str(path), "--out", str(out)], culprit, out)
+    bad(["run", str(tmp_path / "absent.toml")], "absent.toml")
+    good = tmp_path / "unreachable.toml"
+    bad(["run", str(ROOT / "scenarios" / "arterial_left_turn.toml"), "--planner", "magic",
+         "--out", str(tmp_path / "o")], "'magic'", tmp_path / "o")
+    del good
+
+
+def test_sumo_error_is_a_failed_summary_with_outputs(tmp_path):
+    scenario = tmp_path / "broken.toml"
+    scenario.write_text(textwrap.dedent("""
+        name = "broken"
+        net = "arterial"
+        [ego]
+        from = "W_J1"
+        to = "J2_E"
+        [[vehicles]]
+        id = "teleporter"
+        route = ["W_J1", "J2_E"]
+    """))  # W_J1 and J2_E are not connected: SUMO refuses the scripted route
+    out = tmp_path / "out"
+    res = adrrt("run", str(scenario), "--out", str(out))
+    assert res.returncode == 1
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["outcome"] == "error" and summary["reason"]
+    assert (out / "trajectory.csv").exists()
