@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import statistics
 import sys
 import time
@@ -172,3 +173,7 @@ def report(name, budgets, ratios, ttf, nodes):
 
 if __name__ == "__main__":
     main()
+    # OMPL's nanobind bindings report "leaked instances" at interpreter shutdown (a known nanobind
+    # message for objects held by C++); the figures are printed, so leave without the noise
+    sys.stdout.flush()
+    os._exit(0)

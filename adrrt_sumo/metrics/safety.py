@@ -54,14 +54,14 @@ def footprint_overlaps(ego: shapely.Polygon, others: list[VehicleState]) -> list
 
 
 def gap_and_ttc(ego_s_m: float, ego_speed_mps: float, ego_length_m: float,
-                leaders: list[tuple[float, float, float]]) -> tuple[float, float]:
+                leaders: list[tuple[str, float, float, float]]) -> tuple[float, float]:
     """Bumper-to-bumper gap (m) and time to collision (s) to the nearest leader along the ego's path.
 
-    ``leaders`` holds (arc length of the leader's centre on the ego's path, its length, its speed).
+    ``leaders`` holds (id, arc length of the leader's centre on the ego's path, its length, its speed).
     Returns (inf, inf) with no leader; TTC is inf when not closing in.
     """
     best_gap, best_ttc = math.inf, math.inf
-    for s, length, speed in leaders:
+    for _, s, length, speed in leaders:
         gap = s - ego_s_m - 0.5 * (length + ego_length_m)
         if gap < best_gap:
             best_gap = gap

@@ -1,5 +1,5 @@
 """Live SUMO traffic as obstacles: vehicles around the ego (a context subscription) as oriented boxes,
-predicted along their lanes, and the drivable area (the class's lanes plus junction areas) around the ego.
+predicted along their lanes, and the drivable area along the ego's route.
 
 Angles: SUMO reports degrees clockwise from north and the front bumper's position; everything here is
 the vehicle's centre and radians counter-clockwise from east.
@@ -57,10 +57,12 @@ class VehicleState:
     def footprint(self, grow_length_m: float = 0.0, grow_width_m: float = 0.0) -> shapely.Polygon:
         return box(self.x_m, self.y_m, self.heading_rad, self.length_m + grow_length_m, self.width_m + grow_width_m)
 
-    def predicted(self, horizon_s: float, lane_graph: LaneGraph | None, grow_length_m: float = 0.0) -> shapely.Polygon:
-        """The region it may cover within ``horizon_s`` at its current speed, following its lane's centre
-        line when the lane is known (the hull of its boxes at 0, H/2 and H)."""
-        travel = self.speed_mps * horizon_s
+    def predicted(self, horizon_s: float, lane_graph: LaneGraph | None, grow_length_m: float = 0.0,
+                  accel_mps2: float = 0.0) -> shapely.Polygon:
+        """The region it may cover within ``horizon_s`` at its current speed (plus ``accel_mps2`` of
+        acceleration), following its lane's centre line when the lane is known (the hull of its boxes at
+        0, H/2 and H)."""
+        travel = self.speed_mps * horizon_s + 0.5 * accel_mps2 * horizon_s ** 2
         boxes = [self.footprint(grow_length_m)]
         if travel > 0.05:
             shape = None
@@ -109,29 +111,31 @@ class TrafficView:
 
 
 class DrivableArea:
-    """Lanes the class may use (normal and internal, each buffered by half its width with flat caps)
-    plus the junction areas, unioned once per network; ``around`` clips it to a box."""
+    """Where the ego may drive on its route: every lane of the route's edges (all run the route's way),
+    and the internal lanes of every connection from one route edge to the next, each buffered by half its
+    width (flat caps). Lanes of other edges, opposite directions and junction corners stay out, so a plan
+    never cuts a turn across oncoming lanes. ``around`` clips it to a box."""
 
-    def __init__(self, lane_graph: LaneGraph) -> None:
+    def __init__(self, lane_graph: LaneGraph, route_edges) -> None:
         net = lane_graph.net
+        graph = lane_graph.graph
+        edges = list(route_edges)
+        lanes: set[str] = set()
+        for e in edges:
+            lanes.update(lane_graph.edge_lanes[e])
+        for a, b in zip(edges, edges[1:]):
+            for lane in lane_graph.edge_lanes[a]:
+                for v, data in graph._succ[lane].items():
+                    if data["kind"] == "connection" and graph.nodes[v]["edge"] == b:
+                        lanes.update(data["via"])
         pieces = []
-        lanes = set(lane_graph.graph.nodes)
-        for _, _, data in lane_graph.graph.edges(data=True):
-            lanes.update(data["via"])
         for lane_id in lanes:
-            lane = net.getLane(lane_id)
             shape = lane_graph.shape_of(lane_id)
             if len(shape) >= 2:
-                pieces.append(shapely.buffer(shapely.LineString(shape), lane.getWidth() / 2, cap_style="flat"))
-        junctions = {net.getEdge(lane_graph.graph.nodes[n]["edge"]).getToNode() for n in lane_graph.graph.nodes}
-        for node in junctions:
-            shape = node.getShape()
-            if len(shape) >= 3:
-                poly = shapely.Polygon([(x, y) for x, y, *_ in shape])
-                if poly.is_valid and poly.area > 0:
-                    pieces.append(poly)
-        # a morphological closing (grow, then shrink, by 0.5 m) seals the slits left where a lane's flat cap
-        # meets a junction's outline: shrunk by the ego's radius, a slit would become a wall across the road
+                width = net.getLane(lane_id).getWidth()
+                pieces.append(shapely.buffer(shapely.LineString(shape), width / 2, cap_style="flat"))
+        # a morphological closing (grow, then shrink, by 0.5 m) seals the slits left where lanes' flat caps
+        # meet: shrunk by the ego's radius, a slit would become a wall across the road
         self.area = shapely.buffer(shapely.buffer(shapely.union_all(pieces), 0.5, join_style="mitre"), -0.5,
                                    join_style="mitre")
         shapely.prepare(self.area)

@@ -45,6 +45,7 @@ from adrrt_sumo.trajectory.speed import IDM, curvature_speed_limit
 __all__ = ["RunSummary", "prepare_run", "run_scenario", "EGO_ID"]
 
 EGO_ID = "ego"
+CONFLICT_HORIZON_S = 1.5  # how far ahead in time the ego keeps clear of where others may go
 CLEARANCE_M = 0.4  # lateral margin the local planner keeps to other vehicles' predicted boxes
 
 
@@ -80,6 +81,9 @@ class RunSummary:
     sim_time_s: float = 0.0
     wall_time_s: float = 0.0
     steps: int = 0
+    ego_sim_time_s: float = 0.0
+    ego_wall_time_s: float = 0.0
+    vehicles_mean: float = 0.0
     collision_events: list = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
@@ -236,7 +240,7 @@ class _Loop:
         self.plan_costs: list[float] = []
         self.stops = self._stop_lines()
         self._route_edges = set(self.route.edges)
-        self.drivable = DrivableArea(self.lg) if driver != "sumo" else None
+        self.drivable = DrivableArea(self.lg, self.route.edges) if driver != "sumo" else None
         if driver != "sumo":
             from adrrt_sumo.planner import _kernels
 
@@ -283,6 +287,8 @@ class _Loop:
         last_plan = -math.inf
         last_lane = None
         candidate_lane, candidate_steps = None, 0
+        vehicle_sum, counted = 0, 0
+        wall_depart = None
         odometer = 0.0
         prev_xy = None
         min_gap, min_ttc = math.inf, math.inf
@@ -299,6 +305,7 @@ class _Loop:
                         raise SimulationError("the ego was never inserted")
                     continue
                 depart_time = t
+                wall_depart = time.perf_counter()
                 view = TrafficView(traci, EGO_ID, sc.planner.perception_radius_m)
                 if self.driver != "sumo":
                     traci.vehicle.setSpeedMode(EGO_ID, 0)
@@ -309,6 +316,8 @@ class _Loop:
                     ego = _Ego(self.ref, s0, traci.vehicle.getSpeed(EGO_ID))
                 continue
             self.collisions.record_sumo(t, traci.simulation.getCollisions())
+            vehicle_sum += traci.vehicle.getIDCount()
+            counted += 1
             if not present:
                 self._finish_missing(ego, t, depart_time)
                 break
@@ -346,6 +355,10 @@ class _Loop:
                 self.summary.outcome, self.summary.reason = "blocked", "standing still for 60 s"
                 break
         s = self.summary
+        if depart_time is not None and wall_depart is not None:
+            s.ego_sim_time_s = round(self.traci.simulation.getTime() - depart_time, 3)
+            s.ego_wall_time_s = round(time.perf_counter() - wall_depart, 3)
+        s.vehicles_mean = round(vehicle_sum / counted, 1) if counted else 0.0
         s.distance_m = round(odometer, 3)
         s.collisions_sumo = len(self.collisions.sumo_events)
         s.collisions_own = len(self.collisions.own_events)
@@ -416,10 +429,13 @@ class _Loop:
         # longitudinal control
         leaders = self._leaders(ego, others)
         gap, ttc = gap_and_ttc(ego.s, ego.v, sc.ego.length_m, leaders)
+        conflict = self._conflict_gap(ego, others, {lid for lid, *_ in leaders})
         v_limit = min(sc.ego.max_speed_mps, self._speed_limit(s_route))
         v_des = min(v_limit, self._curve_cap(ego))
-        lead = min(leaders, key=lambda l: l[0]) if leaders else None
-        a = self.idm.accel(ego.v, v_des, None if lead is None else gap, 0.0 if lead is None else lead[2])
+        lead = min(leaders, key=lambda l: l[1]) if leaders else None
+        a = self.idm.accel(ego.v, v_des, None if lead is None else gap, 0.0 if lead is None else lead[3])
+        if conflict is not None:  # a vehicle predicted to cross or merge into the path: stop short of it
+            a = min(a, self.idm.accel(ego.v, v_des, conflict, 0.0))
         stop_gap = self._red_light_gap(s_route, ego.v)
         if stop_gap is not None:
             # a constant deceleration that ends at the stop line (1 m before it), or IDM when closer
@@ -497,8 +513,9 @@ class _Loop:
             return None
         return None
 
-    def _leaders(self, ego: _Ego, others: list[VehicleState]) -> list[tuple[float, float, float]]:
-        """(arc length on the ego's path, length, speed along the path) of vehicles in its corridor ahead."""
+    def _leaders(self, ego: _Ego, others: list[VehicleState]) -> list[tuple[str, float, float, float]]:
+        """(id, arc length on the ego's path, length, speed along the path) of vehicles in its corridor
+        ahead."""
         out = []
         cx, cy, ch = ego.path.pose_at(ego.s)
         for v in others:
@@ -510,8 +527,34 @@ class _Loop:
                 continue
             _, _, ph = ego.path.pose_at(s)
             along = v.speed_mps * math.cos(v.heading_rad - ph)
-            out.append((s, v.length_m, along))
+            out.append((v.id, s, v.length_m, along))
         return out
+
+    def _conflict_gap(self, ego: _Ego, others: list[VehicleState], leader_ids: set[str]) -> float | None:
+        """Distance from the ego's front to the first point of its path ahead that another vehicle (not a
+        leader in its corridor, not a follower) may occupy within ``CONFLICT_HORIZON_S``, else None."""
+        sc = self.sc
+        cx, cy, ch = ego.path.pose_at(ego.s)
+        front = ego.s + sc.ego.length_m / 2
+        reach = ego.v * CONFLICT_HORIZON_S + ego.v ** 2 / (2 * sc.ego.comfort_decel_mps2) + 8.0
+        ahead = ego.path.piece(front, front + reach)
+        if len(ahead) < 2:
+            return None
+        line = shapely.LineString(ahead)
+        best = None
+        for v in others:
+            if v.id in leader_ids or math.hypot(v.x_m - cx, v.y_m - cy) > reach + 15:
+                continue
+            rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
+            if rel < -sc.ego.length_m / 2:
+                continue  # behind the ego: it must yield to us
+            region = shapely.buffer(v.predicted(CONFLICT_HORIZON_S, self.lg, accel_mps2=1.5), sc.ego.width_m / 2)
+            hit = line.intersection(region)
+            if hit.is_empty:
+                continue
+            first = min(line.project(shapely.Point(c)) for g in getattr(hit, "geoms", [hit]) for c in g.coords)
+            best = first if best is None else min(best, first)
+        return best
 
     # planning --------------------------------------------------------------------------------------------
     def _replan(self, ego: _Ego, others: list[VehicleState], s_route: float) -> None:
@@ -554,7 +597,7 @@ class _Loop:
             lat = abs(-(v.x_m - sx) * math.sin(sh) + (v.y_m - sy) * math.cos(sh))
             if rel < -sc.ego.length_m and lat < 2.0:
                 continue  # a follower in our lane: it brakes for us
-            poly = v.predicted(ps.prediction_horizon_s, self.lg, grow_length_m=sc.ego.length_m)
+            poly = v.predicted(ps.prediction_horizon_s, self.lg, grow_length_m=sc.ego.length_m, accel_mps2=1.5)
             obstacles.append(list(poly.exterior.coords)[:-1])
         region = max(getattr(area, "geoms", [area]), key=lambda g: g.area if g.contains(shapely.Point(sx, sy)) else -1.0)
         if region.is_empty or not isinstance(region, shapely.Polygon):

@@ -1,0 +1,93 @@
+"""Closed-loop speed with dense traffic: wall time per simulated second of the whole loop (SUMO steps,
+context queries, planning at >= 5 Hz, write-back) beside bare SUMO stepping the same traffic.
+
+Usage: ``python analysis/bench_loop.py [--density 450] [--seed 1] [--planner ad-rrt-star]``
+
+Both run on the default grid from the same generated route file, each in its own process (libsumo: one
+simulation per process), one after the other. The interval timed is the ego's trip (it departs at 300 s,
+when the network has filled up); bare SUMO is timed over the same simulated interval.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from analysis.machine import describe  # noqa: E402
+
+BARE = textwrap.dedent("""
+    import json, sys, time
+    from adrrt_sumo.network.catalog import resolve_network
+    from adrrt_sumo.sim.session import SumoSession
+    routes, t0, t1 = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+    with SumoSession(resolve_network("grid"), route_files=[routes], step_length_s=0.1, seed=int(sys.argv[4])) as traci:
+        while traci.simulation.getTime() < t0:
+            traci.simulationStep()
+        n, wall = 0, time.perf_counter()
+        while traci.simulation.getTime() < t1:
+            traci.simulationStep()
+            n += traci.vehicle.getIDCount()
+        wall = time.perf_counter() - wall
+        steps = round((t1 - t0) / 0.1)
+    print(json.dumps({"wall_s": wall, "sim_s": t1 - t0, "vehicles_mean": n / max(steps, 1)}))
+""")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--density", type=float, default=450.0, help="veh/h/km (randomTrips insertion density)")
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--planner", default="ad-rrt-star")
+    parser.add_argument("--out", default=str(ROOT / "results" / "bench_loop"))
+    args = parser.parse_args()
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    scenario = out / "dense.toml"
+    scenario.write_text(textwrap.dedent(f"""
+        name = "bench-loop-dense"
+        net = "grid"
+        duration_s = 700.0
+        seed = {args.seed}
+        [ego]
+        from = "A1B1"
+        to = "C2C1"
+        depart_s = 300.0
+        [traffic]
+        density_veh_per_h_per_km = {args.density}
+        end_s = 700.0
+    """))
+    print(f"# {describe('eclipse-sumo', 'libsumo', 'numba')}")
+    print(f"# python analysis/bench_loop.py --density {args.density:g} --seed {args.seed} --planner {args.planner}")
+    run_dir = out / "loop"
+    t = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "run", str(scenario), "--planner", args.planner,
+                    "--seed", str(args.seed), "--out", str(run_dir)], check=False)
+    summary = json.loads((run_dir / "summary.json").read_text())
+    t0 = 300.0
+    t1 = t0 + summary["ego_sim_time_s"]
+    bare = subprocess.run([sys.executable, "-c", BARE, str(run_dir / "background.rou.xml"), str(t0), str(t1),
+                           str(args.seed)], capture_output=True, text=True, check=True)
+    b = json.loads(bare.stdout.strip().splitlines()[-1])
+    loop_per_s = summary["ego_wall_time_s"] / max(summary["ego_sim_time_s"], 1e-9)
+    bare_per_s = b["wall_s"] / max(b["sim_s"], 1e-9)
+    print(f"vehicles in the network (mean over the trip): loop {summary['vehicles_mean']:.0f}, bare "
+          f"{b['vehicles_mean']:.0f}")
+    print(f"trip: {summary['outcome']}, {summary['ego_sim_time_s']:.1f} s simulated, collisions sumo "
+          f"{summary['collisions_sumo']} own {summary['collisions_own']}")
+    print(f"wall time per simulated second: loop {loop_per_s:.4f} s ({1 / loop_per_s:.1f}x real time), "
+          f"bare SUMO {bare_per_s:.4f} s ({1 / bare_per_s:.1f}x real time); loop / bare {loop_per_s / bare_per_s:.2f}")
+    print(f"planning: {summary['replans']} plans, p50 {summary['planning_time_p50_ms']} ms, "
+          f"p95 {summary['planning_time_p95_ms']} ms, max {summary['planning_time_max_ms']} ms")
+    print(f"(whole benchmark {time.perf_counter() - t:.0f} s wall)")
+
+
+if __name__ == "__main__":
+    main()
