@@ -40,7 +40,7 @@ Format (every key but ``net``, ``ego.from`` and ``ego.to`` has a default)::
     [planner]
     name = "ad-rrt-star"             # or "rrt-star"
     replan_hz = 5.0
-    time_budget_s = 0.03
+    time_budget_s = 0.015
     lookahead_m = 35.0
     perception_radius_m = 80.0
     prediction_horizon_s = 1.0
@@ -98,7 +98,7 @@ class ScriptedVehicle:
 class PlannerSpec:
     name: str = "ad-rrt-star"
     replan_hz: float = 5.0
-    time_budget_s: float = 0.03
+    time_budget_s: float = 0.015
     lookahead_m: float = 35.0
     perception_radius_m: float = 80.0
     prediction_horizon_s: float = 1.0

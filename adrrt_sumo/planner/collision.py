@@ -113,16 +113,14 @@ class PolygonCollisionChecker:
             i1 = np.clip(((hi_x - xmin) / h).astype(np.int64), 0, ncx - 1)
             j0 = np.clip(((lo_y - ymin) / h).astype(np.int64), 0, ncy - 1)
             j1 = np.clip(((hi_y - ymin) / h).astype(np.int64), 0, ncy - 1)
-            cells, items = [], []
-            for e in range(len(lo_x)):
-                ii, jj = np.meshgrid(np.arange(i0[e], i1[e] + 1), np.arange(j0[e], j1[e] + 1), indexing="ij")
-                c = (ii * ncy + jj).ravel()
-                cells.append(c)
-                items.append(np.full(len(c), e))
-            if not cells:
+            ni, nj = i1 - i0 + 1, j1 - j0 + 1
+            cnt = ni * nj
+            if len(cnt) == 0 or cnt.sum() == 0:
                 return np.zeros(ncx * ncy + 1, dtype=np.int64), np.zeros(0, dtype=np.int64)
-            cells_a = np.concatenate(cells)
-            items_a = np.concatenate(items)
+            items_a = np.repeat(np.arange(len(cnt)), cnt)
+            offs = np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+            nj_r = np.repeat(nj, cnt)
+            cells_a = (np.repeat(i0, cnt) + offs // nj_r) * ncy + np.repeat(j0, cnt) + offs % nj_r
             order = np.argsort(cells_a, kind="stable")
             counts = np.bincount(cells_a, minlength=ncx * ncy)
             ptr = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)

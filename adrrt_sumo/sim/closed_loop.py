@@ -624,7 +624,7 @@ class _Loop:
             if problem is None:
                 self.summary.replans_failed += 1
                 return
-        checker = PolygonCollisionChecker(problem.bounds, problem.grown_obstacles, problem.space, cell_m=1.0)
+        checker = PolygonCollisionChecker(problem.bounds, problem.grown_obstacles, problem.space, cell_m=2.0)
         t0 = time.perf_counter()
         result = plan(problem, self.driver, checker=checker, seed=self.seed * 100003 + self.summary.replans,
                       termination=Termination(time_budget_s=ps.time_budget_s, samples_after_first=400))
@@ -635,6 +635,10 @@ class _Loop:
             return
         self.plan_costs.append(result.cost_m)
         smooth = smooth_polyline(result.path, checker, step_m=1.0)
+        bend = DrivePath.from_points(smooth).curvature_per_m.max() if len(smooth) > 2 else 0.0
+        if bend > 1.0 / sc.ego.min_turn_radius_m:  # sharper than the ego can turn: keep the previous path
+            self.summary.replans_failed += 1
+            return
         # keep the stretch already committed to, then the plan, then the target beyond the goal
         kept = ego.path.piece(ego.s, stitch)
         gx, gy = problem.goal
