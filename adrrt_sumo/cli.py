@@ -121,10 +121,11 @@ def _print_summary(summary, out_dir) -> None:
 def _cmd_run(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from adrrt_sumo.scenario import load_scenario
+    from adrrt_sumo.scenario import load_scenario, parse_override
     from adrrt_sumo.sim.closed_loop import prepare_run, run_scenario
 
-    scenario = load_scenario(args.scenario)
+    overrides = dict(parse_override(o) for o in (getattr(args, "set", None) or []))
+    scenario = load_scenario(args.scenario, overrides)
     planner = args.planner or scenario.planner.name
     prepared = prepare_run(scenario, planner)  # bad input fails here, before anything is written
     seed = scenario.seed if args.seed is None else args.seed
@@ -137,8 +138,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
         import subprocess
 
         base_out = out / "baseline-sumo"
+        sets = [x for o in (getattr(args, "set", None) or []) for x in ("--set", o)]
         subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "run", str(args.scenario), "--planner", "sumo",
-                        "--seed", str(seed), "--out", str(base_out)], check=False)
+                        "--seed", str(seed), "--out", str(base_out), *sets], check=False)
     return 0 if summary.outcome == "arrived" and not (summary.collisions_sumo or summary.collisions_own) else 1
 
 
@@ -146,10 +148,45 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     args.scenario = str(Path(__file__).resolve().parents[1] / "scenarios" / "arterial_overtake.toml")
+    args.set = None
     args.planner = None
     args.seed = None
     args.baseline = True
     return _cmd_run(args)
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from adrrt_sumo.sweep.executors import make_executor
+    from adrrt_sumo.sweep.runner import run_sweep
+    from adrrt_sumo.sweep.spec import load_sweep
+
+    spec = load_sweep(args.sweep)
+    runs = spec.runs()
+    if args.dry_run:
+        print(f"{spec.name}: {len(runs)} runs ({len(spec.scenarios)} scenario(s) x {len(spec.densities_veh_per_h_per_km)}"
+              f" densities x {len(spec.seeds)} seeds x {len(spec.planners)} planners)")
+        for r in runs:
+            print(f"{r.run_id}  scenario={r.scenario_name} density={r.density_veh_per_h_per_km:g} seed={r.seed} "
+                  f"planner={r.planner}")
+        return 0
+    if args.workers is not None and args.workers < 1:
+        raise AdrrtError(f"--workers must be >= 1, got {args.workers}")
+    executor = make_executor(args.workers, args.scheduler, args.dask_local)
+    try:
+        outcome = run_sweep(spec, args.out, executor, retry_failed=args.retry_failed, force=args.force)
+    finally:
+        executor.close()
+    print(f"{spec.name}: {outcome.total} runs, {outcome.skipped} already done, {outcome.ran} run now "
+          f"({outcome.failed} failed) in {outcome.wall_s:.1f} s on {executor.description}; results in {args.out}")
+    return 0 if outcome.failed == 0 else 1
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from adrrt_sumo.sweep.report import write_report
+
+    path = write_report(args.results, args.out)
+    print(f"report written to {path}")
+    return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -193,7 +230,26 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int)
     p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME-PLANNER-seedK)")
     p.add_argument("--baseline", action="store_true", help="also drive the trip with SUMO's own driver")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="override a scenario key (dotted, value as TOML), e.g. --set planner.lookahead_m=30")
     p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("sweep", help="run a sweep (scenarios x densities x seeds x planners)",
+                       description="Exit code 0: every run finished; 1: some failed; 2: bad input.")
+    p.add_argument("sweep", metavar="SWEEP.toml")
+    p.add_argument("--out", required=False, default="results/sweep", metavar="DIR")
+    p.add_argument("--dry-run", action="store_true", help="print the run matrix and stop")
+    p.add_argument("--workers", type=int, help="local worker processes (default: the machine's cores)")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="run on an existing Dask cluster")
+    p.add_argument("--dask-local", type=int, metavar="N", help="start a local Dask cluster of N workers")
+    p.add_argument("--retry-failed", action="store_true", help="also re-run the runs that failed")
+    p.add_argument("--force", action="store_true", help="keep going when the sweep's parameters changed")
+    p.set_defaults(func=_cmd_sweep)
+
+    p = sub.add_parser("report", help="tables, plots and a markdown report of a sweep folder")
+    p.add_argument("results", metavar="RESULTS_DIR")
+    p.add_argument("--out", required=True, metavar="REPORT_DIR")
+    p.set_defaults(func=_cmd_report)
 
     p = sub.add_parser("demo", help="the default scenario end to end (lane changes on the arterial), with the "
                                     "SUMO-driver baseline")

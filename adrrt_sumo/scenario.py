@@ -40,7 +40,8 @@ Format (every key but ``net``, ``ego.from`` and ``ego.to`` has a default)::
     [planner]
     name = "ad-rrt-star"             # or "rrt-star"
     replan_hz = 5.0
-    time_budget_s = 0.015
+    max_samples = 2000               # per plan: the cap that normally ends a plan (reproducible)
+    time_budget_s = 0.05             # per plan: a ceiling in case the cap is slow to reach
     lookahead_m = 35.0
     perception_radius_m = 80.0
     prediction_horizon_s = 1.0
@@ -57,7 +58,7 @@ from typing import Any
 
 from adrrt_sumo.errors import ScenarioError
 
-__all__ = ["EgoSpec", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "Scenario", "load_scenario"]
+__all__ = ["EgoSpec", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "Scenario", "load_scenario", "parse_override"]
 
 
 @dataclass(frozen=True)
@@ -98,7 +99,8 @@ class ScriptedVehicle:
 class PlannerSpec:
     name: str = "ad-rrt-star"
     replan_hz: float = 5.0
-    time_budget_s: float = 0.015
+    time_budget_s: float = 0.05
+    max_samples: int = 2000
     lookahead_m: float = 35.0
     perception_radius_m: float = 80.0
     prediction_horizon_s: float = 1.0
@@ -172,8 +174,32 @@ def _check(value: Any, f, where: str) -> Any:
     return value
 
 
-def load_scenario(path: str | os.PathLike[str]) -> Scenario:
-    """Read and validate a scenario file. Raises ``ScenarioError`` naming the file and key at fault."""
+def parse_override(text: str) -> tuple[str, Any]:
+    """``"planner.lookahead_m=30"`` -> ("planner.lookahead_m", 30); the value is read as TOML."""
+    key, sep, value = text.partition("=")
+    if not sep or not key.strip():
+        raise ScenarioError(f"override {text!r} must look like key=value (e.g. planner.lookahead_m=30)")
+    try:
+        parsed = tomllib.loads(f"v = {value.strip()}")["v"]
+    except tomllib.TOMLDecodeError:
+        parsed = value.strip()
+    return key.strip(), parsed
+
+
+def _apply_overrides(raw: dict, overrides: dict[str, Any], name: str) -> None:
+    for key, value in overrides.items():
+        parts = key.split(".")
+        table = raw
+        for part in parts[:-1]:
+            table = table.setdefault(part, {})
+            if not isinstance(table, dict):
+                raise ScenarioError(f"{name}: override {key!r}: {part!r} is not a table")
+        table[parts[-1]] = value
+
+
+def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None = None) -> Scenario:
+    """Read and validate a scenario file, with dotted-key ``overrides`` applied first (validated like the
+    file). Raises ``ScenarioError`` naming the file and key at fault."""
     name = os.fspath(path)
     try:
         with open(name, "rb") as f:
@@ -184,6 +210,8 @@ def load_scenario(path: str | os.PathLike[str]) -> Scenario:
         raise ScenarioError(f"{name} is not valid TOML: {exc}") from None
     except OSError as exc:
         raise ScenarioError(f"{name}: {exc.strerror}") from None
+    if overrides:
+        _apply_overrides(raw, overrides, name)
     top_known = {"name", "description", "net", "step_length_s", "duration_s", "seed", "ego", "traffic", "vehicles",
                  "planner"}
     unknown = sorted(set(raw) - top_known)

@@ -627,7 +627,8 @@ class _Loop:
         checker = PolygonCollisionChecker(problem.bounds, problem.grown_obstacles, problem.space, cell_m=2.0)
         t0 = time.perf_counter()
         result = plan(problem, self.driver, checker=checker, seed=self.seed * 100003 + self.summary.replans,
-                      termination=Termination(time_budget_s=ps.time_budget_s, samples_after_first=400))
+                      termination=Termination(time_budget_s=ps.time_budget_s, max_samples=ps.max_samples,
+                                              samples_after_first=400))
         self.plan_times.append(time.perf_counter() - t0)
         self.plan_nodes.append(result.nodes)
         if not result.solved:

@@ -1,0 +1,158 @@
+"""Run a sweep: every run of the matrix through an executor, each finished run's row written to the
+results dataset at once (one parquet file per run, written atomically), completed runs skipped on resume.
+
+Layout of the output folder::
+
+    sweep.json              the sweep's definition and its run matrix (parameters per run id)
+    results/RUN_ID.parquet  one row per finished run (a parquet dataset: pandas.read_parquet("results"))
+    runs/RUN_ID/            the run's own outputs (summary.json, trajectory.csv, fcd.xml, path.png)
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import socket
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from adrrt_sumo.sweep.executors import Executor
+from adrrt_sumo.sweep.spec import RunSpec, SweepError, SweepSpec
+
+__all__ = ["execute_run", "run_sweep", "load_results", "SweepOutcome", "TIMING_COLUMNS"]
+
+TIMING_COLUMNS = ("wall_time_s", "ego_wall_time_s", "planning_time_p50_ms", "planning_time_p95_ms",
+                  "planning_time_max_ms", "run_wall_s", "host", "finished_at")
+
+
+def _versions() -> str:
+    out = []
+    for name in ("adrrt-sumo", "eclipse-sumo", "numba", "numpy"):
+        try:
+            out.append(f"{name} {metadata.version(name)}")
+        except metadata.PackageNotFoundError:
+            pass
+    return ", ".join(out)
+
+
+def execute_run(job: tuple[RunSpec, str]) -> dict[str, Any]:
+    """Run one closed-loop run in its own process and return its row (never raises for a failed run)."""
+    run, out_dir = job
+    run_dir = Path(out_dir) / "runs" / run.run_id
+    cmd = [sys.executable, "-m", "adrrt_sumo.cli", "run", run.scenario, "--planner", run.planner,
+           "--seed", str(run.seed), "--out", str(run_dir),
+           "--set", f"traffic.density_veh_per_h_per_km={run.density_veh_per_h_per_km!r}"]
+    for key, value in run.overrides:
+        cmd += ["--set", f"{key}={json.dumps(value)}"]
+    timeout = float(os.environ.get("ADRRT_RUN_TIMEOUT_S", "600"))
+    t0 = time.perf_counter()
+    row: dict[str, Any] = {"run_id": run.run_id, **{k: v for k, v in run.params.items() if k != "overrides"},
+                           "overrides": json.dumps(dict(run.overrides), sort_keys=True)}
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        row.update(status="failed", failure=f"timeout after {timeout:g} s")
+    else:
+        summary_path = run_dir / "summary.json"
+        if proc.returncode < 0:
+            row.update(status="failed", failure=f"run process killed by signal {-proc.returncode}")
+        elif proc.returncode == 2 or not summary_path.exists():
+            last = (proc.stderr.strip().splitlines() or ["no output"])[-1]
+            row.update(status="failed", failure=last[:300])
+        else:
+            summary = json.loads(summary_path.read_text())
+            summary.pop("collision_events", None)
+            summary.pop("seed", None)
+            row.update({k: v for k, v in summary.items() if k not in row})
+            row["status"] = "failed" if summary.get("outcome") == "error" else "ok"
+            row["failure"] = summary.get("reason", "") if row["status"] == "failed" else ""
+    row.update(run_wall_s=round(time.perf_counter() - t0, 3), host=socket.gethostname(), versions=_versions(),
+               python=platform.python_version(), finished_at=time.strftime("%Y-%m-%dT%H:%M:%S"))
+    return row
+
+
+def _write_row(results_dir: Path, row: dict[str, Any]) -> None:
+    path = results_dir / f"{row['run_id']}.parquet"
+    tmp = results_dir / f".{row['run_id']}.parquet.tmp"
+    pd.DataFrame([row]).to_parquet(tmp, index=False)
+    os.replace(tmp, path)
+
+
+def load_results(out_dir: str | os.PathLike[str]) -> pd.DataFrame:
+    """Every finished run's row of a sweep folder (its ``results`` dataset) as one DataFrame."""
+    results = Path(out_dir) / "results"
+    files = sorted(results.glob("*.parquet"))
+    if not files:
+        raise SweepError(f"no results in {results}")
+    return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
+
+
+@dataclass
+class SweepOutcome:
+    total: int
+    skipped: int
+    ran: int
+    failed: int
+    wall_s: float
+
+
+def _check_manifest(spec: SweepSpec, out: Path, runs: list[RunSpec], force: bool) -> None:
+    manifest = out / "sweep.json"
+    new = {r.run_id: r.params for r in runs}
+    if manifest.exists():
+        old = json.loads(manifest.read_text()).get("runs", {})
+        gone = sorted(set(old) - set(new))
+        if gone and not force:
+            raise SweepError(
+                f"the sweep changed: {len(gone)} run(s) in {out} have parameters this sweep no longer has "
+                f"(e.g. {gone[0]}); use another --out, or --force to keep both")
+        new = {**old, **new} if force else new
+    tmp = out / "sweep.json.tmp"
+    tmp.write_text(json.dumps({"name": spec.name, "source": spec.source, "definition": spec.raw, "runs": new},
+                              indent=1, default=str))
+    os.replace(tmp, manifest)
+
+
+def run_sweep(spec: SweepSpec, out_dir: str | os.PathLike[str], executor: Executor, *, retry_failed: bool = False,
+              force: bool = False, progress: bool | None = None) -> SweepOutcome:
+    """Run the missing runs of ``spec`` into ``out_dir`` (failed ones too with ``retry_failed``)."""
+    out = Path(out_dir)
+    results = out / "results"
+    results.mkdir(parents=True, exist_ok=True)
+    runs = spec.runs()
+    _check_manifest(spec, out, runs, force)
+    done: dict[str, str] = {}
+    for f in results.glob("*.parquet"):
+        try:
+            done[f.stem] = str(pd.read_parquet(f, columns=["status"]).status.iloc[0])
+        except Exception:  # noqa: BLE001 - an unreadable row is re-run
+            continue
+    todo = [r for r in runs if r.run_id not in done or (retry_failed and done[r.run_id] != "ok")]
+    os.environ["ADRRT_RUN_TIMEOUT_S"] = f"{spec.timeout_s:g}"
+    show = sys.stderr.isatty() if progress is None else progress
+    t0 = time.perf_counter()
+    finished = failed = 0
+    for run, row in executor.map_unordered(execute_run, [(r, str(out)) for r in todo]):
+        if isinstance(row, BaseException):
+            row = {"run_id": run.run_id, **{k: v for k, v in run.params.items() if k != "overrides"},
+                   "overrides": json.dumps(dict(run.overrides), sort_keys=True), "status": "failed",
+                   "failure": f"worker lost: {type(row).__name__}: {row}"[:300]}
+        _write_row(results, row)
+        finished += 1
+        failed += row.get("status") != "ok"
+        if show:
+            el = time.perf_counter() - t0
+            eta = el / finished * (len(todo) - finished)
+            sys.stderr.write(f"\r{finished}/{len(todo)} runs, {failed} failed, {el:.0f} s elapsed, ETA {eta:.0f} s ")
+            sys.stderr.flush()
+    if show and todo:
+        sys.stderr.write("\n")
+    return SweepOutcome(len(runs), len(runs) - len(todo), finished, failed, time.perf_counter() - t0)

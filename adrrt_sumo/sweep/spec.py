@@ -1,0 +1,142 @@
+"""The sweep file (TOML) and its run matrix.
+
+Format::
+
+    name = "density-sweep"
+    scenarios = ["../scenarios/grid_three_turns.toml"]   # relative to the sweep file
+    densities_veh_per_h_per_km = [10.0, 40.0]              # overrides each scenario's traffic density
+    seeds = 5                                              # seeds 1..5 (or a list: [1, 7, 9])
+    planners = ["ad-rrt-star", "rrt-star", "sumo"]         # "sumo": SUMO's own driver (the baseline)
+    timeout_s = 600.0                                      # per run
+
+    [overrides]                                            # any scenario keys, dotted
+    duration_s = 200.0
+    "planner.lookahead_m" = 30.0
+
+The matrix is the product scenarios x densities x seeds x planners, in that nesting order; each run's id
+is a hash of its parameters, so a changed parameter is a different run.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from adrrt_sumo.errors import ScenarioError
+
+__all__ = ["SweepSpec", "RunSpec", "load_sweep", "SweepError"]
+
+PLANNER_NAMES = ("ad-rrt-star", "rrt-star", "sumo")
+
+
+class SweepError(ScenarioError):
+    """A sweep file is missing, malformed, or names an unknown scenario or planner."""
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run of the matrix. ``params`` is everything that determines its result."""
+
+    run_id: str
+    scenario: str  # path of the scenario file
+    scenario_name: str
+    density_veh_per_h_per_km: float
+    seed: int
+    planner: str
+    overrides: tuple[tuple[str, Any], ...]
+
+    @property
+    def params(self) -> dict[str, Any]:
+        return {"scenario": self.scenario_name, "density_veh_per_h_per_km": self.density_veh_per_h_per_km,
+                "seed": self.seed, "planner": self.planner, "overrides": dict(self.overrides)}
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    name: str
+    scenarios: tuple[str, ...]
+    densities_veh_per_h_per_km: tuple[float, ...]
+    seeds: tuple[int, ...]
+    planners: tuple[str, ...]
+    overrides: tuple[tuple[str, Any], ...] = ()
+    timeout_s: float = 600.0
+    source: str = ""
+    raw: dict = field(default_factory=dict, compare=False, repr=False)
+
+    def runs(self) -> list[RunSpec]:
+        """The run matrix, deterministic: scenarios x densities x seeds x planners."""
+        from adrrt_sumo.scenario import load_scenario
+
+        out = []
+        for path in self.scenarios:
+            name = load_scenario(path).name
+            for density in self.densities_veh_per_h_per_km:
+                for seed in self.seeds:
+                    for planner in self.planners:
+                        params = {"scenario": name, "scenario_file": os.path.basename(path),
+                                  "density": density, "seed": seed, "planner": planner,
+                                  "overrides": [list(kv) for kv in self.overrides]}
+                        digest = hashlib.sha256(json.dumps(params, sort_keys=True).encode()).hexdigest()[:12]
+                        run_id = f"{name}-d{density:g}-s{seed}-{planner}-{digest}"
+                        out.append(RunSpec(run_id, path, name, density, seed, planner, self.overrides))
+        return out
+
+
+def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
+    """Read and validate a sweep file; errors name the file and the key at fault."""
+    from adrrt_sumo.scenario import load_scenario
+
+    name = os.fspath(path)
+    try:
+        with open(name, "rb") as f:
+            raw = tomllib.load(f)
+    except FileNotFoundError:
+        raise SweepError(f"sweep file not found: {name}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise SweepError(f"{name} is not valid TOML: {exc}") from None
+    known = {"name", "scenarios", "densities_veh_per_h_per_km", "seeds", "planners", "overrides", "timeout_s"}
+    unknown = sorted(set(raw) - known)
+    if unknown:
+        raise SweepError(f"{name}: unknown key(s) {', '.join(unknown)}")
+    scen = raw.get("scenarios")
+    if not isinstance(scen, list) or not scen or not all(isinstance(s, str) for s in scen):
+        raise SweepError(f"{name}: scenarios must be a non-empty list of scenario file paths")
+    base = Path(name).resolve().parent
+    paths = []
+    for s in scen:
+        p = Path(s) if os.path.isabs(s) else base / s
+        if not p.is_file():
+            raise SweepError(f"{name}: unknown scenario {s!r} (no file {p})")
+        load_scenario(p)  # validates it now
+        paths.append(str(p))
+    dens = raw.get("densities_veh_per_h_per_km")
+    if not isinstance(dens, list) or not dens:
+        raise SweepError(f"{name}: densities_veh_per_h_per_km must be a non-empty list of numbers")
+    if not all(isinstance(d, (int, float)) and not isinstance(d, bool) and math.isfinite(d) and d >= 0
+               for d in dens):
+        raise SweepError(f"{name}: densities_veh_per_h_per_km must hold numbers >= 0, got {dens!r}")
+    seeds = raw.get("seeds", 1)
+    if isinstance(seeds, int) and not isinstance(seeds, bool) and seeds >= 1:
+        seeds = list(range(1, seeds + 1))
+    elif not (isinstance(seeds, list) and seeds and all(isinstance(x, int) and x >= 0 for x in seeds)):
+        raise SweepError(f"{name}: seeds must be a count >= 1 or a list of seeds, got {seeds!r}")
+    planners = raw.get("planners", ["ad-rrt-star"])
+    if not isinstance(planners, list) or not planners:
+        raise SweepError(f"{name}: planners must be a non-empty list")
+    for p in planners:
+        if p not in PLANNER_NAMES:
+            raise SweepError(f"{name}: unknown planner {p!r}; choose from {', '.join(PLANNER_NAMES)}")
+    overrides = raw.get("overrides", {})
+    if not isinstance(overrides, dict):
+        raise SweepError(f"{name}: overrides must be a table")
+    timeout = raw.get("timeout_s", 600.0)
+    if not isinstance(timeout, (int, float)) or isinstance(timeout, bool) or timeout <= 0:
+        raise SweepError(f"{name}: timeout_s must be a positive number, got {timeout!r}")
+    return SweepSpec(str(raw.get("name", Path(name).stem)), tuple(paths), tuple(float(d) for d in dens),
+                     tuple(seeds), tuple(planners), tuple(sorted(overrides.items())), float(timeout), name, raw)
