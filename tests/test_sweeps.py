@@ -1,0 +1,168 @@
+"""Sweeps through the local pool and a real local Dask cluster; resume, failures, reports, bad input."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from adrrt_sumo.sweep.runner import TIMING_COLUMNS, load_results
+from adrrt_sumo.sweep.spec import load_sweep
+
+SHORT = textwrap.dedent("""
+    name = "short"
+    net = "arterial"
+    duration_s = 120.0
+    [ego]
+    from = "J1_J2"
+    to = "J2_E"
+    depart_s = 1.0
+    [traffic]
+    end_s = 120.0
+""")
+BROKEN = textwrap.dedent("""
+    name = "broken"
+    net = "arterial"
+    [ego]
+    from = "W_J1"
+    to = "J2_E"
+    [[vehicles]]
+    id = "teleporter"
+    route = ["W_J1", "J2_E"]
+""")
+
+
+def adrrt(*args, timeout=900):
+    return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def write_sweep(d: Path, densities=(0.0, 20.0), seeds=2, planners=("ad-rrt-star", "sumo"), scenarios=("short",)):
+    (d / "short.toml").write_text(SHORT)
+    (d / "broken.toml").write_text(BROKEN)
+    path = d / "sweep.toml"
+    path.write_text(textwrap.dedent(f"""
+        name = "test-sweep"
+        scenarios = {json.dumps([s + '.toml' for s in scenarios])}
+        densities_veh_per_h_per_km = {json.dumps(list(densities))}
+        seeds = {seeds}
+        planners = {json.dumps(list(planners))}
+        timeout_s = 300.0
+        [overrides]
+        "planner.lookahead_m" = 30.0
+    """))
+    return path
+
+
+def comparable(df: pd.DataFrame) -> pd.DataFrame:
+    cols = [c for c in df.columns if c not in TIMING_COLUMNS]
+    return df[cols].sort_values("run_id").reset_index(drop=True)
+
+
+def test_matrix_is_the_documented_product_in_order(tmp_path):
+    spec = load_sweep(write_sweep(tmp_path))
+    runs = spec.runs()
+    assert len(runs) == 1 * 2 * 2 * 2
+    assert [(r.density_veh_per_h_per_km, r.seed, r.planner) for r in runs[:4]] == [
+        (0.0, 1, "ad-rrt-star"), (0.0, 1, "sumo"), (0.0, 2, "ad-rrt-star"), (0.0, 2, "sumo")]
+    assert len({r.run_id for r in runs}) == len(runs)
+    assert [r.run_id for r in load_sweep(tmp_path / "sweep.toml").runs()] == [r.run_id for r in runs]
+    out = adrrt("sweep", str(tmp_path / "sweep.toml"), "--dry-run")
+    assert out.returncode == 0 and len(out.stdout.splitlines()) == 1 + len(runs)
+
+
+def test_small_sweep_local_pool_and_dask_give_identical_rows_and_a_report(tmp_path):
+    sweep = write_sweep(tmp_path)
+    local = adrrt("sweep", str(sweep), "--out", str(tmp_path / "local"), "--workers", "2")
+    assert local.returncode == 0, local.stderr
+    df_local = load_results(tmp_path / "local")
+    assert len(df_local) == 8 and (df_local.status == "ok").all()
+    assert set(df_local.planner) == {"ad-rrt-star", "sumo"} and df_local.arrived.all()
+    assert (df_local.collisions_sumo == 0).all() and (df_local.collisions_own == 0).all()
+    pytest.importorskip("distributed")
+    dask = adrrt("sweep", str(sweep), "--out", str(tmp_path / "dask"), "--dask-local", "2")
+    assert dask.returncode == 0, dask.stderr
+    assert "Dask" in dask.stdout
+    df_dask = load_results(tmp_path / "dask")
+    pd.testing.assert_frame_equal(comparable(df_local), comparable(df_dask))
+    # re-running the same sweep into the same folder skips every completed run
+    again = adrrt("sweep", str(sweep), "--out", str(tmp_path / "local"), "--workers", "2")
+    assert again.returncode == 0 and "8 already done, 0 run now" in again.stdout
+    rep = adrrt("report", str(tmp_path / "local"), "--out", str(tmp_path / "report"))
+    assert rep.returncode == 0, rep.stderr
+    table = pd.read_csv(tmp_path / "report" / "summary.csv")
+    assert len(table) == 4 and set(table.planner) == {"ad-rrt-star", "sumo"}
+    assert (table.success_rate == 1.0).all() and (table.runs == 2).all()
+    assert table.travel_time_mean_s.notna().all()
+    text = (tmp_path / "report" / "report.md").read_text()
+    assert "test-sweep" in text and "short.png" in text
+    assert (tmp_path / "report" / "short.png").stat().st_size > 10_000
+
+
+def test_killed_sweep_keeps_completed_rows_and_resumes(tmp_path):
+    sweep = write_sweep(tmp_path, densities=(0.0,), seeds=4, planners=("sumo",))
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", "sweep", str(sweep), "--out", str(out),
+                             "--workers", "1"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)
+    deadline = time.time() + 300
+    while time.time() < deadline and len(list((out / "results").glob("*.parquet"))) < 1:
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    kept = load_results(out)
+    assert 1 <= len(kept) < 4 and (kept.status == "ok").all()
+    first = kept.set_index("run_id").finished_at.to_dict()
+    resumed = adrrt("sweep", str(sweep), "--out", str(out), "--workers", "2")
+    assert resumed.returncode == 0, resumed.stderr
+    final = load_results(out)
+    assert len(final) == 4 and (final.status == "ok").all()
+    assert all(final.set_index("run_id").finished_at[k] == v for k, v in first.items())  # untouched
+
+
+def test_a_failing_run_is_a_failed_row_and_the_rest_complete(tmp_path):
+    sweep = write_sweep(tmp_path, densities=(0.0,), seeds=1, planners=("sumo",), scenarios=("short", "broken"))
+    out = tmp_path / "out"
+    res = adrrt("sweep", str(sweep), "--out", str(out), "--workers", "2")
+    assert res.returncode == 1
+    df = load_results(out).set_index("scenario")
+    assert df.loc["short", "status"] == "ok"
+    assert df.loc["broken", "status"] == "failed" and df.loc["broken", "failure"]
+    retry = adrrt("sweep", str(sweep), "--out", str(out), "--retry-failed")
+    assert retry.returncode == 1 and "1 already done, 1 run now (1 failed)" in retry.stdout
+
+
+def test_changed_sweep_is_detected(tmp_path):
+    sweep = write_sweep(tmp_path, densities=(0.0,), seeds=1, planners=("sumo",))
+    out = tmp_path / "out"
+    assert adrrt("sweep", str(sweep), "--out", str(out)).returncode == 0
+    write_sweep(tmp_path, densities=(5.0,), seeds=1, planners=("sumo",))
+    res = adrrt("sweep", str(sweep), "--out", str(out))
+    assert res.returncode == 2 and "the sweep changed" in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1
+
+
+def test_bad_sweep_files(tmp_path):
+    (tmp_path / "short.toml").write_text(SHORT)
+    cases = {
+        "malformed": ("scenarios = [", "not valid TOML"),
+        "unknown_scenario": ('scenarios = ["nope.toml"]\ndensities_veh_per_h_per_km = [1.0]\n', "'nope.toml'"),
+        "unknown_planner": ('scenarios = ["short.toml"]\ndensities_veh_per_h_per_km = [1.0]\nplanners = ["fast"]\n',
+                            "'fast'"),
+        "empty_densities": ('scenarios = ["short.toml"]\ndensities_veh_per_h_per_km = []\n', "densities"),
+    }
+    for name, (text, culprit) in cases.items():
+        path = tmp_path / f"{name}.toml"
+        path.write_text(text)
+        res = adrrt("sweep", str(path), "--out", str(tmp_path / f"o_{name}"))
+        lines = res.stderr.strip().splitlines()
+        assert res.returncode == 2 and len(lines) == 1 and culprit in lines[0], (name, res.stderr)
+        assert "Traceback" not in res.stderr
