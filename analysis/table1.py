@@ -13,7 +13,6 @@ the runs, m), Average path cost (m), success rate, mean cost / optimum (visibili
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 from pathlib import Path
 

@@ -37,3 +37,12 @@ def od_pairs(graph, count: int, seed: int) -> list[tuple[str, str]]:
         if nodes[a]["edge"] != nodes[b]["edge"]:
             pairs[(a, b)] = None
     return list(pairs)
+
+
+def adrrt(*args: str, timeout: float = 900):
+    """Run the ``adrrt`` command line as a user would, in its own process."""
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
+                          timeout=timeout)

@@ -3,17 +3,13 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import pytest
 
 from adrrt_sumo.network.catalog import network_index
+from helpers import adrrt
 
 
-def adrrt(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
-                          timeout=120)
 
 
 def test_nets_lists_every_indexed_network_and_files_exist():

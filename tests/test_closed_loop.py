@@ -9,14 +9,11 @@ import textwrap
 from pathlib import Path
 
 import pandas as pd
-import pytest
+from helpers import adrrt
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def adrrt(*args: str, timeout: float = 600) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
-                          timeout=timeout)
 
 
 def run(scenario: Path, out: Path, *extra: str) -> tuple[dict, pd.DataFrame]:

@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import subprocess
 
 import pytest
-import sumolib
 
 from adrrt_sumo.errors import VehicleClassError
 from adrrt_sumo.network.lane_graph import build_lane_graph

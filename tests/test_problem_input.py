@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
 import pytest
 
@@ -13,6 +11,7 @@ from adrrt_sumo.obstacles.synthetic import corridor_world
 from adrrt_sumo.planner.api import plan
 from adrrt_sumo.planner.problem import load_problem, problem_from_dict, problem_to_dict, save_problem
 from adrrt_sumo.planner.result import Termination
+from helpers import adrrt
 
 BASE = {"bounds": [0, 0, 20, 10], "start": [1, 5], "goal": [19, 5], "obstacles": [[[8, 2], [12, 2], [12, 8], [8, 8]]]}
 
@@ -75,8 +74,6 @@ def test_bad_requests():
         Termination(max_nodes=0)
 
 
-def adrrt(*args):
-    return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True, timeout=300)
 
 
 def test_cli_plan_json_and_plot(tmp_path):

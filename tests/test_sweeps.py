@@ -16,6 +16,7 @@ import pytest
 
 from adrrt_sumo.sweep.runner import TIMING_COLUMNS, load_results
 from adrrt_sumo.sweep.spec import load_sweep
+from helpers import adrrt
 
 SHORT = textwrap.dedent("""
     name = "short"
@@ -40,9 +41,6 @@ BROKEN = textwrap.dedent("""
 """)
 
 
-def adrrt(*args, timeout=900):
-    return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
-                          timeout=timeout)
 
 
 def write_sweep(d: Path, densities=(0.0, 20.0), seeds=2, planners=("ad-rrt-star", "sumo"), scenarios=("short",)):

@@ -13,7 +13,7 @@ import pandas as pd
 
 from adrrt_sumo.sweep.runner import load_results
 
-__all__ = ["summary_table", "write_report", "METRICS"]
+__all__ = ["summary_table", "write_report", "markdown_table", "METRICS"]
 
 # metric column -> (label, unit)
 METRICS = {
@@ -119,8 +119,7 @@ def write_report(results_dir: str | os.PathLike[str], out_dir: str | os.PathLike
              f"Hosts: {', '.join(hosts)}. Report made on {platform.node()} ({platform.platform()}).", "",
              f"Software: {'; '.join(versions)}", "", "## Sweep definition", "", "```json",
              json.dumps(definition, indent=1, default=str), "```", "", "## Summary per scenario, planner and density",
-             "", table.to_markdown(index=False) if _has_tabulate() else "```\n" + table.to_string(index=False) + "\n```",
-             ""]
+             "", markdown_table(table), ""]
     failed = df[df.status != "ok"]
     if len(failed):
         lines += ["## Failed runs", ""] + [f"- {r.run_id}: {r.failure}" for r in failed.itertuples()] + [""]
@@ -130,9 +129,13 @@ def write_report(results_dir: str | os.PathLike[str], out_dir: str | os.PathLike
     return path
 
 
-def _has_tabulate() -> bool:
-    try:
-        import tabulate  # noqa: F401
-    except ImportError:
-        return False
-    return True
+def markdown_table(df: pd.DataFrame) -> str:
+    """A pipe table (pandas' own needs the optional tabulate package)."""
+    def cell(v):
+        if isinstance(v, float):
+            return "-" if math.isnan(v) else f"{v:g}"
+        return str(v)
+
+    lines = ["| " + " | ".join(map(str, df.columns)) + " |", "|" + "---|" * len(df.columns)]
+    lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in df.itertuples(index=False)]
+    return "\n".join(lines)

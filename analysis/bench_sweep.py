@@ -1,0 +1,64 @@
+"""Sweep executors side by side: the same 8-run sweep on 1 local worker, 2 local workers, and a local
+Dask cluster of 2 workers, one after the other in this one run.
+
+Usage: ``python analysis/bench_sweep.py [--out results/bench_sweep]``
+
+Targets (issue 5): 2 local workers take at most 0.55 x the 1-worker time; the Dask cluster at most 5 %
+more than the 2-worker local pool. Each configuration writes into its own fresh folder, so nothing is
+skipped.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from adrrt_sumo.sweep.executors import DaskExecutor, LocalExecutor  # noqa: E402
+from adrrt_sumo.sweep.runner import run_sweep  # noqa: E402
+from adrrt_sumo.sweep.spec import load_sweep  # noqa: E402
+from analysis.machine import describe  # noqa: E402
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default=str(ROOT / "results" / "bench_sweep"))
+    args = parser.parse_args()
+    out = Path(args.out)
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir(parents=True)
+    sweep = out / "sweep.toml"
+    sweep.write_text(textwrap.dedent(f"""
+        name = "bench-sweep"
+        scenarios = ["{ROOT / 'scenarios' / 'arterial_left_turn.toml'}"]
+        densities_veh_per_h_per_km = [5.0, 20.0]
+        seeds = 2
+        planners = ["ad-rrt-star", "rrt-star"]
+    """))
+    spec = load_sweep(sweep)
+    print(f"# {describe('eclipse-sumo', 'numba', 'dask', 'distributed')}")
+    print(f"# python analysis/bench_sweep.py  ({len(spec.runs())} runs: arterial_left_turn x 2 densities x 2 seeds"
+          " x 2 planners)")
+    times = {}
+    for label, make in (("local, 1 worker", lambda: LocalExecutor(1)), ("local, 2 workers", lambda: LocalExecutor(2)),
+                        ("Dask local cluster, 2 workers", lambda: DaskExecutor(local_workers=2))):
+        executor = make()
+        t = time.perf_counter()
+        outcome = run_sweep(spec, out / label.replace(" ", "_").replace(",", ""), executor, progress=False)
+        times[label] = time.perf_counter() - t
+        executor.close()
+        print(f"{label:<30} {times[label]:7.1f} s  ({outcome.ran} runs, {outcome.failed} failed)")
+    one, two, dask = times.values()
+    print(f"2 workers / 1 worker: {two / one:.2f} (target <= 0.55); Dask / local 2 workers: {dask / two:.3f} "
+          f"(target <= 1.05)")
+
+
+if __name__ == "__main__":
+    main()
