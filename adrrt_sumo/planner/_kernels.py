@@ -349,7 +349,7 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
 @njit(cache=True)
 def best_goal(tree, gx, gy):
     """(node, cost to the exact goal point) of the cheapest alive goal-region node, or (-1, inf)."""
-    X, parent, cost, alive = tree[0], tree[1], tree[2], tree[3]
+    X, cost, alive = tree[0], tree[2], tree[3]
     meta, goal_ids = tree[9], tree[10]
     best = -1
     bc = np.inf

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from adrrt_sumo.planner import _kernels as _k
 from adrrt_sumo.planner.result import TreeSnapshot
 
 __all__ = ["Tree"]

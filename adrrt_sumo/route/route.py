@@ -159,7 +159,6 @@ def plan_route(
         if anchor.edge in forbidden:
             raise RouteError(f"{what} edge {anchor.edge!r} is among the forbidden edges")
     weight, cost_kind, heuristic = _weight(lane_graph, cost, allow_u_turns, forbidden, d.edge)
-    nodes = lane_graph.graph.nodes
     path = None
     if o.edge == d.edge and (o.pos_m or 0.0) <= (d.pos_m if d.pos_m is not None else math.inf):
         # Same edge, destination ahead: only lane changes on this edge.

@@ -40,7 +40,7 @@ from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.sim.traffic import generate_background_traffic
 from adrrt_sumo.metrics.safety import CollisionLog, footprint_overlaps, gap_and_ttc
 from adrrt_sumo.trajectory.path import DrivePath, chaikin, resample, smooth_polyline
-from adrrt_sumo.trajectory.speed import IDM, curvature_speed_limit
+from adrrt_sumo.trajectory.speed import IDM
 
 __all__ = ["RunSummary", "prepare_run", "run_scenario", "EGO_ID"]
 
@@ -238,7 +238,9 @@ class _Loop:
         self.plan_times: list[float] = []
         self.plan_nodes: list[int] = []
         self.plan_costs: list[float] = []
-        self.stops = self._stop_lines()
+        self.entries = self._junction_entries()
+        # (arc length, tls id, link index) of every signalised junction on the route
+        self.stops = [(s, t.tls, t.tl_link) for s, t in zip(self.entries, self.route.turns) if t.tls and t.tl_link >= 0]
         self._route_edges = set(self.route.edges)
         self.drivable = DrivableArea(self.lg, self.route.edges) if driver != "sumo" else None
         if driver != "sumo":
@@ -247,16 +249,14 @@ class _Loop:
             _kernels.warm_up()  # compile or load the planner core now, not inside the first plan
 
     # set-up ------------------------------------------------------------------------------------------------
-    def _stop_lines(self) -> list[tuple[float, str, int]]:
-        """(arc length on the reference path, tls id, link index) for every signalised junction."""
+    def _junction_entries(self) -> list[float]:
+        """Arc length on the reference path where each of the route's junctions is entered."""
         out = []
         hint = 0.0
         for t in self.route.turns:
             end = self.lg.shape_of(t.from_lane)[-1]
-            s, _ = self.ref.project(float(end[0]), float(end[1]), s_hint=hint, window_m=400)
-            hint = s
-            if t.tls and t.tl_link >= 0:
-                out.append((s, t.tls, t.tl_link))
+            hint, _ = self.ref.project(float(end[0]), float(end[1]), s_hint=hint, window_m=400)
+            out.append(hint)
         return out
 
     def _edge_at(self, s: float) -> tuple[str, int]:
@@ -411,8 +411,8 @@ class _Loop:
         self.collisions.record_own(t, footprint_overlaps(me, others))
         s_route, _ = self.ref.project(cx, cy, s_hint=getattr(self, "_s_route", 0.0), window_m=60)
         self._s_route = s_route
-        self.summary.turns_made = sum(1 for (s_stop, *_), turn in zip(self._turn_positions(), self.route.turns)
-                                      if turn.kind != "straight" and s_route > s_stop + 5)
+        self.summary.turns_made = sum(1 for s_entry, turn in zip(self.entries, self.route.turns)
+                                      if turn.kind != "straight" and s_route > s_entry + 5)
         # replanning: at the fixed rate, or at once when the path ahead is blocked
         due = t - last_plan >= 1.0 / sc.planner.replan_hz - 1e-9
         blocked = False
@@ -480,18 +480,6 @@ class _Loop:
         d = path.s_m[m] - ego.s
         v_curve = np.sqrt(self.sc.ego.max_lat_accel_mps2 / np.maximum(k, 1e-9))
         return float(np.min(np.sqrt(v_curve ** 2 + 2 * b * d)))
-
-    def _turn_positions(self):
-        if not hasattr(self, "_turn_pos"):
-            hint = 0.0
-            out = []
-            for t in self.route.turns:
-                end = self.lg.shape_of(t.from_lane)[-1]
-                s, _ = self.ref.project(float(end[0]), float(end[1]), s_hint=hint, window_m=400)
-                hint = s
-                out.append((s,))
-            self._turn_pos = out
-        return self._turn_pos
 
     def _speed_limit(self, s_route: float) -> float:
         edge, idx = self._edge_at(s_route)
