@@ -1,7 +1,7 @@
-"""Sweep executors side by side: the same 8-run sweep on 1 local worker, 2 local workers, and a local
+"""Sweep executors side by side: the same sweep (8 runs by default) on 1 local worker, 2 local workers, and a local
 Dask cluster of 2 workers, one after the other in this one run.
 
-Usage: ``python analysis/bench_sweep.py [--out results/bench_sweep]``
+Usage: ``python analysis/bench_sweep.py [--seeds 2] [--out results/bench_sweep]``
 
 Targets (issue 5): 2 local workers take at most 0.55 x the 1-worker time; the Dask cluster at most 5 %
 more than the 2-worker local pool. Each configuration writes into its own fresh folder, so nothing is
@@ -29,6 +29,7 @@ from analysis.machine import describe  # noqa: E402
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "results" / "bench_sweep"))
+    parser.add_argument("--seeds", type=int, default=2, help="seeds per cell (runs = 4 x seeds)")
     args = parser.parse_args()
     out = Path(args.out)
     if out.exists():
@@ -39,13 +40,13 @@ def main() -> None:
         name = "bench-sweep"
         scenarios = ["{ROOT / 'scenarios' / 'arterial_left_turn.toml'}"]
         densities_veh_per_h_per_km = [5.0, 20.0]
-        seeds = 2
+        seeds = {args.seeds}
         planners = ["ad-rrt-star", "rrt-star"]
     """))
     spec = load_sweep(sweep)
     print(f"# {describe('eclipse-sumo', 'numba', 'dask', 'distributed')}")
-    print(f"# python analysis/bench_sweep.py  ({len(spec.runs())} runs: arterial_left_turn x 2 densities x 2 seeds"
-          " x 2 planners)")
+    print(f"# python analysis/bench_sweep.py --seeds {args.seeds}  ({len(spec.runs())} runs: arterial_left_turn x 2 "
+          f"densities x {args.seeds} seeds x 2 planners)")
     times = {}
     for label, make in (("local, 1 worker", lambda: LocalExecutor(1)), ("local, 2 workers", lambda: LocalExecutor(2)),
                         ("Dask local cluster, 2 workers", lambda: DaskExecutor(local_workers=2))):
