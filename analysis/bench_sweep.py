@@ -26,6 +26,30 @@ from adrrt_sumo.sweep.spec import load_sweep  # noqa: E402
 from analysis.machine import describe  # noqa: E402
 
 
+def _spin(n: int) -> int:
+    total = 0
+    for i in range(n):
+        total += i * i % 7
+    return total
+
+
+def machine_parallel_ratio(n: int = 20_000_000) -> float:
+    """Time of two CPU-bound processes side by side over one alone: the best a 2-worker pool can do
+    on this machine (0.5 on two independent cores)."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(2) as pool:
+        pool.submit(_spin, 10).result()
+        t = time.perf_counter()
+        pool.submit(_spin, n).result()
+        pool.submit(_spin, n).result()
+        serial = time.perf_counter() - t
+        t = time.perf_counter()
+        list(pool.map(_spin, [n, n]))
+        parallel = time.perf_counter() - t
+    return parallel / serial
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "results" / "bench_sweep"))
@@ -56,6 +80,9 @@ def main() -> None:
         times[label] = time.perf_counter() - t
         executor.close()
         print(f"{label:<30} {times[label]:7.1f} s  ({outcome.ran} runs, {outcome.failed} failed)")
+    ratio = machine_parallel_ratio()
+    print(f"this machine: two CPU-bound processes side by side take {ratio:.2f} x the time of running them one "
+          f"after the other (the floor for the 2-worker ratio below)")
     one, two, dask = times.values()
     print(f"2 workers / 1 worker: {two / one:.2f} (target <= 0.55); Dask / local 2 workers: {dask / two:.3f} "
           f"(target <= 1.05)")

@@ -412,10 +412,11 @@ def rebuild_grid(tree):
 
 
 @njit(cache=True)
-def grid_astar(cd, x0, y0, h, ncx, ncy, si, sj, gi, gj):
+def grid_astar(cd, x0, y0, h, ncx, ncy, si, sj, gi, gj, weight=1.0):
     """8-connected A* over cell centres (x0 + (i + 0.5) h, y0 + (j + 0.5) h); a cell is usable when its
-    centre is a free state, a move when its segment is a free motion. Returns the cell path as an
-    (n, 2) int array (empty when unreachable)."""
+    centre is a free state, a move when its segment is a free motion. ``weight`` > 1 inflates the
+    heuristic (weighted A*: fewer expansions, a path at most ``weight`` times the grid optimum). Returns
+    the cell path as an (n, 2) int array (empty when unreachable)."""
     n = ncx * ncy
     g = np.full(n, np.inf)
     prev = np.full(n, -1, dtype=np.int64)
@@ -463,7 +464,7 @@ def grid_astar(cd, x0, y0, h, ncx, ncy, si, sj, gi, gj):
                     g[v] = nc
                     prev[v] = u
                     hh = math.sqrt((vx - gx) ** 2 + (vy - gy) ** 2)
-                    heapq_push(heap, (nc + hh, v))
+                    heapq_push(heap, (nc + weight * hh, v))
     if not np.isfinite(g[goal]):
         return np.zeros((0, 2), dtype=np.int64)
     count = 0
@@ -507,7 +508,7 @@ def warm_up() -> None:
     best_goal(tree.arrays, 9.0, 9.0)
     prune_tree(tree.arrays, 9.0, 9.0, 1e9)
     rebuild_grid(tree.arrays)
-    grid_astar(cd, 0.0, 0.0, 1.0, 10, 10, 1, 1, 8, 8)
+    grid_astar(cd, 0.0, 0.0, 1.0, 10, 10, 1, 1, 8, 8, 1.0)
     # and one short run of each planner, so the first timed run finds every code path warm
     from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
     from adrrt_sumo.planner.problem import PlanningProblem

@@ -21,8 +21,9 @@ the global path. Our reading of the paper's Algorithm 1 (step numbers in bracket
   ellipse of points that can still shorten the path (with ``path_bias`` of the samples drawn near the
   current best path, in the manner of RRT*-Smart), and [19] Prune Path drops every node whose
   cost-to-come plus straight line to the goal exceeds the best cost.
-- [2, guide] Without a guide in the problem, A* over an occupancy grid (cells of ``guide_cell_m``)
-  provides it; its time counts in the planner's time.
+- [2, guide] Without a guide in the problem, A* over an occupancy grid (cells of ``guide_cell_m``,
+  optionally weighted A* with ``guide_weight`` > 1: faster, but on the 100-box benchmark worlds 1.5 lost
+  one world at 0.1 s, so the default stays exact) provides it; its time counts in the planner's time.
 """
 
 from __future__ import annotations
@@ -56,6 +57,7 @@ class ADRRTStarParams:
     path_sigma_m: float | None = None  # None: half the step
     prune: bool = True
     guide_cell_m: float | None = None  # None: 1/100 of the map's larger side
+    guide_weight: float = 1.0  # weighted A* for the guide (> 1: faster, guide up to that factor longer)
 
 
 @dataclass(frozen=True)
@@ -135,7 +137,7 @@ class ADRRTStar(SamplingPlanner):
         else:
             cell = p.guide_cell_m or size / 100.0
             for _ in range(3):  # a grid too coarse to see a narrow gap: halve the cells (twice at most)
-                guide = grid_guide(problem.start, problem.goal, problem.bounds, checker, cell)
+                guide = grid_guide(problem.start, problem.goal, problem.bounds, checker, cell, p.guide_weight)
                 if guide is not None:
                     break
                 cell /= 2

@@ -15,8 +15,12 @@ from adrrt_sumo.planner.smoothing import shortcut
 __all__ = ["grid_guide"]
 
 
-def grid_guide(start, goal, bounds, checker: PolygonCollisionChecker, cell_m: float) -> np.ndarray | None:
-    """A collision-free polyline start -> goal through grid cell centres (shortened), or None."""
+def grid_guide(start, goal, bounds, checker: PolygonCollisionChecker, cell_m: float,
+               heuristic_weight: float = 1.0) -> np.ndarray | None:
+    """A collision-free polyline start -> goal through grid cell centres (shortened), or None.
+
+    ``heuristic_weight`` > 1 runs weighted A* (the guide only steers sampling, so it need not be the
+    grid's shortest path)."""
     xmin, ymin, xmax, ymax = bounds
     ncx = max(1, int(np.ceil((xmax - xmin) / cell_m)))
     ncy = max(1, int(np.ceil((ymax - ymin) / cell_m)))
@@ -43,7 +47,8 @@ def grid_guide(start, goal, bounds, checker: PolygonCollisionChecker, cell_m: fl
     s, g = attach(np.asarray(start, float)), attach(np.asarray(goal, float))
     if s is None or g is None:
         return None
-    cells = _k.grid_astar(checker.kernel_data(), float(xmin), float(ymin), float(cell_m), ncx, ncy, s[0], s[1], g[0], g[1])
+    cells = _k.grid_astar(checker.kernel_data(), float(xmin), float(ymin), float(cell_m), ncx, ncy, s[0], s[1], g[0],
+                          g[1], float(heuristic_weight))
     if len(cells) == 0:
         return None
     pts = np.vstack([np.asarray(start, float)[None, :], xmin + (cells[:, 0:1] + 0.5) * cell_m * np.array([[1, 0]]) +
