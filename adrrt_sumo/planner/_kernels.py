@@ -483,6 +483,59 @@ def grid_astar(cd, x0, y0, h, ncx, ncy, si, sj, gi, gj, weight=1.0):
     return out
 
 
+@njit(cache=True)
+def project_polyline(poly, cum, pts):
+    """Arc length along ``poly`` (cumulative lengths ``cum``) of each point's closest point on it, and
+    the distance to it (the first segment wins a tie)."""
+    n = pts.shape[0]
+    s_out = np.empty(n)
+    d_out = np.empty(n)
+    m = poly.shape[0] - 1
+    for k in range(n):
+        px = pts[k, 0]
+        py = pts[k, 1]
+        best = np.inf
+        best_s = 0.0
+        for i in range(m):
+            ax = poly[i, 0]
+            ay = poly[i, 1]
+            dx = poly[i + 1, 0] - ax
+            dy = poly[i + 1, 1] - ay
+            l2 = max(dx * dx + dy * dy, 1e-18)
+            t = ((px - ax) * dx + (py - ay) * dy) / l2
+            t = min(max(t, 0.0), 1.0)
+            ex = px - (ax + t * dx)
+            ey = py - (ay + t * dy)
+            d2 = ex * ex + ey * ey
+            if d2 < best:
+                best = d2
+                best_s = cum[i] + t * math.sqrt(l2)
+        s_out[k] = best_s
+        d_out[k] = math.sqrt(best)
+    return s_out, d_out
+
+
+@njit(cache=True)
+def shortcut_indices(cd, path):
+    """Greedy shortcutting of ``path``: from each kept vertex, the farthest later vertex in straight
+    sight (the next one when none farther is). Returns the kept vertices' indices."""
+    n = path.shape[0]
+    keep = np.empty(n, dtype=np.int64)
+    keep[0] = 0
+    count = 1
+    i = 0
+    while i < n - 1:
+        j = i + 1
+        for c in range(n - 1, i, -1):
+            if segment_free(cd, path[i, 0], path[i, 1], path[c, 0], path[c, 1]):
+                j = c
+                break
+        keep[count] = j
+        count += 1
+        i = j
+    return keep[:count]
+
+
 _WARM = [False]
 
 
@@ -509,6 +562,8 @@ def warm_up() -> None:
     prune_tree(tree.arrays, 9.0, 9.0, 1e9)
     rebuild_grid(tree.arrays)
     grid_astar(cd, 0.0, 0.0, 1.0, 10, 10, 1, 1, 8, 8, 1.0)
+    project_polyline(samples, np.arange(4.0), samples)
+    shortcut_indices(cd, samples)
     # and one short run of each planner, so the first timed run finds every code path warm
     from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
     from adrrt_sumo.planner.problem import PlanningProblem

@@ -28,6 +28,7 @@ the global path. Our reading of the paper's Algorithm 1 (step numbers in bracket
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -98,17 +99,10 @@ class SectorRegion:
 
 def project_on_polyline(poly: np.ndarray, cum: np.ndarray, pts: np.ndarray, with_distance: bool = False):
     """Arc length along ``poly`` of each point's closest point on it (and the distance to it)."""
-    a = poly[:-1]
-    d = poly[1:] - a
-    L2 = np.maximum((d**2).sum(axis=1), 1e-18)
-    rel = pts[:, None, :] - a[None, :, :]
-    t = np.clip((rel * d[None]).sum(axis=2) / L2[None], 0.0, 1.0)
-    closest = a[None] + t[..., None] * d[None]
-    dist2 = ((pts[:, None, :] - closest) ** 2).sum(axis=2)
-    k = np.argmin(dist2, axis=1)
-    rows = np.arange(len(pts))
-    s = cum[k] + t[rows, k] * np.sqrt(L2[k])
-    return (s, np.sqrt(dist2[rows, k])) if with_distance else s
+    s, dist = _k.project_polyline(np.ascontiguousarray(poly, dtype=np.float64),
+                                  np.ascontiguousarray(cum, dtype=np.float64),
+                                  np.ascontiguousarray(np.asarray(pts, dtype=np.float64).reshape(-1, 2)))
+    return (s, dist) if with_distance else s
 
 
 class ADRRTStar(SamplingPlanner):
@@ -149,6 +143,8 @@ class ADRRTStar(SamplingPlanner):
             guide = np.vstack([guide, problem.goal])
         self.guide = guide
         self._cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(guide, axis=0).T))])
+        self._cum_list = self._cum.tolist()
+        self._guide_list = [tuple(p) for p in guide.tolist()]
         self.length_m = p.visibility_m or size / p.expansion_factor
         self._max_length = 2.0 * math.hypot(xmax - xmin, ymax - ymin)
         self.band_m = p.band_m if p.band_m is not None else step_m
@@ -169,21 +165,27 @@ class ADRRTStar(SamplingPlanner):
         self.pruned = 0
         self._region = self._make_region()
 
-    def _guide_point(self, s: float) -> np.ndarray:
-        s = min(max(s, 0.0), self._cum[-1])
-        return np.array([np.interp(s, self._cum, self.guide[:, 0]), np.interp(s, self._cum, self.guide[:, 1])])
+    def _guide_point(self, s: float) -> tuple[float, float]:
+        """The guide's point at arc length ``s`` (clamped to the guide), metres."""
+        cum, pts = self._cum_list, self._guide_list
+        s = min(max(s, 0.0), cum[-1])
+        i = min(max(bisect.bisect_right(cum, s) - 1, 0), len(cum) - 2)
+        span = cum[i + 1] - cum[i]
+        t = (s - cum[i]) / span if span > 0 else 0.0
+        (ax, ay), (bx, by) = pts[i], pts[i + 1]
+        return (ax + t * (bx - ax), ay + t * (by - ay))
 
     def _make_region(self) -> SectorRegion:
-        target = self._guide_point(self._s_apex + self.length_m)
-        d = target - self._apex
-        if np.hypot(*d) < 1e-9:
-            d = np.asarray(self._problem.goal) - self._apex
-        axis = math.atan2(d[1], d[0]) if np.hypot(*d) > 1e-12 else 0.0
-        s0, s1 = self._s_apex, min(self._s_apex + self.length_m, self._cum[-1])
-        inner = (self._cum > s0) & (self._cum < s1)
-        piece = np.vstack([self._guide_point(s0), self.guide[inner], self._guide_point(s1)])
-        region = SectorRegion((float(self._apex[0]), float(self._apex[1])), axis, self.length_m, self._angle,
-                              self.band_m, tuple(map(tuple, piece.tolist())))
+        tx, ty = self._guide_point(self._s_apex + self.length_m)
+        apex = (float(self._apex[0]), float(self._apex[1]))
+        dx, dy = tx - apex[0], ty - apex[1]
+        if math.hypot(dx, dy) < 1e-9:
+            dx, dy = self._problem.goal[0] - apex[0], self._problem.goal[1] - apex[1]
+        axis = math.atan2(dy, dx) if math.hypot(dx, dy) > 1e-12 else 0.0
+        s0, s1 = self._s_apex, min(self._s_apex + self.length_m, self._cum_list[-1])
+        inner = [p for c, p in zip(self._cum_list, self._guide_list) if s0 < c < s1]
+        piece = (self._guide_point(s0), *inner, self._guide_point(s1))
+        region = SectorRegion(apex, axis, self.length_m, self._angle, self.band_m, piece)
         self._history.append((self._samples_seen, region))
         return region
 

@@ -22,6 +22,10 @@ def shortcut(path: np.ndarray, checker: CollisionChecker) -> np.ndarray:
     path = np.asarray(path, dtype=float)
     if len(path) <= 2:
         return path.copy()
+    if hasattr(checker, "kernel_data"):  # the compiled checker: the same greedy rule in one call
+        from adrrt_sumo.planner import _kernels as _k
+
+        return path[_k.shortcut_indices(checker.kernel_data(), np.ascontiguousarray(path))]
     out = [path[0]]
     i = 0
     n = len(path)
