@@ -536,6 +536,37 @@ def shortcut_indices(cd, path):
     return keep[:count]
 
 
+@njit(cache=True)
+def sector_points(out, row0, u, apex_x, apex_y, axis_rad, length_m, half_angle_rad, band_m):
+    """Fill ``out[row0:row0 + k]`` with sector samples from ``u`` (3k uniforms in [0, 1): k radii,
+    then k angles, then k lateral shifts; see ``sampling.sample_sector``)."""
+    k = u.shape[0] // 3
+    half = min(half_angle_rad, math.pi)
+    ca = math.cos(axis_rad)
+    sa = math.sin(axis_rad)
+    for i in range(k):
+        r = length_m * math.sqrt(u[i])
+        phi = axis_rad + (2.0 * u[k + i] - 1.0) * half
+        lat = (2.0 * u[2 * k + i] - 1.0) * band_m
+        out[row0 + i, 0] = apex_x + r * math.cos(phi) - lat * sa
+        out[row0 + i, 1] = apex_y + r * math.sin(phi) + lat * ca
+
+
+@njit(cache=True)
+def polyline_points(out, row0, poly, cum, s):
+    """Fill ``out[row0:row0 + len(s)]`` with the points of ``poly`` at arc lengths ``s`` (increasing
+    ``cum``, clamped to the ends)."""
+    m = poly.shape[0]
+    for k in range(s.shape[0]):
+        v = min(max(s[k], cum[0]), cum[m - 1])
+        i = np.searchsorted(cum, v, side="right") - 1
+        i = min(max(i, 0), m - 2)
+        span = cum[i + 1] - cum[i]
+        t = (v - cum[i]) / span if span > 0 else 0.0
+        out[row0 + k, 0] = poly[i, 0] + t * (poly[i + 1, 0] - poly[i, 0])
+        out[row0 + k, 1] = poly[i, 1] + t * (poly[i + 1, 1] - poly[i, 1])
+
+
 _WARM = [False]
 
 
@@ -564,6 +595,8 @@ def warm_up() -> None:
     grid_astar(cd, 0.0, 0.0, 1.0, 10, 10, 1, 1, 8, 8, 1.0)
     project_polyline(samples, np.arange(4.0), samples)
     shortcut_indices(cd, samples)
+    sector_points(np.zeros((2, 2)), 0, np.full(6, 0.5), 0.0, 0.0, 0.0, 1.0, 0.5, 0.1)
+    polyline_points(np.zeros((2, 2)), 0, samples, np.arange(4.0), np.array([0.5, 2.5]))
     # and one short run of each planner, so the first timed run finds every code path warm
     from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
     from adrrt_sumo.planner.problem import PlanningProblem

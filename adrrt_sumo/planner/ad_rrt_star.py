@@ -37,7 +37,7 @@ import numpy as np
 from adrrt_sumo.planner import _kernels as _k
 from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
 from adrrt_sumo.planner.guide import grid_guide
-from adrrt_sumo.planner.sampling import sample_box, sample_informed, sample_near_path, sample_sector
+from adrrt_sumo.planner.sampling import sample_box, sample_informed, sample_near_path
 
 __all__ = ["ADRRTStar", "ADRRTStarParams", "SectorRegion", "project_on_polyline"]
 
@@ -141,7 +141,7 @@ class ADRRTStar(SamplingPlanner):
             self._guide_source = "straight line (grid A* found none)"
         if np.linalg.norm(guide[-1] - np.asarray(problem.goal)) > 1e-9:
             guide = np.vstack([guide, problem.goal])
-        self.guide = guide
+        self.guide = np.ascontiguousarray(guide, dtype=np.float64)
         self._cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(guide, axis=0).T))])
         self._cum_list = self._cum.tolist()
         self._guide_list = [tuple(p) for p in guide.tolist()]
@@ -210,24 +210,25 @@ class ADRRTStar(SamplingPlanner):
                 pts = sample_box(rng, k, self._problem.bounds)
             else:
                 n_guide = int(rng.binomial(k, self.params.guide_bias))
-                on_guide = self._guide_samples(rng, n_guide, r)
-                pts = np.vstack([on_guide, sample_sector(rng, k - len(on_guide), r.apex, r.axis_rad, r.length_m,
-                                                         r.half_angle_rad, r.band_m)])
+                pts = np.empty((k, 2))
+                self._guide_samples(rng, pts, n_guide)
+                _k.sector_points(pts, n_guide, rng.random(3 * (k - n_guide)), r.apex[0], r.apex[1], r.axis_rad,
+                                 r.length_m, r.half_angle_rad, r.band_m)
             region = r
         if self.record_samples:
             self.recorded.append((pts.copy(), region))
         self._samples_seen += k
         return pts
 
-    def _guide_samples(self, rng, k: int, region: SectorRegion) -> np.ndarray:
-        """Points on the region's guide piece, within two steps ahead of the tree's front (the farthest
-        arc length a node near the guide has reached), so the tree follows the guide."""
+    def _guide_samples(self, rng, out: np.ndarray, k: int) -> None:
+        """Fill ``out[:k]`` with points on the guide within two steps ahead of the tree's front (the
+        farthest arc length a node near the guide has reached), so the tree follows the guide."""
         if k == 0:
-            return np.zeros((0, 2))
-        end = min(self._s_apex + self.length_m, self._cum[-1])
+            return
+        end = min(self._s_apex + self.length_m, self._cum_list[-1])
         lo = min(max(self._s_front, self._s_apex), end)
         s = lo + rng.random(k) * (min(lo + 2 * self._step, end) - lo)
-        return np.column_stack([np.interp(s, self._cum, self.guide[:, 0]), np.interp(s, self._cum, self.guide[:, 1])])
+        _k.polyline_points(out, 0, self.guide, self._cum, s)
 
     # between batches -------------------------------------------------------------------------------------
     def _after_batch(self, tree, samples, accepted, best_cost, improved) -> None:
@@ -248,7 +249,7 @@ class ADRRTStar(SamplingPlanner):
             return
         new = accepted[accepted >= 0]
         if len(new):
-            s, dist = project_on_polyline(self.guide, self._cum, tree.X[new], with_distance=True)
+            s, dist = _k.project_polyline(self.guide, self._cum, tree.X[new])
             near_guide = dist <= 0.25 * self._step
             if near_guide.any():
                 self._s_front = max(self._s_front, float(s[near_guide].max()))

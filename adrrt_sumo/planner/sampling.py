@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 
+from adrrt_sumo.planner import _kernels as _k
+
 __all__ = ["sample_box", "sample_informed", "sample_sector", "sample_near_path"]
 
 
@@ -37,13 +39,10 @@ def sample_sector(rng: np.random.Generator, k: int, apex, axis_rad: float, lengt
                   half_angle_rad: float, band_m: float) -> np.ndarray:
     """Uniform (by area) in the circular sector at ``apex`` around direction ``axis_rad`` with radius
     ``length_m`` and half-angle ``half_angle_rad`` (0: a ray), widened sideways by up to ``band_m``."""
-    half = min(half_angle_rad, math.pi)
-    r = length_m * np.sqrt(rng.random(k))
-    phi = axis_rad + (2 * rng.random(k) - 1) * half
-    lateral = (2 * rng.random(k) - 1) * band_m
-    ux, uy = np.cos(phi), np.sin(phi)
-    return np.column_stack([apex[0] + r * ux - lateral * math.sin(axis_rad),
-                            apex[1] + r * uy + lateral * math.cos(axis_rad)])
+    out = np.empty((k, 2))
+    _k.sector_points(out, 0, rng.random(3 * k), float(apex[0]), float(apex[1]), float(axis_rad), float(length_m),
+                     float(half_angle_rad), float(band_m))
+    return out
 
 
 def sample_near_path(rng: np.random.Generator, k: int, path: np.ndarray, sigma_m: float) -> np.ndarray:
