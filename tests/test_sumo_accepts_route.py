@@ -49,3 +49,15 @@ def test_vehicle_drives_our_route_to_the_end(sumo_session, name, origin, destina
                 seen_edges.append(edge)
     assert arrived, f"ego did not arrive; last edges {seen_edges[-3:]}"
     assert tuple(seen_edges) == route.edges
+
+
+def test_libsumo_and_pyarrow_builds_match():
+    """libsumo warns on import (and two libarrow builds share the process) when the installed pyarrow
+    is not the Arrow release libsumo was built against; pyproject pins the pair."""
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", "import pyarrow, libsumo"], capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "might be incompatible" not in out.stdout + out.stderr, out.stdout
