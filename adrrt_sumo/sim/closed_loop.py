@@ -18,7 +18,7 @@ import json
 import math
 import os
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +39,7 @@ from adrrt_sumo.scenario import Scenario
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.sim.traffic import generate_background_traffic
 from adrrt_sumo.metrics.safety import CollisionLog, footprint_overlaps, gap_and_ttc
+from adrrt_sumo.metrics.summary import RunSummary
 from adrrt_sumo.trajectory.path import DrivePath, chaikin, resample, smooth_polyline
 from adrrt_sumo.trajectory.speed import IDM
 
@@ -47,51 +48,6 @@ __all__ = ["RunSummary", "prepare_run", "run_scenario", "EGO_ID"]
 EGO_ID = "ego"
 CONFLICT_HORIZON_S = 1.5  # how far ahead in time the ego keeps clear of where others may go
 CLEARANCE_M = 0.4  # lateral margin the local planner keeps to other vehicles' predicted boxes
-
-
-@dataclass
-class RunSummary:
-    """What a run reports (units in the names). ``outcome``: arrived, timeout, blocked, collision, error."""
-
-    scenario: str
-    driver: str
-    seed: int
-    outcome: str = "error"
-    reason: str = ""
-    arrived: bool = False
-    travel_time_s: float | None = None
-    distance_m: float = 0.0
-    route_length_m: float = 0.0
-    lane_changes: int = 0
-    turns_made: int = 0
-    turns_on_route: int = 0
-    collisions_sumo: int = 0
-    collisions_own: int = 0
-    min_gap_m: float | None = None
-    min_ttc_s: float | None = None
-    replans: int = 0
-    replans_failed: int = 0
-    planning_time_p50_ms: float | None = None
-    planning_time_p95_ms: float | None = None
-    planning_time_max_ms: float | None = None
-    nodes_per_plan_mean: float | None = None
-    path_cost_mean_m: float | None = None
-    max_curvature_per_m: float = 0.0
-    max_lat_accel_mps2: float = 0.0
-    sim_time_s: float = 0.0
-    wall_time_s: float = 0.0
-    steps: int = 0
-    ego_sim_time_s: float = 0.0
-    ego_wall_time_s: float = 0.0
-    vehicles_mean: float = 0.0
-    collision_events: list = field(default_factory=list)
-
-    def to_dict(self) -> dict[str, Any]:
-        d = asdict(self)
-        for k, v in d.items():
-            if isinstance(v, float) and not math.isfinite(v):
-                d[k] = None
-        return d
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,55 @@
+"""A closed-loop run's summary: what ``adrrt run`` writes to ``summary.json`` and a sweep stores as
+one row (units in the names)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+__all__ = ["RunSummary"]
+
+
+@dataclass
+class RunSummary:
+    """What a run reports (units in the names). ``outcome``: arrived, timeout, blocked, collision, error."""
+
+    scenario: str
+    driver: str
+    seed: int
+    outcome: str = "error"
+    reason: str = ""
+    arrived: bool = False
+    travel_time_s: float | None = None
+    distance_m: float = 0.0
+    route_length_m: float = 0.0
+    lane_changes: int = 0
+    turns_made: int = 0
+    turns_on_route: int = 0
+    collisions_sumo: int = 0
+    collisions_own: int = 0
+    min_gap_m: float | None = None
+    min_ttc_s: float | None = None
+    replans: int = 0
+    replans_failed: int = 0
+    planning_time_p50_ms: float | None = None
+    planning_time_p95_ms: float | None = None
+    planning_time_max_ms: float | None = None
+    nodes_per_plan_mean: float | None = None
+    path_cost_mean_m: float | None = None
+    max_curvature_per_m: float = 0.0
+    max_lat_accel_mps2: float = 0.0
+    sim_time_s: float = 0.0
+    wall_time_s: float = 0.0
+    steps: int = 0
+    ego_sim_time_s: float = 0.0
+    ego_wall_time_s: float = 0.0
+    vehicles_mean: float = 0.0
+    collision_events: list = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        for k, v in d.items():
+            if isinstance(v, float) and not math.isfinite(v):
+                d[k] = None
+        return d
