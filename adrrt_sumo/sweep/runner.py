@@ -5,7 +5,9 @@ Layout of the output folder::
 
     sweep.json              the sweep's definition and its run matrix (parameters per run id)
     results/RUN_ID.parquet  one row per finished run (a parquet dataset: pandas.read_parquet("results"))
-    runs/RUN_ID/            the run's own outputs (summary.json, trajectory.csv, fcd.xml, path.png)
+    runs/RUN_ID/            the run's own outputs (run.log, summary.json, trajectory.csv, fcd.xml, path.png)
+
+Every row file has the same columns and types (``_column_types``), so the folder reads as one dataset.
 """
 
 from __future__ import annotations
@@ -14,7 +16,6 @@ import json
 import os
 import platform
 import socket
-import subprocess
 import sys
 import time
 from dataclasses import dataclass
@@ -25,6 +26,7 @@ from typing import Any
 import pandas as pd
 
 from adrrt_sumo.sweep.executors import Executor
+from adrrt_sumo.sweep.launch import launch_run
 from adrrt_sumo.sweep.spec import RunSpec, SweepError, SweepSpec
 
 __all__ = ["execute_run", "run_sweep", "load_results", "SweepOutcome", "TIMING_COLUMNS"]
@@ -44,45 +46,79 @@ def _versions() -> str:
 
 
 def execute_run(job: tuple[RunSpec, str]) -> dict[str, Any]:
-    """Run one closed-loop run in its own process and return its row (never raises for a failed run)."""
+    """Run one closed-loop run in its own process (``launch.launch_run``) and return its row (never
+    raises for a failed run)."""
     run, out_dir = job
     run_dir = Path(out_dir) / "runs" / run.run_id
-    cmd = [sys.executable, "-m", "adrrt_sumo.cli", "run", run.scenario, "--planner", run.planner,
-           "--seed", str(run.seed), "--out", str(run_dir),
-           "--set", f"traffic.density_veh_per_h_per_km={run.density_veh_per_h_per_km!r}"]
+    argv = ["run", run.scenario, "--planner", run.planner, "--seed", str(run.seed), "--out", str(run_dir),
+            "--set", f"traffic.density_veh_per_h_per_km={run.density_veh_per_h_per_km!r}"]
     for key, value in run.overrides:
-        cmd += ["--set", f"{key}={json.dumps(value)}"]
+        argv += ["--set", f"{key}={json.dumps(value)}"]
     timeout = float(os.environ.get("ADRRT_RUN_TIMEOUT_S", "600"))
     t0 = time.perf_counter()
     row: dict[str, Any] = {"run_id": run.run_id, **{k: v for k, v in run.params.items() if k != "overrides"},
                            "overrides": json.dumps(dict(run.overrides), sort_keys=True)}
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    except subprocess.TimeoutExpired:
+    summary_path = run_dir / "summary.json"
+    summary_path.unlink(missing_ok=True)  # a retried run must not report an earlier attempt's summary
+    ended = launch_run(argv, run_dir, timeout)
+    if ended.exit_code is None:
         row.update(status="failed", failure=f"timeout after {timeout:g} s")
+    elif ended.exit_code < 0:
+        row.update(status="failed", failure=f"run process killed by signal {-ended.exit_code}")
+    elif ended.exit_code == 2 or not summary_path.exists():
+        row.update(status="failed", failure=(ended.last_line or f"exit code {ended.exit_code}, no output")[:300])
     else:
-        summary_path = run_dir / "summary.json"
-        if proc.returncode < 0:
-            row.update(status="failed", failure=f"run process killed by signal {-proc.returncode}")
-        elif proc.returncode == 2 or not summary_path.exists():
-            last = (proc.stderr.strip().splitlines() or ["no output"])[-1]
-            row.update(status="failed", failure=last[:300])
-        else:
-            summary = json.loads(summary_path.read_text())
-            summary.pop("collision_events", None)
-            summary.pop("seed", None)
-            row.update({k: v for k, v in summary.items() if k not in row})
-            row["status"] = "failed" if summary.get("outcome") == "error" else "ok"
-            row["failure"] = summary.get("reason", "") if row["status"] == "failed" else ""
+        summary = json.loads(summary_path.read_text())
+        summary.pop("collision_events", None)
+        summary.pop("seed", None)
+        row.update({k: v for k, v in summary.items() if k not in row})
+        row["status"] = "failed" if summary.get("outcome") == "error" else "ok"
+        row["failure"] = summary.get("reason", "") if row["status"] == "failed" else ""
     row.update(run_wall_s=round(time.perf_counter() - t0, 3), host=socket.gethostname(), versions=_versions(),
                python=platform.python_version(), finished_at=time.strftime("%Y-%m-%dT%H:%M:%S"))
     return row
 
 
+def _column_types() -> dict[str, str]:
+    """Every column a row can have and its type, so that all files of the results dataset share one
+    schema (a run whose summary lacks a value, or a failed run with no summary at all, stores nulls)."""
+    from dataclasses import fields
+
+    from adrrt_sumo.metrics.summary import RunSummary
+
+    kinds = {"str": "string", "bool": "bool_", "int": "int64"}
+    types = {"run_id": "string", "scenario": "string", "density_veh_per_h_per_km": "float64", "seed": "int64",
+             "planner": "string", "overrides": "string"}
+    for f in fields(RunSummary):
+        kind = str(f.type).split(" | ")[0]
+        if f.name not in types and f.name not in ("collision_events",):
+            if kind in kinds:
+                types[f.name] = kinds[kind]
+            elif kind == "float":
+                types[f.name] = "float64"
+    types.update(status="string", failure="string", run_wall_s="float64", host="string", versions="string",
+                 python="string", finished_at="string")
+    return types
+
+
+def _row_table(row: dict[str, Any]):
+    import pyarrow as pa
+
+    types = _column_types()
+    fields_ = [pa.field(name, getattr(pa, kind)()) for name, kind in types.items()]
+    for name, value in row.items():  # a column this version does not know: its type as given
+        if name not in types:
+            fields_.append(pa.field(name, pa.array([value]).type if value is not None else pa.string()))
+    schema = pa.schema(fields_)
+    return pa.Table.from_pylist([{f.name: row.get(f.name) for f in fields_}], schema=schema)
+
+
 def _write_row(results_dir: Path, row: dict[str, Any]) -> None:
+    import pyarrow.parquet as pq
+
     path = results_dir / f"{row['run_id']}.parquet"
     tmp = results_dir / f".{row['run_id']}.parquet.tmp"
-    pd.DataFrame([row]).to_parquet(tmp, index=False)
+    pq.write_table(_row_table(row), tmp)
     os.replace(tmp, path)
 
 
