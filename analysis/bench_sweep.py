@@ -1,7 +1,7 @@
 """Sweep executors side by side: the same sweep (8 runs by default) on 1 local worker, 2 local workers, and a local
 Dask cluster of 2 workers, one after the other in this one run.
 
-Usage: ``python analysis/bench_sweep.py [--seeds 2] [--out results/bench_sweep]``
+Usage: ``python analysis/bench_sweep.py [--seeds 2] [--rounds 2] [--out results/bench_sweep]``
 
 Targets (issue 5): 2 local workers take at most 0.55 x the 1-worker time; the Dask cluster at most 5 %
 more than the 2-worker local pool. Each configuration writes into its own fresh folder, so nothing is
@@ -54,6 +54,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=str(ROOT / "results" / "bench_sweep"))
     parser.add_argument("--seeds", type=int, default=2, help="seeds per cell (runs = 4 x seeds)")
+    parser.add_argument("--rounds", type=int, default=2, help="repeats of the three configurations, order alternating")
     args = parser.parse_args()
     out = Path(args.out)
     if out.exists():
@@ -69,17 +70,26 @@ def main() -> None:
     """))
     spec = load_sweep(sweep)
     print(f"# {describe('eclipse-sumo', 'numba', 'dask', 'distributed')}")
-    print(f"# python analysis/bench_sweep.py --seeds {args.seeds}  ({len(spec.runs())} runs: arterial_left_turn x 2 "
+    print(f"# python analysis/bench_sweep.py --seeds {args.seeds} --rounds {args.rounds}  ({len(spec.runs())} runs: arterial_left_turn x 2 "
           f"densities x {args.seeds} seeds x 2 planners)")
-    times = {}
-    for label, make in (("local, 1 worker", lambda: LocalExecutor(1)), ("local, 2 workers", lambda: LocalExecutor(2)),
-                        ("Dask local cluster, 2 workers", lambda: DaskExecutor(local_workers=2))):
-        executor = make()
-        t = time.perf_counter()
-        outcome = run_sweep(spec, out / label.replace(" ", "_").replace(",", ""), executor, progress=False)
-        times[label] = time.perf_counter() - t
-        executor.close()
-        print(f"{label:<30} {times[label]:7.1f} s  ({outcome.ran} runs, {outcome.failed} failed)")
+    configs = {"local, 1 worker": lambda: LocalExecutor(1), "local, 2 workers": lambda: LocalExecutor(2),
+               "Dask local cluster, 2 workers": lambda: DaskExecutor(local_workers=2)}
+    # rounds alternate the order (A B C, C B A, ...) so a drift in this shared machine's speed falls
+    # on every configuration alike; the figures are sums over rounds
+    times = {label: 0.0 for label in configs}
+    order = list(configs)
+    for rnd in range(args.rounds):
+        for label in (order if rnd % 2 == 0 else order[::-1]):
+            executor = configs[label]()
+            folder = out / f"round{rnd}" / label.replace(" ", "_").replace(",", "")
+            t = time.perf_counter()
+            outcome = run_sweep(spec, folder, executor, progress=False)
+            took = time.perf_counter() - t
+            executor.close()
+            times[label] += took
+            print(f"round {rnd}: {label:<30} {took:7.1f} s  ({outcome.ran} runs, {outcome.failed} failed)")
+    for label, total in times.items():
+        print(f"{label:<30} {total:7.1f} s over {args.rounds} round(s)")
     ratio = machine_parallel_ratio()
     print(f"this machine: two CPU-bound processes side by side take {ratio:.2f} x the time of running them one "
           f"after the other (the floor for the 2-worker ratio below)")

@@ -126,6 +126,38 @@ def test_killed_sweep_keeps_completed_rows_and_resumes(tmp_path):
     assert all(final.set_index("run_id").finished_at[k] == v for k, v in first.items())  # untouched
 
 
+def test_a_run_process_killed_mid_sweep_is_a_failed_row_and_retry_completes(tmp_path):
+    sweep = write_sweep(tmp_path, densities=(0.0,), seeds=3, planners=("sumo",))
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", "sweep", str(sweep), "--out", str(out),
+                             "--workers", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    deadline = time.time() + 300
+    victim = None
+    while time.time() < deadline and victim is None:
+        for pid_file in (out / "runs").glob("*/run.pid") if (out / "runs").exists() else ():
+            try:
+                victim = (pid_file.parent.name, int(pid_file.read_text()))
+            except (OSError, ValueError):  # being written or already gone
+                continue
+            break
+        time.sleep(0.05)
+    assert victim is not None, "no run process appeared"
+    os.kill(victim[1], signal.SIGKILL)
+    stdout, stderr = proc.communicate(timeout=300)
+    assert proc.returncode == 1, stderr
+    df = load_results(out).set_index("run_id")
+    assert len(df) == 3
+    assert df.loc[victim[0], "status"] == "failed" and "signal 9" in df.loc[victim[0], "failure"]
+    assert (df.drop(index=victim[0]).status == "ok").all()
+    finished = df.finished_at.to_dict()
+    retry = adrrt("sweep", str(sweep), "--out", str(out), "--retry-failed")
+    assert retry.returncode == 0 and "2 already done, 1 run now (0 failed)" in retry.stdout
+    after = load_results(out).set_index("run_id")
+    assert (after.status == "ok").all()
+    assert all(after.finished_at[k] == v for k, v in finished.items() if k != victim[0])
+
+
 def test_a_failing_run_is_a_failed_row_and_the_rest_complete(tmp_path):
     sweep = write_sweep(tmp_path, densities=(0.0,), seeds=1, planners=("sumo",), scenarios=("short", "broken"))
     out = tmp_path / "out"
@@ -164,3 +196,16 @@ def test_bad_sweep_files(tmp_path):
         lines = res.stderr.strip().splitlines()
         assert res.returncode == 2 and len(lines) == 1 and culprit in lines[0], (name, res.stderr)
         assert "Traceback" not in res.stderr
+
+
+def test_results_folder_reads_as_one_parquet_dataset(tmp_path):
+    """A failed run (no summary) and runs with and without a TTC share one schema, so pandas reads the
+    folder directly, not only through load_results."""
+    sweep = write_sweep(tmp_path, densities=(0.0,), seeds=1, planners=("sumo",), scenarios=("short", "broken"))
+    out = tmp_path / "out"
+    assert adrrt("sweep", str(sweep), "--out", str(out), "--workers", "2").returncode == 1
+    direct = pd.read_parquet(out / "results").sort_values("run_id").reset_index(drop=True)
+    loaded = load_results(out).sort_values("run_id").reset_index(drop=True)
+    assert len(direct) == 2 and list(direct.columns) == list(loaded.columns)
+    assert direct.min_ttc_s.dtype.kind == "f" and direct.travel_time_s.dtype.kind == "f"
+    assert sorted(direct.status) == ["failed", "ok"]

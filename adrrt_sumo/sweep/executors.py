@@ -1,8 +1,8 @@
 """Where a sweep's runs execute. The sweep hands each executor a function and its arguments and gets
 results back as they complete; it does not know which executor it has.
 
-Every run starts its own ``adrrt run`` process (libsumo allows one simulation per process), so an
-executor only decides how many run at once and on which machine.
+Every run gets its own ``adrrt run`` process (libsumo allows one simulation per process; see
+``launch``), so an executor only decides how many run at once and on which machine.
 """
 
 from __future__ import annotations
@@ -11,6 +11,8 @@ import os
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from typing import Any, Protocol
+
+from adrrt_sumo.sweep.launch import start_warm_server
 
 __all__ = ["Executor", "LocalExecutor", "DaskExecutor", "make_executor"]
 
@@ -27,12 +29,14 @@ class Executor(Protocol):
 
 
 class LocalExecutor:
-    """``workers`` runs at a time on this machine (default: its cores)."""
+    """``workers`` runs at a time on this machine (default: its cores). Starting one loads the warm
+    server the runs fork from (see ``launch``)."""
 
     def __init__(self, workers: int | None = None) -> None:
         self.workers = max(1, workers or os.cpu_count() or 1)
         self.description = f"local pool, {self.workers} worker(s)"
         self._pool = ThreadPoolExecutor(self.workers)
+        start_warm_server()
 
     def map_unordered(self, fn, items):
         futures = {self._pool.submit(fn, item): item for item in items}
@@ -48,7 +52,8 @@ class LocalExecutor:
 
 class DaskExecutor:
     """A Dask distributed cluster: an existing scheduler (``address``) or a local cluster of
-    ``local_workers`` processes. Needs the ``dask`` extra, imported only here."""
+    ``local_workers`` processes. Needs the ``dask`` extra, imported only here. Starting one loads every
+    worker's warm server."""
 
     def __init__(self, address: str | None = None, local_workers: int | None = None) -> None:
         try:
@@ -62,11 +67,23 @@ class DaskExecutor:
             self._client = Client(address, timeout="20s")
             self.description = f"Dask cluster at {address}"
         else:
-            self._cluster = LocalCluster(n_workers=local_workers or 1, threads_per_worker=1, processes=True,
-                                         dashboard_address=None, silence_logs=40)
+            import dask
+
+            # non-daemonic worker processes may fork each run from a warm server (see ``launch``); on an
+            # existing cluster, set distributed.worker.daemon: false in its config for the same.
+            # runs are whole processes that a worker only waits on: its task profiler (a stack sample
+            # every 10 ms) and frequent monitors would take CPU from the runs on a small machine
+            quiet = {"distributed.worker.daemon": False, "distributed.worker.profile.enabled": False,
+                     "distributed.admin.system-monitor.gil.enabled": False,
+                     "distributed.admin.system-monitor.interval": "2s",
+                     "distributed.worker.memory.monitor-interval": "1s"}
+            with dask.config.set(quiet):
+                self._cluster = LocalCluster(n_workers=local_workers or 1, threads_per_worker=1, processes=True,
+                                             dashboard_address=None, silence_logs=40)
             self._client = Client(self._cluster)
             self.description = f"local Dask cluster, {local_workers or 1} worker(s)"
         self.workers = sum(w.get("nthreads", 1) for w in self._client.scheduler_info()["workers"].values()) or 1
+        self._client.run(start_warm_server)  # every worker loads its warm server now, side by side
 
     def map_unordered(self, fn, items):
         from distributed import as_completed as dask_completed
