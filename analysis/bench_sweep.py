@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import shutil
+import statistics
 import sys
 import textwrap
 import time
@@ -21,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from adrrt_sumo.sweep.executors import DaskExecutor, LocalExecutor  # noqa: E402
-from adrrt_sumo.sweep.runner import run_sweep  # noqa: E402
+from adrrt_sumo.sweep.runner import load_results, run_sweep  # noqa: E402
 from adrrt_sumo.sweep.spec import load_sweep  # noqa: E402
 from analysis.machine import describe  # noqa: E402
 
@@ -75,28 +76,41 @@ def main() -> None:
     configs = {"local, 1 worker": lambda: LocalExecutor(1), "local, 2 workers": lambda: LocalExecutor(2),
                "Dask local cluster, 2 workers": lambda: DaskExecutor(local_workers=2)}
     # rounds alternate the order (A B C, C B A, ...) so a drift in this shared machine's speed falls
-    # on every configuration alike; the figures are sums over rounds
+    # on every configuration alike; the figures are sums over rounds. Each round also measures the
+    # machine's own floor: two CPU-bound processes side by side over one after the other.
     times = {label: 0.0 for label in configs}
+    setup = {label: 0.0 for label in configs}
+    run_sum = {label: 0.0 for label in configs}
+    floors = []
     order = list(configs)
     for rnd in range(args.rounds):
         for label in (order if rnd % 2 == 0 else order[::-1]):
-            executor = configs[label]()
+            t = time.perf_counter()
+            executor = configs[label]()  # a Dask cluster's start and every worker's warm server
+            setup[label] += time.perf_counter() - t
             folder = out / f"round{rnd}" / label.replace(" ", "_").replace(",", "")
             t = time.perf_counter()
             outcome = run_sweep(spec, folder, executor, progress=False)
             took = time.perf_counter() - t
             executor.close()
             times[label] += took
+            run_sum[label] += float(load_results(folder).run_wall_s.sum())
             print(f"round {rnd}: {label:<30} {took:7.1f} s  ({outcome.ran} runs, {outcome.failed} failed)")
-    for label, total in times.items():
-        print(f"{label:<30} {total:7.1f} s over {args.rounds} round(s)")
-    ratio = machine_parallel_ratio()
-    print(f"this machine: two CPU-bound processes side by side take {ratio:.2f} x the time of running them one "
-          f"after the other (the floor for the 2-worker ratio below)")
-    one, two, dask = times.values()
-    print(f"2 workers / 1 worker: {two / one:.2f} (target <= 0.55); Dask / local 2 workers: {dask / two:.3f} "
-          f"(target <= 1.05)")
-
+        floors.append(machine_parallel_ratio())
+        print(f"round {rnd}: machine floor (two CPU-bound processes side by side / one after the other) "
+              f"{floors[-1]:.2f}")
+    print()
+    print(f"{'configuration':<30} {'sweep s':>8} {'set-up s':>9} {'sum of run walls s':>19}")
+    for label in configs:
+        print(f"{label:<30} {times[label]:8.1f} {setup[label]:9.1f} {run_sum[label]:19.1f}")
+    one, two, dask = (times[k] for k in configs)
+    l1, l2, _ = configs
+    print(f"\n2 workers / 1 worker: {two / one:.2f} (target <= 0.55); machine floor over the same rounds "
+          f"{statistics.mean(floors):.2f} (min {min(floors):.2f}, max {max(floors):.2f})")
+    print(f"  of which: a run takes {run_sum[l2] / run_sum[l1]:.2f} x as long beside another as alone; the pool "
+          f"keeps its 2 workers {run_sum[l2] / (2 * two):.0%} busy")
+    print(f"Dask / local 2 workers: {dask / two:.3f} (target <= 1.05); with set-up: "
+          f"{(dask + setup[order[2]]) / (two + setup[l2]):.3f}")
 
 if __name__ == "__main__":
     main()
