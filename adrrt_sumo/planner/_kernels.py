@@ -21,6 +21,12 @@ __all__ = ["point_free", "segment_free", "segments_free_from", "extend_tree", "p
 
 _EPS = 1e-9
 
+# The helpers the core calls per sample and per candidate edge are compiled without numba's reference
+# counting: they read and write arrays they are given but never create one, and with counting every
+# call increfs and decrefs each array argument (15 for the checker's tuple), measured at ~200 ns a call
+# against ~30 ns without (analysis/bench_kernels.py).
+_leaf = njit(cache=True, _nrt=False)
+
 
 @njit(cache=True, inline="always")
 def _parity(ax, ay, bx, by, lo, hi, x, y):
@@ -35,7 +41,7 @@ def _parity(ax, ay, bx, by, lo, hi, x, y):
     return inside
 
 
-@njit(cache=True)
+@_leaf
 def point_free(cd, x, y):
     """True when (x, y) lies in the space and outside every obstacle (points on an edge are rare;
     the crossing rule decides them)."""
@@ -83,7 +89,7 @@ def _seg_edge_hit(px, py, qx, qy, x1, y1, x2, y2):
     return d3 * d4 <= 0
 
 
-@njit(cache=True)
+@_leaf
 def segment_free(cd, px, py, qx, qy):
     """True when the closed segment p-q touches no edge (endpoints are assumed valid states)."""
     bounds, grid, cell_state, ax, ay, bx, by, cep, cei, cpp, cpi, pep, sp, cspace, stamp = cd
@@ -145,7 +151,7 @@ def _tcell(tg, x, y):
     return i, j
 
 
-@njit(cache=True)
+@_leaf
 def _nearest(X, alive, cell_head, cell_next, tg, x, y):
     ncx = int(tg[3])
     ncy = int(tg[4])
@@ -181,7 +187,7 @@ def _nearest(X, alive, cell_head, cell_next, tg, x, y):
     return best
 
 
-@njit(cache=True)
+@_leaf
 def _detach(first_child, next_sibling, parent, node):
     p = parent[node]
     if p < 0:
@@ -199,14 +205,14 @@ def _detach(first_child, next_sibling, parent, node):
     next_sibling[node] = -1
 
 
-@njit(cache=True)
+@_leaf
 def _attach(first_child, next_sibling, parent, node, p):
     parent[node] = p
     next_sibling[node] = first_child[p]
     first_child[p] = node
 
 
-@njit(cache=True)
+@_leaf
 def _propagate(cost, first_child, next_sibling, stack, root, delta):
     top = 0
     c = first_child[root]
