@@ -182,9 +182,11 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
+    from adrrt_sumo.report.benchmark import is_benchmark, write_benchmark_report
     from adrrt_sumo.sweep.report import write_report
 
-    path = write_report(args.results, args.out)
+    # a sweep's results folder, or a planner benchmark's (analysis/table1.py writes one)
+    path = (write_benchmark_report if is_benchmark(args.results) else write_report)(args.results, args.out)
     print(f"report written to {path}")
     return 0
 

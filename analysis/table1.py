@@ -7,12 +7,14 @@ solution, or at ``--max-time`` seconds (default 5), whichever comes first. Run k
 for both planners; the scenario files are ``scenarios/paper/*.json`` (seed 0 layouts, 100 m x 100 m).
 Columns: No. of nodes (mean alive tree nodes at the stop), Time taken (mean s), Total path cost (sum over
 the runs, m), Average path cost (m), success rate, mean cost / optimum (visibility-graph oracle). Writes
-``table1.csv`` and ``table1.md`` into ``--out``, with the machine and the command.
+``table1.csv``, ``table1.md``, ``table1_runs.csv`` and ``benchmark.json`` into ``--out``, with the machine
+and the command; ``adrrt report OUT --out REPORT`` reports it like a sweep.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from pathlib import Path
 
@@ -110,6 +112,11 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     summary.to_csv(out / "table1.csv", index=False)
     df.to_csv(out / "table1_runs.csv", index=False)
+    termination = (f"{args.after_first} samples after the first solution or {args.max_time:g} s; seeds "
+                   f"0..{args.runs - 1} (seed k for run k, both planners)")
+    (out / "benchmark.json").write_text(json.dumps({  # makes the folder readable by `adrrt report`
+        "name": "Table I (scenarios/paper)", "runs_file": "table1_runs.csv", "command": cmd,
+        "machine": describe("numpy", "numba"), "termination": termination}, indent=1) + "\n")
     text = markdown(summary, header)
     (out / "table1.md").write_text(text)
     print(text)

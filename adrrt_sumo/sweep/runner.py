@@ -127,7 +127,8 @@ def load_results(out_dir: str | os.PathLike[str]) -> pd.DataFrame:
     results = Path(out_dir) / "results"
     files = sorted(results.glob("*.parquet"))
     if not files:
-        raise SweepError(f"no results in {results}")
+        raise SweepError(f"no results in {results} (neither a sweep folder nor a planner benchmark with "
+                         f"benchmark.json)")
     return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
 
 
