@@ -1,4 +1,5 @@
-"""Reliability of the closed loop: every shipped scenario over many seeds, each run in its own process.
+"""Reliability of the closed loop: every shipped scenario over many seeds, each run in its own process
+(forked from a warm server, as in sweeps: ``adrrt_sumo.sweep.launch``).
 
 Usage: ``python analysis/reliability.py [--seeds 20] [--workers 2] [--planner ad-rrt-star] [--out results/reliability]``
 
@@ -10,7 +11,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -18,6 +18,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from adrrt_sumo.sweep.launch import launch_run  # noqa: E402
 from analysis.machine import describe  # noqa: E402
 
 SCENARIOS = ["arterial_overtake", "arterial_left_turn", "grid_three_turns", "grid_dense", "drt_trip"]
@@ -25,8 +26,9 @@ SCENARIOS = ["arterial_overtake", "arterial_left_turn", "grid_three_turns", "gri
 
 def one(scenario: str, seed: int, planner: str, out: Path) -> dict:
     run_dir = out / f"{scenario}-{planner}-seed{seed}"
-    subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "run", str(ROOT / "scenarios" / f"{scenario}.toml"),
-                    "--planner", planner, "--seed", str(seed), "--out", str(run_dir)], capture_output=True, text=True)
+    (run_dir / "summary.json").unlink(missing_ok=True)
+    launch_run(["run", str(ROOT / "scenarios" / f"{scenario}.toml"), "--planner", planner, "--seed", str(seed),
+                "--out", str(run_dir)], run_dir, timeout_s=1800.0)
     try:
         return json.loads((run_dir / "summary.json").read_text())
     except (OSError, json.JSONDecodeError) as exc:

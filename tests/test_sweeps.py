@@ -158,6 +158,17 @@ def test_a_run_process_killed_mid_sweep_is_a_failed_row_and_retry_completes(tmp_
     assert all(after.finished_at[k] == v for k, v in finished.items() if k != victim[0])
 
 
+def test_a_run_over_its_time_limit_is_killed_and_a_failed_row(tmp_path):
+    sweep = write_sweep(tmp_path, densities=(0.0,), seeds=1, planners=("sumo",))
+    sweep.write_text(sweep.read_text().replace("timeout_s = 300.0", "timeout_s = 0.3"))
+    out = tmp_path / "out"
+    res = adrrt("sweep", str(sweep), "--out", str(out))
+    assert res.returncode == 1, res.stderr
+    row = load_results(out).iloc[0]
+    assert row.status == "failed" and row.failure == "timeout after 0.3 s"
+    assert not list((out / "runs").glob("*/run.pid"))  # the run's process is gone
+
+
 def test_a_failing_run_is_a_failed_row_and_the_rest_complete(tmp_path):
     sweep = write_sweep(tmp_path, densities=(0.0,), seeds=1, planners=("sumo",), scenarios=("short", "broken"))
     out = tmp_path / "out"
