@@ -18,23 +18,14 @@ import numpy as np
 import pandas as pd
 
 from adrrt_sumo.errors import AdrrtError
+from adrrt_sumo.report.stats import ci95
 
-__all__ = ["is_benchmark", "load_benchmark", "benchmark_table", "write_benchmark_report", "ci95"]
+__all__ = ["is_benchmark", "load_benchmark", "benchmark_table", "write_benchmark_report"]
 
 REQUIRED = ("scenario", "planner", "seed", "solved", "nodes", "time_s", "time_to_first_s", "cost_m", "optimum_m")
 # plotted column -> (label, unit)
 PLOTTED = {"nodes": ("tree nodes", ""), "time_s": ("time taken", "s"), "time_to_first_ms": ("time to first", "ms"),
            "cost_over_optimum": ("path cost / optimum", "")}
-
-
-def ci95(values) -> tuple[float, float, float]:
-    """Mean and a 95 % interval (normal approximation of the mean's sampling error); NaNs ignored."""
-    v = pd.Series(values, dtype=float).dropna()
-    if len(v) == 0:
-        return math.nan, math.nan, math.nan
-    m = float(v.mean())
-    half = 1.96 * float(v.std(ddof=1)) / math.sqrt(len(v)) if len(v) > 1 else 0.0
-    return m, m - half, m + half
 
 
 def is_benchmark(folder: str | os.PathLike[str]) -> bool:

@@ -5,19 +5,20 @@ Not ``adrrt_sumo.cli``: a run's process re-runs the sweep's main module (multipr
 the name ``__mp_main__``), and that is the CLI when the sweep was started with ``python -m
 adrrt_sumo.cli``; had the server imported it, runpy would warn on every run."""
 
+import importlib
 import os
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 
-import adrrt_sumo.sim.closed_loop  # noqa: E402,F401
-import pandas  # noqa: E402,F401 - trajectory.csv
-from adrrt_sumo.planner import _kernels  # noqa: E402
-
+for _name in ("adrrt_sumo.sim.closed_loop", "pandas"):  # the run itself; pandas writes trajectory.csv
+    importlib.import_module(_name)
 try:
-    import adrrt_sumo.report.plots  # noqa: F401
+    from adrrt_sumo.report.plots import pyplot
 
-    adrrt_sumo.report.plots.pyplot()
+    pyplot()
 except Exception:  # noqa: BLE001 - matplotlib is optional; a run without it skips its plot
     pass
+
+from adrrt_sumo.planner import _kernels  # noqa: E402
 
 _kernels.warm_up()

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from adrrt_sumo.report.stats import ci95
 from adrrt_sumo.sweep.runner import load_results
 
 __all__ = ["summary_table", "write_report", "markdown_table", "METRICS"]
@@ -25,16 +26,6 @@ METRICS = {
 }
 
 
-def _ci95(values: pd.Series) -> tuple[float, float, float]:
-    """Mean and a 95 % interval (normal approximation of the mean's sampling error)."""
-    v = values.dropna().astype(float)
-    if len(v) == 0:
-        return math.nan, math.nan, math.nan
-    m = float(v.mean())
-    half = 1.96 * float(v.std(ddof=1)) / math.sqrt(len(v)) if len(v) > 1 else 0.0
-    return m, m - half, m + half
-
-
 def summary_table(df: pd.DataFrame) -> pd.DataFrame:
     """One row per (scenario, planner, density): success rate, collisions, travel time mean and 95 %
     interval over seeds, planning time p50/p95, nodes per plan, path cost, minimum gap and TTC, lane
@@ -43,7 +34,7 @@ def summary_table(df: pd.DataFrame) -> pd.DataFrame:
     for (scenario, planner, density), g in df.groupby(["scenario", "planner", "density_veh_per_h_per_km"]):
         ok = g[g.status == "ok"]
         arrived = ok[ok.get("arrived", pd.Series(dtype=bool)).fillna(False).astype(bool)] if "arrived" in ok else ok
-        tt, lo, hi = _ci95(arrived["travel_time_s"]) if "travel_time_s" in arrived else (math.nan,) * 3
+        tt, lo, hi = ci95(arrived["travel_time_s"]) if "travel_time_s" in arrived else (math.nan,) * 3
         coll = int(ok.get("collisions_sumo", pd.Series(dtype=float)).fillna(0).sum() +
                    ok.get("collisions_own", pd.Series(dtype=float)).fillna(0).sum())
         rows.append({
@@ -76,7 +67,7 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
             for planner, gp in g.groupby("planner"):
                 if col not in gp or gp[col].isna().all():
                     continue
-                stats = [(d, *_ci95(gd[col])) for d, gd in gp.groupby("density_veh_per_h_per_km")]
+                stats = [(d, *ci95(gd[col])) for d, gd in gp.groupby("density_veh_per_h_per_km")]
                 d, m, lo, hi = (np.array(x, dtype=float) for x in zip(*stats))
                 ax.plot(d, m, marker="o", label=planner)
                 ax.fill_between(d, lo, hi, alpha=0.2)
