@@ -144,10 +144,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 0 if summary.outcome == "arrived" and not (summary.collisions_sumo or summary.collisions_own) else 1
 
 
+DEMO_SCENARIO = "grid_three_turns"  # on the shipped default network (sumo_nets/index.toml)
+
+
 def _cmd_demo(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    args.scenario = str(Path(__file__).resolve().parents[1] / "scenarios" / "arterial_overtake.toml")
+    args.scenario = str(Path(__file__).resolve().parents[1] / "scenarios" / f"{DEMO_SCENARIO}.toml")
     args.set = None
     args.planner = None
     args.seed = None
@@ -253,8 +256,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, metavar="REPORT_DIR")
     p.set_defaults(func=_cmd_report)
 
-    p = sub.add_parser("demo", help="the default scenario end to end (lane changes on the arterial), with the "
-                                    "SUMO-driver baseline")
+    p = sub.add_parser("demo", help="the default scenario end to end (three turns through traffic on the default "
+                                    "grid), with the SUMO-driver baseline")
     p.add_argument("--out", metavar="DIR")
     p.set_defaults(func=_cmd_demo)
     return parser

@@ -39,10 +39,11 @@ def od_pairs(graph, count: int, seed: int) -> list[tuple[str, str]]:
     return list(pairs)
 
 
-def adrrt(*args: str, timeout: float = 900):
-    """Run the ``adrrt`` command line as a user would, in its own process."""
+def adrrt(*args: str, timeout: float = 900, env: dict[str, str] | None = None):
+    """Run the ``adrrt`` command line as a user would, in its own process (``env``: variables to add)."""
+    import os
     import subprocess
     import sys
 
     return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
-                          timeout=timeout)
+                          timeout=timeout, env={**os.environ, **(env or {})})

@@ -22,3 +22,27 @@ def test_exactly_two_start_commands_and_ci_runs_the_test_one():
     assert "pytest" in install_and_test
     ci = (ROOT / ".ci" / "run").read_text().splitlines()
     assert install_and_test in ci
+
+
+def test_demo_runs_the_main_job_on_the_default_network(tmp_path):
+    """`adrrt demo` (the first start command's job): the default scenario, on the network sumo_nets/index.toml
+    names as default, arrives without collision, and its SUMO-driver baseline runs beside it."""
+    import json
+    import subprocess
+    import sys
+    import tomllib
+
+    from adrrt_sumo.cli import DEMO_SCENARIO
+    from adrrt_sumo.network.catalog import default_network
+
+    scenario = tomllib.loads((ROOT / "scenarios" / f"{DEMO_SCENARIO}.toml").read_text())
+    assert scenario["net"] == default_network()
+    out = tmp_path / "demo"
+    done = subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "demo", "--out", str(out)], capture_output=True,
+                          text=True, timeout=900, cwd=tmp_path)
+    assert done.returncode == 0, done.stdout + done.stderr
+    ours = json.loads((out / "summary.json").read_text())
+    base = json.loads((out / "baseline-sumo" / "summary.json").read_text())
+    assert ours["outcome"] == "arrived" and ours["collisions_sumo"] == ours["collisions_own"] == 0
+    assert ours["turns_made"] == ours["turns_on_route"] == 3 and ours["lane_changes"] >= 1
+    assert base["driver"] == "sumo" and base["outcome"] == "arrived"

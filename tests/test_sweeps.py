@@ -91,6 +91,11 @@ def test_small_sweep_local_pool_and_dask_give_identical_rows_and_a_report(tmp_pa
     assert "Dask" in dask.stdout
     df_dask = load_results(tmp_path / "dask")
     pd.testing.assert_frame_equal(comparable(df_local), comparable(df_dask))
+    # runs forked from the warm server give the same rows as runs in fresh interpreters
+    fresh = adrrt("sweep", str(sweep), "--out", str(tmp_path / "fresh"), "--workers", "2",
+                  env={"ADRRT_FRESH_INTERPRETER": "1"})
+    assert fresh.returncode == 0, fresh.stderr
+    pd.testing.assert_frame_equal(comparable(df_local), comparable(load_results(tmp_path / "fresh")))
     # re-running the same sweep into the same folder skips every completed run
     again = adrrt("sweep", str(sweep), "--out", str(tmp_path / "local"), "--workers", "2")
     assert again.returncode == 0 and "8 already done, 0 run now" in again.stdout

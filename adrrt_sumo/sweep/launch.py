@@ -39,7 +39,7 @@ class RunProcess:
 
 def forking_available() -> bool:
     """Whether this process may fork run processes from a warm server."""
-    if os.environ.get("ADRRT_FRESH_INTERPRETER"):  # escape hatch: always start a fresh interpreter
+    if os.environ.get("ADRRT_FRESH_INTERPRETER", "0") not in ("", "0"):  # always start a fresh interpreter
         return False
     if "forkserver" not in multiprocessing.get_all_start_methods():
         return False
