@@ -113,7 +113,11 @@ def _print_summary(summary, out_dir) -> None:
           f" own {s.collisions_own}, min gap {s.min_gap_m if s.min_gap_m is not None else '-'} m, "
           f"min TTC {s.min_ttc_s if s.min_ttc_s is not None else '-'} s")
     if s.replans:
-        print(f"replans {s.replans} ({s.replans_failed} failed), planning p50 {s.planning_time_p50_ms} ms "
+        kept = ", ".join(f"{getattr(s, 'replans_' + key)} {label}" for key, label in (
+            ("too_sharp", "too sharp to drive"), ("no_solution", "unsolved"), ("blocked_ends", "start/goal blocked"),
+            ("no_free_region", "no free region")) if getattr(s, "replans_" + key))
+        print(f"replans {s.replans} ({s.replans_failed} kept the previous path{': ' + kept if kept else ''}), "
+              f"planning p50 {s.planning_time_p50_ms} ms "
               f"p95 {s.planning_time_p95_ms} ms max {s.planning_time_max_ms} ms, nodes/plan {s.nodes_per_plan_mean}")
     print(f"{s.sim_time_s:.1f} s simulated in {s.wall_time_s:.1f} s; outputs in {out_dir}")
 

@@ -46,3 +46,6 @@ def test_demo_runs_the_main_job_on_the_default_network(tmp_path):
     assert ours["outcome"] == "arrived" and ours["collisions_sumo"] == ours["collisions_own"] == 0
     assert ours["turns_made"] == ours["turns_on_route"] == 3 and ours["lane_changes"] >= 1
     assert base["driver"] == "sumo" and base["outcome"] == "arrived"
+    # every replan that kept the previous path is counted under exactly one reason
+    reasons = ("replans_no_free_region", "replans_blocked_ends", "replans_no_solution", "replans_too_sharp")
+    assert ours["replans_failed"] == sum(ours[k] for k in reasons) and ours["replans_failed"] < ours["replans"]

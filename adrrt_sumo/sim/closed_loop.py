@@ -501,6 +501,12 @@ class _Loop:
         return best
 
     # planning --------------------------------------------------------------------------------------------
+    def _replan_failed(self, reason: str) -> None:
+        """Count a replan that keeps the previous path, by reason (a ``RunSummary.replans_*`` field)."""
+        self.summary.replans_failed += 1
+        field_ = f"replans_{reason}"
+        setattr(self.summary, field_, getattr(self.summary, field_) + 1)
+
     def _replan(self, ego: _Ego, others: list[VehicleState], s_route: float) -> None:
         sc, ps = self.sc, self.sc.planner
         self.summary.replans += 1
@@ -545,7 +551,7 @@ class _Loop:
             obstacles.append(list(poly.exterior.coords)[:-1])
         region = max(getattr(area, "geoms", [area]), key=lambda g: g.area if g.contains(shapely.Point(sx, sy)) else -1.0)
         if region.is_empty or not isinstance(region, shapely.Polygon):
-            self.summary.replans_failed += 1
+            self._replan_failed("no_free_region")
             return
         for hole in region.interiors:
             obstacles.append(list(hole.coords)[:-1])
@@ -566,7 +572,7 @@ class _Loop:
                 except InvalidProblem:
                     continue
             if problem is None:
-                self.summary.replans_failed += 1
+                self._replan_failed("blocked_ends")
                 return
         checker = PolygonCollisionChecker(problem.bounds, problem.grown_obstacles, problem.space, cell_m=2.0)
         t0 = time.perf_counter()
@@ -576,13 +582,13 @@ class _Loop:
         self.plan_times.append(time.perf_counter() - t0)
         self.plan_nodes.append(result.nodes)
         if not result.solved:
-            self.summary.replans_failed += 1
+            self._replan_failed("no_solution")
             return
         self.plan_costs.append(result.cost_m)
         smooth = smooth_polyline(result.path, checker, step_m=1.0)
         bend = DrivePath.from_points(smooth).curvature_per_m.max() if len(smooth) > 2 else 0.0
         if bend > 1.0 / sc.ego.min_turn_radius_m:  # sharper than the ego can turn: keep the previous path
-            self.summary.replans_failed += 1
+            self._replan_failed("too_sharp")
             return
         # keep the stretch already committed to, then the plan, then the target beyond the goal
         kept = ego.path.piece(ego.s, stitch)
