@@ -36,7 +36,12 @@ def test_table1_folder_reports_like_a_sweep(tmp_path):
         assert abs(row.total_cost_m - solved.cost_m.sum()) <= 0.005
         assert abs(row.cost_over_optimum_mean - (solved.cost_m / solved.optimum_m).mean()) <= 5e-5
         assert row.nodes_ci95_low <= row.nodes_mean <= row.nodes_ci95_high
-        assert row.cost_over_optimum_ci95_low >= 0.99  # never below the optimum (rounding aside)
+        assert row.cost_over_optimum_ci95_low <= row.cost_over_optimum_mean <= row.cost_over_optimum_ci95_high
+        # Student's t interval, recomputed: half-width t(n-1) s / sqrt(n)
+        ratios = (solved.cost_m / solved.optimum_m).to_numpy()
+        half = {4: 3.182, 3: 4.303, 2: 12.706}[len(ratios)] * ratios.std(ddof=1) / len(ratios) ** 0.5
+        assert abs(row.cost_over_optimum_ci95_high - (ratios.mean() + half)) <= 5e-5
+    assert (pd.read_csv(tmp_path / "report" / "runs.csv").cost_over_optimum.dropna() >= 1 - 1e-9).all()
     text = (tmp_path / "report" / "report.md").read_text()
     assert meta["command"] in text and "benchmark.png" in text
     assert (tmp_path / "report" / "benchmark.png").stat().st_size > 10_000

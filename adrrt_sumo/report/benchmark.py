@@ -135,7 +135,7 @@ def write_benchmark_report(folder: str | os.PathLike[str], out_dir: str | os.Pat
              f"Command: `{meta.get('command', '?')}`", "", f"Machine: {meta.get('machine', '?')}", "",
              f"Termination: {meta.get('termination', '?')}", "",
              "## Per scenario and planner", "", markdown_table(table), "",
-             "Means with 95 % intervals over the seeds (normal approximation); costs over the solved runs.", "",
+             "Means with 95 % intervals over the seeds (Student's t); costs over the solved runs.", "",
              "## Plot", "", f"![{plot.stem}]({plot.name})"]
     path = out / "report.md"
     path.write_text("\n".join(lines) + "\n")
