@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 
@@ -268,6 +269,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    if os.environ.get("ADRRT_DIE_WITH", "").isdigit():  # a sweep's run in a fresh interpreter (sweep.launch)
+        from adrrt_sumo.sweep.launch import die_with
+
+        die_with(int(os.environ.pop("ADRRT_DIE_WITH")))
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)

@@ -137,17 +137,7 @@ def test_a_run_process_killed_mid_sweep_is_a_failed_row_and_retry_completes(tmp_
     proc = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", "sweep", str(sweep), "--out", str(out),
                              "--workers", "1"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
-    deadline = time.time() + 300
-    victim = None
-    while time.time() < deadline and victim is None:
-        for pid_file in (out / "runs").glob("*/run.pid") if (out / "runs").exists() else ():
-            try:
-                victim = (pid_file.parent.name, int(pid_file.read_text()))
-            except (OSError, ValueError):  # being written or already gone
-                continue
-            break
-        time.sleep(0.05)
-    assert victim is not None, "no run process appeared"
+    victim = _wait_for_run_pid(out)
     os.kill(victim[1], signal.SIGKILL)
     stdout, stderr = proc.communicate(timeout=300)
     assert proc.returncode == 1, stderr
@@ -161,6 +151,56 @@ def test_a_run_process_killed_mid_sweep_is_a_failed_row_and_retry_completes(tmp_
     after = load_results(out).set_index("run_id")
     assert (after.status == "ok").all()
     assert all(after.finished_at[k] == v for k, v in finished.items() if k != victim[0])
+
+
+def _wait_for_run_pid(out: Path, deadline_s: float = 300):
+    deadline = time.time() + deadline_s
+    while time.time() < deadline:
+        for pid_file in (out / "runs").glob("*/run.pid") if (out / "runs").exists() else ():
+            try:
+                return pid_file.parent.name, int(pid_file.read_text())
+            except (OSError, ValueError):  # being written or already gone
+                continue
+        time.sleep(0.05)
+    raise AssertionError("no run process appeared")
+
+
+def _alive(pid: int) -> bool:
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().split(")")[-1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads process states from /proc")
+@pytest.mark.parametrize("fresh", ["0", "1"], ids=["forked", "fresh-interpreter"])
+def test_runs_in_flight_die_with_a_killed_sweep_process(tmp_path, fresh):
+    """Only the sweep's own process is killed (not its group): its runs in flight must not live on and
+    keep writing the run folders a resumed sweep will use."""
+    sweep = write_sweep(tmp_path, densities=(40.0,), seeds=1, planners=("sumo",), scenarios=("long",))
+    # a run of minutes: the ego departs late, so the run is surely in flight when the sweep dies
+    (tmp_path / "long.toml").write_text(SHORT.replace('name = "short"', 'name = "long"')
+                                        .replace("duration_s = 120.0", "duration_s = 20000.0")
+                                        .replace("depart_s = 1.0", "depart_s = 19000.0")
+                                        .replace("end_s = 120.0", "end_s = 20000.0"))
+    out = tmp_path / "out"
+    proc = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", "sweep", str(sweep), "--out", str(out),
+                             "--workers", "1"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env={**os.environ, "ADRRT_FRESH_INTERPRETER": fresh}, start_new_session=True)
+    _, pid = _wait_for_run_pid(out)
+    time.sleep(1.0)
+    assert _alive(pid)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    deadline = time.time() + 5
+    while time.time() < deadline and _alive(pid):
+        time.sleep(0.1)
+    still = _alive(pid)
+    if still:
+        os.killpg(proc.pid, signal.SIGKILL)
+    assert not still, "a run outlived its sweep"
+    assert not list((out / "results").glob("*.parquet"))  # nothing finished, nothing half-written
 
 
 def test_a_run_over_its_time_limit_is_killed_and_a_failed_row(tmp_path):

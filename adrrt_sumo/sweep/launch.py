@@ -20,7 +20,7 @@ import threading
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["RunProcess", "launch_run", "forking_available", "start_warm_server"]
+__all__ = ["RunProcess", "launch_run", "forking_available", "start_warm_server", "die_with"]
 
 _PRELOAD = "adrrt_sumo.sweep._warm"
 _LOCK = threading.Lock()
@@ -70,9 +70,41 @@ def start_warm_server() -> bool:
     return proc.exitcode == 0
 
 
-def _child(argv: list[str], log_path: str) -> None:
+def die_with(pid: int) -> None:
+    """Kill this process as soon as process ``pid`` (the one waiting for this run) is gone, so a run does
+    not outlive its sweep or its Dask worker and go on writing a run folder that a resumed or retried
+    sweep uses. A daemon thread waits on a pidfd (Linux), else polls every half second."""
+    import select
+    import signal
+    import time
+
+    def watch() -> None:
+        try:
+            fd = os.pidfd_open(pid)
+        except (AttributeError, OSError):  # no pidfd here, or the process is already gone
+            fd = None
+        if fd is not None:
+            select.select([fd], [], [])
+        else:
+            while True:
+                try:
+                    os.kill(pid, 0)
+                except ProcessLookupError:
+                    break
+                except PermissionError:
+                    pass
+                time.sleep(0.5)
+        os.kill(os.getpid(), signal.SIGKILL)
+
+    threading.Thread(target=watch, daemon=True, name="die-with-launcher").start()
+
+
+def _child(argv: list[str], log_path: str, launcher: int) -> None:
     """In the forked process: console output to the log (file descriptors too, for SUMO's own
-    messages), then the CLI, whose return value becomes the exit code."""
+    messages), then the CLI, whose return value becomes the exit code. Dies with ``launcher``, the
+    process that waits for it (not its parent: that is the warm server, which outlives a killed sweep
+    while any run it forked is alive)."""
+    die_with(launcher)
     fd = os.open(log_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
     sys.stdout.flush()
     sys.stderr.flush()
@@ -103,7 +135,7 @@ def launch_run(argv: list[str], run_dir: Path, timeout_s: float) -> RunProcess:
     pid_file = run_dir / "run.pid"
     try:
         if forking_available():
-            proc = _context().Process(target=_child, args=(list(argv), str(log)), daemon=False)
+            proc = _context().Process(target=_child, args=(list(argv), str(log), os.getpid()), daemon=False)
             proc.start()
             proc.join(timeout_s)
             if proc.exitcode is None:
@@ -113,7 +145,7 @@ def launch_run(argv: list[str], run_dir: Path, timeout_s: float) -> RunProcess:
             return RunProcess(proc.exitcode, _last_line(log), "forked")
         with open(log, "wb") as out:
             child = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", *argv], stdout=out,
-                                     stderr=subprocess.STDOUT)
+                                     stderr=subprocess.STDOUT, env={**os.environ, "ADRRT_DIE_WITH": str(os.getpid())})
             pid_file.write_text(f"{child.pid}\n")
             try:
                 code = child.wait(timeout_s)
