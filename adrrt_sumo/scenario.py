@@ -52,11 +52,12 @@ from __future__ import annotations
 import math
 import os
 import tomllib
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 from adrrt_sumo.errors import ScenarioError
+from adrrt_sumo.planner.names import PLANNER_NAMES
 
 __all__ = ["EgoSpec", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "Scenario", "load_scenario", "parse_override"]
 
@@ -119,9 +120,6 @@ class Scenario:
     vehicles: tuple[ScriptedVehicle, ...] = ()
     planner: PlannerSpec = field(default_factory=PlannerSpec)
     source: str = ""
-
-    def with_overrides(self, **changes: Any) -> Scenario:
-        return replace(self, **changes)
 
 
 _NUMBER = (int, float)
@@ -229,10 +227,8 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
     scripted = tuple(_take(v, ScriptedVehicle, f"{name}: vehicles[{i}]", required=("id", "route"))
                      for i, v in enumerate(vehicles))
     planner = _take(raw.get("planner", {}), PlannerSpec, f"{name}: planner")
-    from adrrt_sumo.planner.api import PLANNERS
-
-    if planner.name not in PLANNERS:
-        raise ScenarioError(f"{name}: planner.name {planner.name!r} is not one of {', '.join(PLANNERS)}")
+    if planner.name not in PLANNER_NAMES:
+        raise ScenarioError(f"{name}: planner.name {planner.name!r} is not one of {', '.join(PLANNER_NAMES)}")
     if planner.replan_hz < 5.0:
         raise ScenarioError(f"{name}: planner.replan_hz must be at least 5, got {planner.replan_hz:g}")
     net = raw["net"]

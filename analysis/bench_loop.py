@@ -28,7 +28,8 @@ BARE = textwrap.dedent("""
     from adrrt_sumo.network.catalog import resolve_network
     from adrrt_sumo.sim.session import SumoSession
     routes, t0, t1 = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
-    with SumoSession(resolve_network("grid"), route_files=[routes], step_length_s=0.1, seed=int(sys.argv[4])) as traci:
+    with SumoSession(resolve_network("grid"), route_files=[routes], step_length_s=0.1, seed=int(sys.argv[4])) as session:
+        traci = session.traci
         while traci.simulation.getTime() < t0:
             traci.simulationStep()
         n, wall = 0, time.perf_counter()

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 
 import shapely
 
-from adrrt_sumo.obstacles.live import VehicleState
+from adrrt_sumo.obstacles.obstacle_set import VehicleState
 
 __all__ = ["CollisionLog", "footprint_overlaps", "gap_and_ttc"]
 
@@ -53,15 +53,16 @@ def footprint_overlaps(ego: shapely.Polygon, others: list[VehicleState]) -> list
     return hits
 
 
-def gap_and_ttc(ego_s_m: float, ego_speed_mps: float, ego_length_m: float,
-                leaders: list[tuple[str, float, float, float]]) -> tuple[float, float]:
+def gap_and_ttc(ego_s_m: float, ego_speed_mps: float, ego_length_m: float, leaders) -> tuple[float, float]:
     """Bumper-to-bumper gap (m) and time to collision (s) to the nearest leader along the ego's path.
 
-    ``leaders`` holds (id, arc length of the leader's centre on the ego's path, its length, its speed).
-    Returns (inf, inf) with no leader; TTC is inf when not closing in.
+    ``leaders`` are ``adrrt_sumo.trajectory.speed.Leader``s (arc length of the leader's centre on the
+    ego's path, its length, its speed along the path). Returns (inf, inf) with no leader; TTC is inf
+    when not closing in, 0 when the boxes touch.
     """
     best_gap, best_ttc = math.inf, math.inf
-    for _, s, length, speed in leaders:
+    for leader in leaders:
+        s, length, speed = leader.s_m, leader.length_m, leader.speed_mps
         gap = s - ego_s_m - 0.5 * (length + ego_length_m)
         if gap < best_gap:
             best_gap = gap

@@ -1,25 +1,24 @@
-"""Seeded synthetic worlds: random boxes in a corridor, and the paper's six scenario layouts.
-
-Every world is a ``PlanningProblem``; the same seed always gives the same world.
+"""Seeded synthetic worlds: random boxes in a corridor and the paper's six scenario layouts (each a
+``PlanningProblem``; the same seed always gives the same world), and scripted traffic (an
+``ObstacleSource`` of vehicles at constant speed) for the closed loop's stages without SUMO.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from dataclasses import replace
+from types import MappingProxyType
 
 import numpy as np
 import shapely
 
+from adrrt_sumo.geometry import box_corners
+from adrrt_sumo.obstacles.drivable import DrivableArea
+from adrrt_sumo.obstacles.obstacle_set import ObstacleSet, VehicleState
 from adrrt_sumo.planner.problem import PlanningProblem
 
-__all__ = ["box_polygon", "corridor_world", "PAPER_SCENARIOS", "paper_scenario"]
-
-
-def box_polygon(cx: float, cy: float, length_m: float, width_m: float, heading_rad: float = 0.0):
-    """Corners of an oriented box, counter-clockwise."""
-    c, s = math.cos(heading_rad), math.sin(heading_rad)
-    hl, hw = length_m / 2, width_m / 2
-    return [(cx + c * dx - s * dy, cy + s * dx + c * dy) for dx, dy in ((-hl, -hw), (hl, -hw), (hl, hw), (-hl, hw))]
+__all__ = ["corridor_world", "PAPER_SCENARIOS", "paper_scenario", "ScriptedTraffic"]
 
 
 def _place_boxes(rng, n, centres_fn, size_l, size_w, start, goal, clearance_m, rotate):
@@ -32,7 +31,7 @@ def _place_boxes(rng, n, centres_fn, size_l, size_w, start, goal, clearance_m, r
         cx, cy = centres_fn()
         length, width = rng.uniform(*size_l), rng.uniform(*size_w)
         heading = rng.uniform(0, math.pi) if rotate else 0.0
-        poly = box_polygon(cx, cy, length, width, heading)
+        poly = box_corners(cx, cy, length, width, heading)
         shape = shapely.Polygon(poly)
         if shape.distance(shapely.Point(start)) <= clearance_m or shape.distance(shapely.Point(goal)) <= clearance_m:
             continue
@@ -93,3 +92,23 @@ def paper_scenario(name: str, seed: int = 0) -> PlanningProblem:
         boxes += _place_boxes(rng, count, fn, size, size, start, goal, 1.5, rotate=True)
     return PlanningProblem.create((0, 0, MAP_M, MAP_M), start, goal, boxes, robot_radius_m=0.5,
                                   name=f"{name}: {spec['text']} (N={n})")
+
+
+class ScriptedTraffic:
+    """Vehicles that keep their heading and speed from their state at ``t0_s``; lights show fixed states.
+
+    An ``ObstacleSource`` with no simulator behind it, for the maneuver and speed stages' tests.
+    """
+
+    def __init__(self, vehicles: list[VehicleState], *, drivable: DrivableArea | None = None,
+                 signals: Mapping[str, str] | None = None, t0_s: float = 0.0) -> None:
+        self._vehicles = tuple(vehicles)
+        self._drivable = drivable
+        self._signals = MappingProxyType(dict(signals or {}))
+        self._t0 = t0_s
+
+    def snapshot(self, time_s: float) -> ObstacleSet:
+        dt = time_s - self._t0
+        moved = tuple(replace(v, x_m=v.x_m + v.speed_mps * dt * math.cos(v.heading_rad),
+                              y_m=v.y_m + v.speed_mps * dt * math.sin(v.heading_rad)) for v in self._vehicles)
+        return ObstacleSet(time_s, moved, self._drivable, self._signals)

@@ -129,6 +129,14 @@ def segments_free_from(cd, px, py, qs):
 
 
 @njit(cache=True)
+def segments_free(cd, a, b):
+    out = np.empty(a.shape[0], dtype=np.bool_)
+    for k in range(a.shape[0]):
+        out[k] = segment_free(cd, a[k, 0], a[k, 1], b[k, 0], b[k, 1])
+    return out
+
+
+@njit(cache=True)
 def points_free(cd, pts):
     out = np.empty(pts.shape[0], dtype=np.bool_)
     for k in range(pts.shape[0]):
@@ -545,7 +553,7 @@ def shortcut_indices(cd, path):
 @njit(cache=True)
 def sector_points(out, row0, u, apex_x, apex_y, axis_rad, length_m, half_angle_rad, band_m):
     """Fill ``out[row0:row0 + k]`` with sector samples from ``u`` (3k uniforms in [0, 1): k radii,
-    then k angles, then k lateral shifts; see ``sampling.sample_sector``)."""
+    then k angles, then k lateral shifts)."""
     k = u.shape[0] // 3
     half = min(half_angle_rad, math.pi)
     ca = math.cos(axis_rad)
@@ -592,6 +600,7 @@ def warm_up() -> None:
     cd = checker.kernel_data()
     checker.states_valid(np.array([[1.0, 1.0], [5.0, 5.0]]))
     checker.motions_valid(np.array([1.0, 1.0]), np.array([[9.0, 9.0], [2.0, 2.0]]))
+    checker.path_motions_valid(np.array([[1.0, 1.0], [2.0, 2.0], [9.0, 9.0]]))
     tree = Tree(np.array([1.0, 1.0]), (0, 0, 10, 10), cell_m=1.0, capacity=64)
     samples = np.array([[2.0, 2.0], [9.0, 9.0], [3.0, 8.0], [8.0, 2.0]])
     extend_tree(tree.arrays, cd, samples, 1.0, 5.0, 9.0, 9.0, 1.0, np.zeros(4, dtype=np.int64))

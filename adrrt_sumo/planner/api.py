@@ -2,22 +2,22 @@
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 
 from adrrt_sumo.errors import InvalidRequest
 from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
+from adrrt_sumo.planner.names import DRIVERS, PLANNER_NAMES
 from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
 from adrrt_sumo.planner.collision import CollisionChecker, PolygonCollisionChecker
-from adrrt_sumo.planner.problem import PlanningProblem, load_problem
+from adrrt_sumo.planner.problem import PlanningProblem
 from adrrt_sumo.planner.result import PlanResult, PlanStatus, Termination
 from adrrt_sumo.planner.rrt_star import RRTStar
 from adrrt_sumo.planner.smoothing import max_curvature, path_length, shortcut
 
-__all__ = ["PLANNERS", "make_planner", "plan", "plan_file"]
+__all__ = ["PLANNERS", "DRIVERS", "make_planner", "plan"]
 
 PLANNERS: dict[str, type[SamplingPlanner]] = {"ad-rrt-star": ADRRTStar, "rrt-star": RRTStar}
+assert tuple(PLANNERS) == PLANNER_NAMES, "planner/names.py lists the planners this registry holds"
 
 
 def make_planner(name: str, core: CoreParams | None = None) -> SamplingPlanner:
@@ -61,8 +61,3 @@ def plan(
                              max_curvature_per_m=max_curvature(result.path),
                              smoothed_max_curvature_per_m=max_curvature(short))
     return result
-
-
-def plan_file(path: str | os.PathLike[str], planner: str = "ad-rrt-star", **kwargs) -> PlanResult:
-    """``plan`` on a problem file (see ``adrrt_sumo.planner.problem`` for the format)."""
-    return plan(load_problem(path), planner, **kwargs)

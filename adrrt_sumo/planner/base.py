@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from adrrt_sumo.planner import _kernels as _k
-from adrrt_sumo.planner.collision import PolygonCollisionChecker
+from adrrt_sumo.planner.collision import CollisionChecker
 from adrrt_sumo.planner.problem import PlanningProblem
 from adrrt_sumo.planner.result import PlanResult, PlanStatus, Termination
 from adrrt_sumo.planner.tree import Tree
@@ -48,7 +48,7 @@ class SamplingPlanner(ABC):
 
     # hooks ------------------------------------------------------------------------------------------------
     @abstractmethod
-    def _begin(self, problem: PlanningProblem, checker: PolygonCollisionChecker, rng: np.random.Generator,
+    def _begin(self, problem: PlanningProblem, checker: CollisionChecker, rng: np.random.Generator,
                step_m: float) -> None:
         """Set up the sampling region (may take time: it counts in the planner's time)."""
 
@@ -64,14 +64,14 @@ class SamplingPlanner(ABC):
         return {}
 
     # the loop -------------------------------------------------------------------------------------------
-    def solve(self, problem: PlanningProblem, checker: PolygonCollisionChecker,
+    def solve(self, problem: PlanningProblem, checker: CollisionChecker,
               termination: Termination | None = None, seed: int = 0) -> PlanResult:
         term = termination or Termination()
         _k.warm_up()
         rng = np.random.default_rng(seed)
         # the free-space measure is a property of the problem (computed once, like the checker), not
         # planning work: it stays outside the timed part
-        gamma = near_gamma(problem.free_area_m2, self.core.gamma_factor)
+        gamma = near_gamma(checker.free_area_m2, self.core.gamma_factor)
         t0 = time.perf_counter()
         xmin, ymin, xmax, ymax = problem.bounds
         size = max(xmax - xmin, ymax - ymin)

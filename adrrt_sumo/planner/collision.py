@@ -10,6 +10,7 @@ never by sampling points along it. Motion checks assume both endpoints are valid
 
 from __future__ import annotations
 
+from functools import cached_property
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -23,7 +24,19 @@ __all__ = ["CollisionChecker", "PolygonCollisionChecker"]
 
 @runtime_checkable
 class CollisionChecker(Protocol):
-    """What a planner may ask about the world. Points are (x, y) in metres."""
+    """What a planner may ask about the world. Points are (x, y) in metres.
+
+    The compiled planners (``adrrt_sumo.planner.base``) run their inner loop on ``kernel_data()``, the
+    arrays ``_kernels`` documents, and size their near radius by ``free_area_m2``; the other methods
+    serve the Python side (validity of start and goal, shortcutting, smoothing, tests).
+    """
+
+    @property
+    def free_area_m2(self) -> float:
+        """The measure of the free space (where states are valid), m^2."""
+        ...
+
+    def kernel_data(self) -> tuple: ...
 
     def state_valid(self, p: np.ndarray) -> bool: ...
 
@@ -32,6 +45,10 @@ class CollisionChecker(Protocol):
     def motion_valid(self, a: np.ndarray, b: np.ndarray) -> bool: ...
 
     def motions_valid(self, a: np.ndarray, bs: np.ndarray) -> np.ndarray: ...
+
+    def segments_valid(self, a: np.ndarray, b: np.ndarray) -> np.ndarray: ...
+
+    def path_motions_valid(self, points: np.ndarray) -> np.ndarray: ...
 
 
 def _rings(geom: shapely.Geometry) -> list[np.ndarray]:
@@ -84,9 +101,13 @@ class PolygonCollisionChecker:
     def for_problem(cls, problem: PlanningProblem) -> PolygonCollisionChecker:
         return cls(problem.bounds, problem.grown_obstacles, problem.space)
 
-    @property
-    def edge_count(self) -> int:
-        return len(self._edges[0])
+    @cached_property
+    def free_area_m2(self) -> float:
+        """Area of the space (the drivable polygon, else the bounds) minus the obstacles, m^2."""
+        space = self._space if self._space is not None else shapely.box(*self.bounds)
+        if not self.obstacles:
+            return float(space.area)
+        return float(shapely.difference(space, shapely.union_all(self.obstacles)).area)
 
     def _build(self, cell_m, a, b, poly_edge_ptr, space_lo, space_hi) -> None:
         xmin, ymin, xmax, ymax = self.bounds
@@ -173,12 +194,12 @@ class PolygonCollisionChecker:
         return _k.segments_free_from(self._cd, float(a[0]), float(a[1]), qs)
 
     def segments_valid(self, a, b) -> np.ndarray:
-        """Independent segments a[i]-b[i] ((k, 2) each, valid endpoints) -> (k,) bool."""
-        a = np.asarray(a, dtype=np.float64).reshape(-1, 2)
-        b = np.asarray(b, dtype=np.float64).reshape(-1, 2)
-        return np.array([self.motion_valid(p, q) for p, q in zip(a, b)], dtype=bool)
+        """Independent segments a[i]-b[i] ((k, 2) each, valid endpoints) -> (k,) bool: one call."""
+        a = np.ascontiguousarray(np.asarray(a, dtype=np.float64).reshape(-1, 2))
+        b = np.ascontiguousarray(np.asarray(b, dtype=np.float64).reshape(-1, 2))
+        return _k.segments_free(self._cd, a, b)
 
-    def path_valid(self, path) -> bool:
-        """Every vertex a valid state and every segment a valid motion."""
-        path = np.asarray(path, dtype=np.float64).reshape(-1, 2)
-        return bool(self.states_valid(path).all()) and bool(self.segments_valid(path[:-1], path[1:]).all())
+    def path_motions_valid(self, points) -> np.ndarray:
+        """Each segment of a polyline (n, 2), valid vertices -> (n - 1,) bool: one call."""
+        pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+        return self.segments_valid(pts[:-1], pts[1:])

@@ -34,6 +34,7 @@ import numpy as np
 import shapely
 from shapely.validation import explain_validity
 
+from adrrt_sumo.atomic import write_text_atomic
 from adrrt_sumo.errors import InvalidProblem, ProblemFileError
 
 __all__ = ["PlanningProblem", "load_problem", "save_problem", "problem_from_dict", "problem_to_dict"]
@@ -234,8 +235,4 @@ def load_problem(path: str | os.PathLike[str]) -> PlanningProblem:
 
 def save_problem(problem: PlanningProblem, path: str | os.PathLike[str]) -> None:
     """Write a problem file (atomically: a temporary file renamed into place)."""
-    tmp = f"{os.fspath(path)}.tmp"
-    with open(tmp, "w", encoding="utf-8") as f:
-        json.dump(problem_to_dict(problem), f, indent=1)
-        f.write("\n")
-    os.replace(tmp, path)
+    write_text_atomic(path, json.dumps(problem_to_dict(problem), indent=1) + "\n")

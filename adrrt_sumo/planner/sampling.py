@@ -8,7 +8,7 @@ import numpy as np
 
 from adrrt_sumo.planner import _kernels as _k
 
-__all__ = ["sample_box", "sample_informed", "sample_sector", "sample_near_path"]
+__all__ = ["sample_box", "sample_informed", "sample_near_path"]
 
 
 def sample_box(rng: np.random.Generator, k: int, bounds) -> np.ndarray:
@@ -33,16 +33,6 @@ def sample_informed(rng: np.random.Generator, k: int, start, goal, c_best: float
     c, s = math.cos(theta), math.sin(theta)
     centre = (start + goal) / 2
     return np.column_stack([centre[0] + c * ex - s * ey, centre[1] + s * ex + c * ey])
-
-
-def sample_sector(rng: np.random.Generator, k: int, apex, axis_rad: float, length_m: float,
-                  half_angle_rad: float, band_m: float) -> np.ndarray:
-    """Uniform (by area) in the circular sector at ``apex`` around direction ``axis_rad`` with radius
-    ``length_m`` and half-angle ``half_angle_rad`` (0: a ray), widened sideways by up to ``band_m``."""
-    out = np.empty((k, 2))
-    _k.sector_points(out, 0, rng.random(3 * k), float(apex[0]), float(apex[1]), float(axis_rad), float(length_m),
-                     float(half_angle_rad), float(band_m))
-    return out
 
 
 def sample_near_path(rng: np.random.Generator, k: int, path: np.ndarray, sigma_m: float) -> np.ndarray:

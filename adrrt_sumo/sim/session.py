@@ -14,12 +14,14 @@ __all__ = ["SumoSession"]
 
 
 class SumoSession:
-    """``with SumoSession(...) as traci:`` starts SUMO through libsumo with the options the closed loop
-    needs (collisions reported and not teleported, junction collisions checked, minGap not counted, the
-    sublane model so a lateral offset survives) and closes it on exit.
+    """``with SumoSession(...) as session:`` starts SUMO through libsumo with the options the closed
+    loop needs (collisions reported and not teleported, junction collisions checked, minGap not counted,
+    the sublane model so a lateral offset survives) and closes it on exit.
 
-    ``traci`` is the libsumo module itself.
+    ``session.traci`` is the libsumo module itself, for the other objects of ``adrrt_sumo.sim``.
     """
+
+    traci = libsumo
 
     def __init__(self, net_path: Path, *, route_files: list[Path] = (), step_length_s: float = 0.1, seed: int = 1,
                  fcd_path: Path | None = None, lateral_resolution_m: float = 0.8, end_s: float | None = None) -> None:
@@ -44,7 +46,7 @@ class SumoSession:
         except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
             raise SimulationError(f"SUMO did not start: {exc}") from None
         self._open = True
-        return libsumo
+        return self
 
     def __exit__(self, *exc) -> None:
         if self._open:
@@ -53,3 +55,18 @@ class SumoSession:
             except (libsumo.TraCIException, libsumo.FatalTraCIError):
                 pass
             self._open = False
+
+    def step(self) -> float:
+        """Advance one step; the simulation time (s) after it."""
+        libsumo.simulationStep()
+        return libsumo.simulation.getTime()
+
+    def time_s(self) -> float:
+        return libsumo.simulation.getTime()
+
+    def collisions(self):
+        """This step's collisions (SUMO repeats one every step while the overlap lasts)."""
+        return libsumo.simulation.getCollisions()
+
+    def vehicle_count(self) -> int:
+        return libsumo.vehicle.getIDCount()

@@ -25,6 +25,7 @@ from typing import Any
 
 import pandas as pd
 
+from adrrt_sumo.atomic import write_atomic, write_text_atomic
 from adrrt_sumo.sweep.executors import Executor
 from adrrt_sumo.sweep.launch import launch_run
 from adrrt_sumo.sweep.spec import RunSpec, SweepError, SweepSpec
@@ -116,10 +117,7 @@ def _row_table(row: dict[str, Any]):
 def _write_row(results_dir: Path, row: dict[str, Any]) -> None:
     import pyarrow.parquet as pq
 
-    path = results_dir / f"{row['run_id']}.parquet"
-    tmp = results_dir / f".{row['run_id']}.parquet.tmp"
-    pq.write_table(_row_table(row), tmp)
-    os.replace(tmp, path)
+    write_atomic(results_dir / f"{row['run_id']}.parquet", lambda tmp: pq.write_table(_row_table(row), tmp))
 
 
 def load_results(out_dir: str | os.PathLike[str]) -> pd.DataFrame:
@@ -152,10 +150,8 @@ def _check_manifest(spec: SweepSpec, out: Path, runs: list[RunSpec], force: bool
                 f"the sweep changed: {len(gone)} run(s) in {out} have parameters this sweep no longer has "
                 f"(e.g. {gone[0]}); use another --out, or --force to keep both")
         new = {**old, **new} if force else new
-    tmp = out / "sweep.json.tmp"
-    tmp.write_text(json.dumps({"name": spec.name, "source": spec.source, "definition": spec.raw, "runs": new},
-                              indent=1, default=str))
-    os.replace(tmp, manifest)
+    write_text_atomic(manifest, json.dumps({"name": spec.name, "source": spec.source, "definition": spec.raw,
+                                            "runs": new}, indent=1, default=str))
 
 
 def run_sweep(spec: SweepSpec, out_dir: str | os.PathLike[str], executor: Executor, *, retry_failed: bool = False,

@@ -29,10 +29,10 @@ from pathlib import Path
 from typing import Any
 
 from adrrt_sumo.errors import ScenarioError
+from adrrt_sumo.planner.names import DRIVERS
 
 __all__ = ["SweepSpec", "RunSpec", "load_sweep", "SweepError"]
 
-PLANNER_NAMES = ("ad-rrt-star", "rrt-star", "sumo")
 
 
 class SweepError(ScenarioError):
@@ -130,8 +130,8 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
     if not isinstance(planners, list) or not planners:
         raise SweepError(f"{name}: planners must be a non-empty list")
     for p in planners:
-        if p not in PLANNER_NAMES:
-            raise SweepError(f"{name}: unknown planner {p!r}; choose from {', '.join(PLANNER_NAMES)}")
+        if p not in DRIVERS:
+            raise SweepError(f"{name}: unknown planner {p!r}; choose from {', '.join(DRIVERS)}")
     overrides = raw.get("overrides", {})
     if not isinstance(overrides, dict):
         raise SweepError(f"{name}: overrides must be a table")

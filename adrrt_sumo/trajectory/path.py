@@ -1,4 +1,8 @@
-"""A drivable path: polyline with arc length, heading and curvature, smoothed from a planner's polyline."""
+"""The one path type: a polyline that answers in lane coordinates (arc length ``s`` along it, lateral
+offset ``d``, left of the direction of travel positive), with heading and curvature per point.
+
+The route's reference path, the driving target and the ego's committed path are all ``LanePath``s.
+"""
 
 from __future__ import annotations
 
@@ -7,12 +11,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from adrrt_sumo.planner.collision import CollisionChecker
-from adrrt_sumo.planner.smoothing import shortcut
+from adrrt_sumo.geometry import cumulative_length, menger_curvature, points_at
 
-__all__ = ["DrivePath", "chaikin", "smooth_polyline", "resample", "CURVATURE_SPAN_M"]
+__all__ = ["LanePath", "chaikin", "resample", "CURVATURE_SPAN_M"]
 
-CURVATURE_SPAN_M = 4.0
+CURVATURE_SPAN_M = 4.0  # Menger curvature is taken over points about this far apart
 
 
 def resample(points: np.ndarray, step_m: float) -> np.ndarray:
@@ -23,10 +26,9 @@ def resample(points: np.ndarray, step_m: float) -> np.ndarray:
     pts = pts[keep]
     if len(pts) < 2:
         return pts
-    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+    s = cumulative_length(pts)
     n = max(2, int(math.ceil(s[-1] / step_m)) + 1)
-    t = np.linspace(0, s[-1], n)
-    return np.column_stack([np.interp(t, s, pts[:, 0]), np.interp(t, s, pts[:, 1])])
+    return points_at(pts, s, np.linspace(0, s[-1], n))
 
 
 def chaikin(points: np.ndarray, iterations: int = 3) -> np.ndarray:
@@ -45,26 +47,16 @@ def chaikin(points: np.ndarray, iterations: int = 3) -> np.ndarray:
     return p
 
 
-def smooth_polyline(path: np.ndarray, checker: CollisionChecker | None, step_m: float = 1.0) -> np.ndarray:
-    """Shortcut (when a checker is given), then round the corners; keeps the rounded curve only where its
-    segments are still collision-free."""
-    p = np.asarray(path, dtype=float)
-    if checker is not None and len(p) > 2:
-        p = shortcut(p, checker)
-    dense = resample(p, max(step_m * 2, 0.5))
-    smooth = chaikin(dense, 3)
-    if checker is not None and len(smooth) > 1:
-        ok = checker.states_valid(smooth).all() and all(
-            checker.motion_valid(a, b) for a, b in zip(smooth[:-1], smooth[1:]))
-        if not ok:
-            return resample(p, step_m)
-    return resample(smooth, step_m)
-
-
 @dataclass(frozen=True, eq=False)
-class DrivePath:
-    """Points (n, 2) with cumulative distance ``s_m``, heading (rad CCW from east) and curvature (1/m)
-    per point (Menger curvature over points about ``CURVATURE_SPAN_M`` apart)."""
+class LanePath:
+    """Points ``xy`` (n, 2) with cumulative distance ``s_m``, heading ``heading_rad`` (CCW from east: the
+    direction of the segment leaving each point, the last point repeating the one before) and
+    ``curvature_per_m`` (Menger curvature over points about ``CURVATURE_SPAN_M`` apart). Read-only arrays.
+
+    >>> p = LanePath.from_points([[0.0, 0.0], [10.0, 0.0]])
+    >>> p.position(4.0, 1.5), p.local_coordinates(4.0, -2.0)
+    ((4.0, 1.5), (4.0, -2.0))
+    """
 
     xy: np.ndarray
     s_m: np.ndarray
@@ -72,7 +64,8 @@ class DrivePath:
     curvature_per_m: np.ndarray
 
     @classmethod
-    def from_points(cls, points: np.ndarray) -> DrivePath:
+    def from_points(cls, points) -> LanePath:
+        """A path through ``points`` (vertices closer than 1 um to the previous one are dropped)."""
         pts = np.asarray(points, dtype=float)
         keep = np.concatenate([[True], np.hypot(*np.diff(pts, axis=0).T) > 1e-6])
         pts = pts[keep]
@@ -81,31 +74,42 @@ class DrivePath:
         h = np.arctan2(d[:, 1], d[:, 0]) if len(d) else np.zeros(0)
         h = np.concatenate([h, h[-1:]]) if len(h) else np.zeros(1)
         k = np.zeros(len(pts))
-        # Menger curvature over a stencil of about CURVATURE_SPAN_M, so that densely sampled vertices do
-        # not turn small kinks into spikes
+        # over a stencil of about CURVATURE_SPAN_M, so that densely sampled vertices do not turn small
+        # kinks into spikes
         spacing = s[-1] / max(len(pts) - 1, 1)
         w = max(1, int(round(CURVATURE_SPAN_M / 2 / max(spacing, 1e-6))))
         if len(pts) >= 2 * w + 1:
-            a, b, c = pts[:-2 * w], pts[w:-w], pts[2 * w:]
-            ab, bc, ca = (np.hypot(*(b - a).T), np.hypot(*(c - b).T), np.hypot(*(a - c).T))
-            cross = np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
-            den = ab * bc * ca
-            k[w:-w] = np.where(den > 1e-12, 2 * cross / np.maximum(den, 1e-300), 0.0)
+            k[w:-w] = menger_curvature(pts[:-2 * w], pts[w:-w], pts[2 * w:])
             k[:w], k[-w:] = k[w], k[-w - 1]
+        for a in (pts, s, h, k):
+            a.setflags(write=False)
         return cls(pts, s, h, k)
 
     @property
     def length_m(self) -> float:
         return float(self.s_m[-1])
 
+    @property
+    def x_m(self) -> np.ndarray:
+        return self.xy[:, 0]
+
+    @property
+    def y_m(self) -> np.ndarray:
+        return self.xy[:, 1]
+
+    def _segment(self, s: float) -> tuple[int, float]:
+        """(index of the segment holding arc length ``s``, fraction along it)."""
+        i = int(np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.s_m) - 2))
+        ds = self.s_m[i + 1] - self.s_m[i]
+        return i, ((s - self.s_m[i]) / ds if ds > 0 else 0.0)
+
     def pose_at(self, s: float) -> tuple[float, float, float]:
-        """(x, y, heading) at arc length ``s`` (clamped); heading interpolated on the circle."""
+        """(x, y, heading) at arc length ``s`` (clamped); the heading is interpolated on the circle
+        between segment midpoints, so it turns smoothly through each vertex."""
         s = min(max(s, 0.0), self.length_m)
-        i = int(np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.s_m) - 2)) if len(self.s_m) > 1 else 0
         if len(self.s_m) == 1:
             return float(self.xy[0, 0]), float(self.xy[0, 1]), float(self.heading_rad[0])
-        ds = self.s_m[i + 1] - self.s_m[i]
-        t = (s - self.s_m[i]) / ds if ds > 0 else 0.0
+        i, t = self._segment(s)
         x = self.xy[i, 0] + t * (self.xy[i + 1, 0] - self.xy[i, 0])
         y = self.xy[i, 1] + t * (self.xy[i + 1, 1] - self.xy[i, 1])
         h0 = self.heading_rad[max(i - 1, 0)] if t < 0.5 else self.heading_rad[i]
@@ -114,8 +118,27 @@ class DrivePath:
         dh = (h1 - h0 + math.pi) % (2 * math.pi) - math.pi
         return float(x), float(y), float(h0 + w * dh)
 
-    def project(self, x: float, y: float, s_hint: float | None = None, window_m: float = 40.0) -> tuple[float, float]:
-        """(arc length, distance) of the closest point, searched near ``s_hint`` when given."""
+    def position_at(self, s: float) -> tuple[float, float]:
+        """The point at arc length ``s`` (clamped)."""
+        x, y, _ = self.pose_at(s)
+        return x, y
+
+    def heading_at(self, s: float) -> float:
+        return self.pose_at(s)[2]
+
+    def curvature_at(self, s: float) -> float:
+        """Curvature (1/m) at arc length ``s``, linear between points."""
+        return float(np.interp(min(max(s, 0.0), self.length_m), self.s_m, self.curvature_per_m))
+
+    def position(self, s: float, d: float) -> tuple[float, float]:
+        """The point ``d`` metres left of the path (right: negative) at arc length ``s``."""
+        x, y, h = self.pose_at(s)
+        return x - d * math.sin(h), y + d * math.cos(h)
+
+    def local_coordinates(self, x: float, y: float, s_hint: float | None = None,
+                          window_m: float = 40.0) -> tuple[float, float]:
+        """(s, d) of the point: arc length of its closest point on the path and its signed distance
+        (left positive). With ``s_hint``, only the stretch within ``window_m`` of it is searched."""
         pts = self.xy
         lo, hi = 0, len(pts) - 1
         if s_hint is not None:
@@ -131,7 +154,8 @@ class DrivePath:
         cx, cy = a[:, 0] + t * d[:, 0], a[:, 1] + t * d[:, 1]
         dist = np.hypot(cx - x, cy - y)
         k = int(np.argmin(dist))
-        return float(self.s_m[lo + k] + t[k] * math.sqrt(L2[k])), float(dist[k])
+        side = d[k, 0] * (y - a[k, 1]) - d[k, 1] * (x - a[k, 0])
+        return float(self.s_m[lo + k] + t[k] * math.sqrt(L2[k])), float(math.copysign(dist[k], side))
 
     def max_curvature_between(self, s0: float, s1: float) -> float:
         m = (self.s_m >= s0) & (self.s_m <= s1)
@@ -141,6 +165,15 @@ class DrivePath:
         """The points between two arc lengths (ends interpolated)."""
         s0, s1 = max(0.0, s0), min(self.length_m, s1)
         inner = self.xy[(self.s_m > s0) & (self.s_m < s1)]
-        a = np.array(self.pose_at(s0)[:2])
-        b = np.array(self.pose_at(s1)[:2])
-        return np.vstack([a, inner, b])
+        return np.vstack([np.array(self.position_at(s0)), inner, np.array(self.position_at(s1))])
+
+    def offset(self, s_from: float, s_to: float, offset_m: float, ramp_m: float, step_m: float = 1.0) -> np.ndarray:
+        """Points of the path shifted ``offset_m`` sideways (left positive) between two arc lengths,
+        with smoothstep ramps of ``ramp_m`` at both ends, every ``step_m`` from ``s_from - ramp_m`` to
+        ``s_to + ramp_m`` (clamped to the path)."""
+        s = np.arange(max(0.0, s_from - ramp_m), min(self.length_m, s_to + ramp_m), step_m)
+        pts = np.array([self.pose_at(x) for x in s]).reshape(-1, 3)
+        w = np.clip(np.minimum((s - (s_from - ramp_m)) / ramp_m, ((s_to + ramp_m) - s) / ramp_m), 0, 1)
+        w = w * w * (3 - 2 * w)
+        nx, ny = -np.sin(pts[:, 2]), np.cos(pts[:, 2])
+        return np.column_stack([pts[:, 0] + w * offset_m * nx, pts[:, 1] + w * offset_m * ny])

@@ -1,12 +1,20 @@
-"""Longitudinal control: the intelligent driver model (IDM) towards the lane's speed limit, capped by
-lateral acceleration on curvature, with red lights as stopped leaders."""
+"""Longitudinal control along the driven path: IDM towards the lane's speed limit, behind the leaders
+in the ego's corridor, short of vehicles predicted to cross or merge into the path, stopping at red
+lights, and capped so that every curve ahead can be reached at the lateral-acceleration bound."""
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
 
-__all__ = ["IDM", "curvature_speed_limit"]
+import numpy as np
+import shapely
+
+from adrrt_sumo.network.lane_graph import LaneGraph
+from adrrt_sumo.obstacles.obstacle_set import ObstacleSet, VehicleState
+from adrrt_sumo.trajectory.path import LanePath
+
+__all__ = ["IDM", "Leader", "SpeedParams", "LongitudinalController"]
 
 
 @dataclass(frozen=True)
@@ -21,7 +29,11 @@ class IDM:
     max_decel_mps2: float = 8.0
 
     def accel(self, v: float, v_desired: float, gap_m: float | None = None, leader_speed_mps: float = 0.0) -> float:
-        """Acceleration for speed ``v`` behind a leader ``gap_m`` ahead (None: free road)."""
+        """Acceleration for speed ``v`` behind a leader ``gap_m`` ahead (None: free road).
+
+        >>> IDM().accel(0.0, 10.0), round(IDM().accel(10.0, 10.0, 5.0, 0.0), 3)
+        (2.0, -8.0)
+        """
         v0 = max(v_desired, 0.1)
         free = 1.0 - (max(v, 0.0) / v0) ** self.delta
         inter = 0.0
@@ -34,6 +46,144 @@ class IDM:
         return max(-self.max_decel_mps2, a)
 
 
-def curvature_speed_limit(curvature_per_m: float, max_lat_accel_mps2: float) -> float:
-    """Highest speed with lateral acceleration v^2 k <= the bound."""
-    return math.inf if curvature_per_m <= 1e-6 else math.sqrt(max_lat_accel_mps2 / curvature_per_m)
+@dataclass(frozen=True)
+class Leader:
+    """A vehicle in the ego's corridor ahead: its centre's arc length on the ego's path, its length,
+    and its speed along the path."""
+
+    id: str
+    s_m: float
+    length_m: float
+    speed_mps: float
+
+
+@dataclass(frozen=True)
+class SpeedParams:
+    """Units: m, s, m/s^2.
+
+    Leaders: vehicles between ``leader_behind_m`` behind and ``leader_ahead_m`` ahead whose centre is
+    within half the two widths plus ``leader_lateral_margin_m`` of the path. Conflicts: the path within
+    the ego's reach (``conflict_horizon_s`` at its speed, its braking distance and ``conflict_extra_m``)
+    against each other vehicle's predicted region over ``conflict_horizon_s`` (at up to
+    ``conflict_accel_mps2``). Lights: looked at within ``light_range_m``; the ego stops
+    ``stop_before_m`` short of the line. Curves: looked at over the braking distance plus
+    ``curve_extra_m``.
+    """
+
+    leader_behind_m: float = 2.0
+    leader_ahead_m: float = 90.0
+    leader_lateral_margin_m: float = 0.2
+    leader_search_m: float = 30.0
+    conflict_horizon_s: float = 1.5
+    conflict_extra_m: float = 8.0
+    conflict_search_m: float = 15.0
+    conflict_accel_mps2: float = 1.5
+    light_range_m: float = 120.0
+    stop_before_m: float = 1.0
+    curve_extra_m: float = 15.0
+
+
+class LongitudinalController:
+    """The ego's acceleration each step (see the module docstring); the ego is ``length_m`` x
+    ``width_m`` with the given limits."""
+
+    def __init__(self, *, length_m: float, width_m: float, max_accel_mps2: float, comfort_decel_mps2: float,
+                 max_lat_accel_mps2: float, lane_graph: LaneGraph | None = None,
+                 params: SpeedParams = SpeedParams()) -> None:
+        self.idm = IDM(max_accel_mps2=max_accel_mps2, comfort_decel_mps2=comfort_decel_mps2)
+        self.length_m = length_m
+        self.width_m = width_m
+        self.comfort_decel_mps2 = comfort_decel_mps2
+        self.max_lat_accel_mps2 = max_lat_accel_mps2
+        self.lane_graph = lane_graph
+        self.p = params
+
+    def leaders(self, path: LanePath, s_m: float, vehicles) -> list[Leader]:
+        """Vehicles in the ego's corridor ahead of arc length ``s_m`` on ``path``."""
+        out = []
+        cx, cy, ch = path.pose_at(s_m)
+        for v in vehicles:
+            rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
+            if rel < -self.p.leader_behind_m or rel > self.p.leader_ahead_m:
+                continue
+            s, d = path.local_coordinates(v.x_m, v.y_m, s_hint=s_m + rel, window_m=self.p.leader_search_m)
+            if s <= s_m or abs(d) > 0.5 * (self.width_m + v.width_m) + self.p.leader_lateral_margin_m:
+                continue
+            _, _, ph = path.pose_at(s)
+            out.append(Leader(v.id, s, v.length_m, v.speed_mps * math.cos(v.heading_rad - ph)))
+        return out
+
+    def conflict_gap(self, path: LanePath, s_m: float, speed_mps: float, vehicles,
+                     leader_ids: set[str]) -> float | None:
+        """Distance from the ego's front to the first point of its path ahead that another vehicle (not
+        a leader, not behind the ego) may occupy within ``conflict_horizon_s``, else None."""
+        cx, cy, ch = path.pose_at(s_m)
+        front = s_m + self.length_m / 2
+        reach = speed_mps * self.p.conflict_horizon_s + speed_mps ** 2 / (2 * self.comfort_decel_mps2) + \
+            self.p.conflict_extra_m
+        ahead = path.piece(front, front + reach)
+        if len(ahead) < 2:
+            return None
+        line = shapely.LineString(ahead)
+        best = None
+        for v in vehicles:
+            if v.id in leader_ids or math.hypot(v.x_m - cx, v.y_m - cy) > reach + self.p.conflict_search_m:
+                continue
+            rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
+            if rel < -self.length_m / 2:
+                continue  # behind the ego: it must yield to us
+            region = shapely.buffer(v.predicted(self.p.conflict_horizon_s, self.lane_graph,
+                                                accel_mps2=self.p.conflict_accel_mps2), self.width_m / 2)
+            hit = line.intersection(region)
+            if hit.is_empty:
+                continue
+            first = min(line.project(shapely.Point(c)) for g in getattr(hit, "geoms", [hit]) for c in g.coords)
+            best = first if best is None else min(best, first)
+        return best
+
+    def curve_cap(self, path: LanePath, s_m: float, speed_mps: float) -> float:
+        """Highest speed from which every point ahead can be reached at its lateral-acceleration bound
+        with comfortable braking: min over points i of sqrt(v_i^2 + 2 b d_i)."""
+        b = self.comfort_decel_mps2
+        reach = speed_mps ** 2 / (2 * b) + self.p.curve_extra_m
+        m = (path.s_m >= s_m) & (path.s_m <= s_m + reach)
+        if not m.any():
+            return math.inf
+        k = path.curvature_per_m[m]
+        d = path.s_m[m] - s_m
+        v_curve = np.sqrt(self.max_lat_accel_mps2 / np.maximum(k, 1e-9))
+        return float(np.min(np.sqrt(v_curve ** 2 + 2 * b * d)))
+
+    def red_light_gap(self, stop_lines, obstacles: ObstacleSet, s_route_m: float, speed_mps: float) -> float | None:
+        """Distance from the ego's front to the next stop line (``StopLine``s in route order) whose light
+        says stop (red, or amber when the ego can still stop comfortably), else None."""
+        half = self.length_m / 2
+        for stop in stop_lines:
+            dist = stop.s_m - s_route_m - half
+            if dist < -0.5:
+                continue
+            if dist > self.p.light_range_m:
+                return None
+            c = obstacles.signal(stop.tls_id, stop.link_index)
+            if c in "rRu" or (c in "yY" and dist > speed_mps * speed_mps / (2 * self.comfort_decel_mps2)):
+                return max(dist, 0.0)
+            return None
+        return None
+
+    def accel(self, path: LanePath, s_m: float, speed_mps: float, v_limit_mps: float, leaders: list[Leader],
+              gap_m: float, conflict_m: float | None, stop_gap_m: float | None) -> float:
+        """The acceleration (m/s^2): IDM towards min(limit, curve cap) behind the nearest leader
+        (``gap_m`` to it), no more than IDM short of a conflict, and a constant deceleration that ends
+        ``stop_before_m`` before a red light's stop line."""
+        v = speed_mps
+        v_des = min(v_limit_mps, self.curve_cap(path, s_m, v))
+        lead = min(leaders, key=lambda l: l.s_m) if leaders else None
+        a = self.idm.accel(v, v_des, None if lead is None else gap_m, 0.0 if lead is None else lead.speed_mps)
+        if conflict_m is not None:  # a vehicle predicted to cross or merge into the path: stop short of it
+            a = min(a, self.idm.accel(v, v_des, conflict_m, 0.0))
+        if stop_gap_m is not None:
+            # a constant deceleration that ends at the stop line, or IDM's hardest braking when closer
+            sb = self.p.stop_before_m
+            need = -v ** 2 / (2 * max(stop_gap_m - sb, 0.1)) if stop_gap_m > sb + 0.5 else -self.idm.max_decel_mps2
+            a = min(a, max(need, -self.idm.max_decel_mps2)) if v > 0.05 else min(a, 0.0)
+        return a

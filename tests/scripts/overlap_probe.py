@@ -10,8 +10,10 @@ from pathlib import Path
 
 from adrrt_sumo.metrics.safety import CollisionLog, footprint_overlaps
 from adrrt_sumo.network.catalog import resolve_network
-from adrrt_sumo.obstacles.live import TrafficView, box, centre_to_sumo
+from adrrt_sumo.geometry import box
+from adrrt_sumo.sim.ego import centre_to_sumo
 from adrrt_sumo.sim.session import SumoSession
+from adrrt_sumo.sim.traffic_view import LiveTraffic
 
 
 def main() -> None:
@@ -27,11 +29,12 @@ def main() -> None:
     """)
     log = CollisionLog("ego")
     own_steps = 0
-    with SumoSession(resolve_network("arterial"), route_files=[routes], step_length_s=0.1, seed=1) as traci:
+    with SumoSession(resolve_network("arterial"), route_files=[routes], step_length_s=0.1, seed=1) as session:
+        traci = session.traci
         traci.simulationStep()
         traci.simulationStep()
         traci.vehicle.setSpeedMode("ego", 0)
-        view = TrafficView(traci, "ego", 50.0)
+        view = LiveTraffic(traci, "ego", 50.0)
         for _ in range(60):  # let the parked car reach its stop
             traci.simulationStep()
         px, py = traci.vehicle.getPosition("parked")
@@ -45,7 +48,7 @@ def main() -> None:
             traci.simulationStep()
             t = traci.simulation.getTime()
             log.record_sumo(t, traci.simulation.getCollisions())
-            hits = footprint_overlaps(box(cx, cy, heading, 4.5, 1.8), view.read())
+            hits = footprint_overlaps(box(cx, cy, heading, 4.5, 1.8), view.vehicles())
             log.record_own(t, hits)
             own_steps += bool(hits)
     print(json.dumps({"sumo": log.sumo_events, "own": log.own_events, "own_steps": own_steps}))

@@ -1,0 +1,98 @@
+"""The local planning problem of one replan: from the ego (at the stitch point) to the end of the
+guide, inside the drivable area around it, around the other vehicles' predicted footprints."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+
+from adrrt_sumo.errors import AdrrtError, InvalidProblem
+from adrrt_sumo.network.lane_graph import LaneGraph
+from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
+from adrrt_sumo.planner.problem import PlanningProblem
+
+__all__ = ["LocalProblemParams", "NoLocalProblem", "build_local_problem"]
+
+
+@dataclass(frozen=True)
+class LocalProblemParams:
+    """Units: m, s, m/s^2.
+
+    The problem's box is the guide and the start grown by ``margin_m``; vehicles whose centre lies
+    within ``vehicle_margin_m`` more are obstacles, each the region it may cover within
+    ``prediction_horizon_s`` (at up to ``predicted_accel_mps2``), grown by the ego's length; a follower
+    (more than one ego length behind, within ``follower_lateral_m`` of the start's line) is left out,
+    it brakes for us. The ego is a disc of half its width plus ``clearance_m``. The goal region is
+    ``goal_tolerance_m``; when start or goal is not free, the goal is pulled back along the guide in
+    steps of ``goal_backoff_points`` points. The drivable outline is simplified by ``simplify_m``.
+    """
+
+    prediction_horizon_s: float = 1.0
+    margin_m: float = 12.0
+    vehicle_margin_m: float = 10.0
+    follower_lateral_m: float = 2.0
+    predicted_accel_mps2: float = 1.5
+    clearance_m: float = 0.4
+    goal_tolerance_m: float = 1.5
+    goal_backoff_points: int = 3
+    simplify_m: float = 0.05
+
+
+class NoLocalProblem(AdrrtError):
+    """No problem could be built; ``reason`` is ``"no_free_region"`` (no drivable region holds the
+    start) or ``"blocked_ends"`` (no free start and goal, a vehicle right there)."""
+
+    def __init__(self, reason: str) -> None:
+        super().__init__(f"no local problem: {reason}")
+        self.reason = reason
+
+
+def build_local_problem(start_pose: tuple[float, float, float], guide: np.ndarray, obstacles: ObstacleSet,
+                        lane_graph: LaneGraph, ego_length_m: float, ego_width_m: float,
+                        params: LocalProblemParams = LocalProblemParams()) -> PlanningProblem:
+    """The problem from ``start_pose`` (x, y, heading rad) to ``guide[-1]`` along ``guide``; raises
+    ``NoLocalProblem``."""
+    sx, sy, sh = start_pose
+    span = np.vstack([guide, [[sx, sy]]])
+    xmin, ymin = span.min(axis=0) - params.margin_m
+    xmax, ymax = span.max(axis=0) + params.margin_m
+    area = obstacles.drivable.around(xmin, ymin, xmax, ymax)
+    radius = ego_width_m / 2 + params.clearance_m
+    vm = params.vehicle_margin_m
+    polygons = []
+    for v in obstacles.vehicles:
+        if not (xmin - vm <= v.x_m <= xmax + vm and ymin - vm <= v.y_m <= ymax + vm):
+            continue
+        rel = (v.x_m - sx) * math.cos(sh) + (v.y_m - sy) * math.sin(sh)
+        lat = abs(-(v.x_m - sx) * math.sin(sh) + (v.y_m - sy) * math.cos(sh))
+        if rel < -ego_length_m and lat < params.follower_lateral_m:
+            continue
+        poly = v.predicted(params.prediction_horizon_s, lane_graph, grow_length_m=ego_length_m,
+                           accel_mps2=params.predicted_accel_mps2)
+        polygons.append(list(poly.exterior.coords)[:-1])
+    region = max(getattr(area, "geoms", [area]), key=lambda g: g.area if g.contains(shapely.Point(sx, sy)) else -1.0)
+    if region.is_empty or not isinstance(region, shapely.Polygon):
+        raise NoLocalProblem("no_free_region")
+    for hole in region.interiors:
+        polygons.append(list(hole.coords)[:-1])
+    drivable = list(shapely.simplify(shapely.Polygon(region.exterior), params.simplify_m).exterior.coords)[:-1]
+    bounds = (xmin, ymin, xmax, ymax)
+
+    def create(end: int) -> PlanningProblem:
+        return PlanningProblem.create(bounds, (sx, sy), tuple(guide[end]), polygons, robot_radius_m=radius,
+                                      goal_tolerance_m=params.goal_tolerance_m,
+                                      guide=[tuple(p) for p in guide[:end + 1]], drivable=drivable)
+
+    try:
+        return create(len(guide) - 1)
+    except InvalidProblem:
+        pass
+    for back in np.arange(len(guide) - 2, 0, -params.goal_backoff_points):
+        try:
+            return create(int(back))
+        except InvalidProblem:
+            continue
+    raise NoLocalProblem("blocked_ends")

@@ -1,0 +1,129 @@
+"""Turns the facts of each step (where the ego is, its lane, gap and TTC, collisions, plans) into the
+run's ``RunSummary`` and its ``trajectory.csv`` rows."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from adrrt_sumo.metrics.safety import CollisionLog
+from adrrt_sumo.metrics.summary import RunSummary
+
+__all__ = ["RunRecorder", "LANE_CHANGE_DWELL_S"]
+
+LANE_CHANGE_DWELL_S = 1.0  # a lane change counts once the ego has been this long in the new lane
+
+
+class RunRecorder:
+    """Fills ``summary`` as the run goes; ``finish`` writes the aggregates."""
+
+    def __init__(self, summary: RunSummary, ego_id: str, step_length_s: float) -> None:
+        self.summary = summary
+        self.rows: list[dict] = []
+        self.collisions = CollisionLog(ego_id)
+        self._dt = step_length_s
+        self._plan_times_s: list[float] = []
+        self._plan_nodes: list[int] = []
+        self._plan_costs_m: list[float] = []
+        self._vehicle_sum = 0
+        self._vehicle_steps = 0
+        self._odometer_m = 0.0
+        self._prev_xy: tuple[float, float] | None = None
+        self._lane: tuple[str, int] | None = None
+        self._candidate: tuple[str, int] | None = None
+        self._candidate_steps = 0
+        self._min_gap_m = math.inf
+        self._min_ttc_s = math.inf
+        self._depart_s: float | None = None
+        self._depart_wall: float | None = None
+
+    # per step ----------------------------------------------------------------------------------------------
+    def tick(self, time_s: float) -> None:
+        self.summary.sim_time_s = round(time_s, 3)
+        self.summary.steps += 1
+
+    def departed(self, time_s: float) -> None:
+        self._depart_s = time_s
+        self._depart_wall = time.perf_counter()
+
+    def sumo_step(self, time_s: float, collisions, vehicle_count: int) -> None:
+        """SUMO's collision reports of this step and the number of vehicles in the network."""
+        self.collisions.record_sumo(time_s, collisions)
+        self._vehicle_sum += vehicle_count
+        self._vehicle_steps += 1
+
+    def own_overlaps(self, time_s: float, other_ids: list[str]) -> None:
+        self.collisions.record_own(time_s, other_ids)
+
+    def ego_step(self, xy: tuple[float, float], lane: tuple[str, int] | None, gap_m: float, ttc_s: float) -> None:
+        """Where the ego is (centre or front bumper, the same every step), the (edge, lane index) it is
+        in (None inside a junction), and its gap and TTC to the leader."""
+        if self._prev_xy is not None:
+            self._odometer_m += math.dist(self._prev_xy, xy)
+        self._prev_xy = xy
+        if lane is not None:
+            if lane == self._candidate:
+                self._candidate_steps += 1
+            else:
+                self._candidate, self._candidate_steps = lane, 1
+            if self._candidate_steps * self._dt >= LANE_CHANGE_DWELL_S - 1e-9 and self._candidate != self._lane:
+                if self._lane is not None and self._candidate[0] == self._lane[0]:
+                    self.summary.lane_changes += 1
+                self._lane = self._candidate
+        self._min_gap_m, self._min_ttc_s = min(self._min_gap_m, gap_m), min(self._min_ttc_s, ttc_s)
+
+    def driven_curvature(self, curvature_per_m: float, speed_mps: float) -> None:
+        s = self.summary
+        s.max_curvature_per_m = max(s.max_curvature_per_m, curvature_per_m)
+        s.max_lat_accel_mps2 = max(s.max_lat_accel_mps2, speed_mps ** 2 * curvature_per_m)
+
+    def row(self, **values) -> None:
+        self.rows.append(values)
+
+    # plans -------------------------------------------------------------------------------------------------
+    def replan_started(self) -> int:
+        """Count a replan; its number (1, 2, ...)."""
+        self.summary.replans += 1
+        return self.summary.replans
+
+    def replan_failed(self, reason: str) -> None:
+        """A replan that keeps the previous path, by reason (a ``RunSummary.replans_*`` field)."""
+        self.summary.replans_failed += 1
+        name = f"replans_{reason}"
+        setattr(self.summary, name, getattr(self.summary, name) + 1)
+
+    def planned(self, planning_time_s: float, nodes: int) -> None:
+        self._plan_times_s.append(planning_time_s)
+        self._plan_nodes.append(nodes)
+
+    def solved(self, cost_m: float) -> None:
+        self._plan_costs_m.append(cost_m)
+
+    # the end -----------------------------------------------------------------------------------------------
+    def finish(self, now_s: float) -> RunSummary:
+        s = self.summary
+        if self._depart_s is not None and self._depart_wall is not None:
+            s.ego_sim_time_s = round(now_s - self._depart_s, 3)
+            s.ego_wall_time_s = round(time.perf_counter() - self._depart_wall, 3)
+        s.vehicles_mean = round(self._vehicle_sum / self._vehicle_steps, 1) if self._vehicle_steps else 0.0
+        s.distance_m = round(self._odometer_m, 3)
+        log = self.collisions
+        s.collisions_sumo = len(log.sumo_events)
+        s.collisions_own = len(log.own_events)
+        s.collision_events = log.sumo_events + [dict(e, check="own") for e in log.own_events]
+        if (s.collisions_sumo or s.collisions_own) and s.outcome == "arrived":
+            s.reason = "arrived, with collisions"
+        s.min_gap_m = None if math.isinf(self._min_gap_m) else round(self._min_gap_m, 3)
+        s.min_ttc_s = None if math.isinf(self._min_ttc_s) else round(self._min_ttc_s, 3)
+        if self._plan_times_s:
+            pt = np.asarray(self._plan_times_s) * 1000
+            s.planning_time_p50_ms = round(float(np.percentile(pt, 50)), 3)
+            s.planning_time_p95_ms = round(float(np.percentile(pt, 95)), 3)
+            s.planning_time_max_ms = round(float(pt.max()), 3)
+        if self._plan_nodes:
+            s.nodes_per_plan_mean = round(float(np.mean(self._plan_nodes)), 1)
+        if self._plan_costs_m:
+            s.path_cost_mean_m = round(float(np.mean(self._plan_costs_m)), 3)
+        return s

@@ -1,0 +1,98 @@
+"""What the ego perceives at one instant, as a frozen value: the other vehicles (centre, heading,
+size, speed, lane), the drivable area along its route, and what the route's traffic lights show.
+
+Every obstacle source (live SUMO traffic in ``adrrt_sumo.sim.traffic_view``, scripted traffic in
+``adrrt_sumo.obstacles.synthetic``) hands over an ``ObstacleSet``; the maneuver, planning and speed
+stages read nothing else about the world.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Protocol
+
+import shapely
+
+from adrrt_sumo.geometry import box
+from adrrt_sumo.network.lane_graph import LaneGraph
+from adrrt_sumo.obstacles.drivable import DrivableArea
+
+__all__ = ["VehicleState", "ObstacleSet", "ObstacleSource"]
+
+
+@dataclass(frozen=True)
+class VehicleState:
+    """One other vehicle, at its centre, heading in radians CCW from east; ``lane_id`` empty when
+    unknown."""
+
+    id: str
+    x_m: float
+    y_m: float
+    heading_rad: float
+    length_m: float
+    width_m: float
+    speed_mps: float
+    lane_id: str = ""
+    lane_pos_m: float = 0.0
+
+    def footprint(self, grow_length_m: float = 0.0, grow_width_m: float = 0.0) -> shapely.Polygon:
+        return box(self.x_m, self.y_m, self.heading_rad, self.length_m + grow_length_m, self.width_m + grow_width_m)
+
+    def predicted(self, horizon_s: float, lane_graph: LaneGraph | None, grow_length_m: float = 0.0,
+                  accel_mps2: float = 0.0) -> shapely.Polygon:
+        """The region it may cover within ``horizon_s`` at its current speed (plus ``accel_mps2`` of
+        acceleration), following its lane's centre line when the lane is known (the hull of its boxes at
+        0, H/2 and H)."""
+        travel = self.speed_mps * horizon_s + 0.5 * accel_mps2 * horizon_s ** 2
+        boxes = [self.footprint(grow_length_m)]
+        if travel > 0.05:
+            shape = None
+            if lane_graph is not None and self.lane_id:
+                try:
+                    shape = lane_graph.shape_of(self.lane_id)
+                except (KeyError, IndexError, ValueError):
+                    shape = None
+            for frac in (0.5, 1.0):
+                if shape is not None and len(shape) >= 2:
+                    line = shapely.LineString(shape)
+                    s0 = line.project(shapely.Point(self.x_m, self.y_m))
+                    if s0 + frac * travel <= line.length:
+                        p = line.interpolate(s0 + frac * travel)
+                        q = line.interpolate(min(line.length, s0 + frac * travel + 0.5))
+                        h = math.atan2(q.y - p.y, q.x - p.x) if q.distance(p) > 1e-6 else self.heading_rad
+                        boxes.append(box(p.x, p.y, h, self.length_m + grow_length_m, self.width_m))
+                        continue
+                boxes.append(box(self.x_m + frac * travel * math.cos(self.heading_rad),
+                                 self.y_m + frac * travel * math.sin(self.heading_rad), self.heading_rad,
+                                 self.length_m + grow_length_m, self.width_m))
+        return shapely.union_all(boxes).convex_hull if len(boxes) > 1 else boxes[0]
+
+
+@dataclass(frozen=True, eq=False)
+class ObstacleSet:
+    """The world around the ego at ``time_s``.
+
+    ``vehicles``: the other vehicles within the perception radius. ``drivable``: where the ego may drive
+    (None when nothing plans, as for SUMO's own driver). ``signals``: traffic-light id -> SUMO's state
+    string (one character per controlled link: r/R/u stop, y/Y amber, g/G/s/o/O go) for the lights on
+    the route.
+    """
+
+    time_s: float
+    vehicles: tuple[VehicleState, ...] = ()
+    drivable: DrivableArea | None = None
+    signals: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
+
+    def signal(self, tls_id: str, link_index: int) -> str:
+        """The state character of one controlled link ("G" when the light or link is unknown)."""
+        state = self.signals.get(tls_id, "")
+        return state[link_index] if 0 <= link_index < len(state) else "G"
+
+
+class ObstacleSource(Protocol):
+    """Anything that can say what the world looks like now."""
+
+    def snapshot(self, time_s: float) -> ObstacleSet: ...

@@ -1,0 +1,121 @@
+"""The ego in SUMO: its insertion, its pose read and written back (the only place where SUMO's front
+bumper and navigation angle meet our centre and math heading), and what SUMO's own driver reports
+about it in the baseline."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from adrrt_sumo.errors import SimulationError
+
+__all__ = ["EGO_ID", "sumo_to_centre", "centre_to_sumo", "SumoEgo", "BaselineObservation"]
+
+EGO_ID = "ego"
+JUMP_SLACK = 1.5  # a written pose may move at most this multiple of max speed x step (+ JUMP_MARGIN_M)
+JUMP_MARGIN_M = 0.5
+
+
+def sumo_to_centre(front_x: float, front_y: float, angle_deg: float, length_m: float) -> tuple[float, float, float]:
+    """SUMO front bumper + navigation angle (degrees clockwise from north) -> (centre x, centre y,
+    heading in radians CCW from east).
+
+    >>> [round(v, 6) for v in sumo_to_centre(10.0, 0.0, 90.0, 4.0)]
+    [8.0, 0.0, 0.0]
+    """
+    heading = math.radians(90.0 - angle_deg)
+    return (front_x - 0.5 * length_m * math.cos(heading), front_y - 0.5 * length_m * math.sin(heading), heading)
+
+
+def centre_to_sumo(cx: float, cy: float, heading_rad: float, length_m: float) -> tuple[float, float, float]:
+    """Centre + heading (radians CCW from east) -> (front bumper x, y, navigation angle in degrees
+    clockwise from north, in [0, 360)).
+
+    >>> [round(v, 6) for v in centre_to_sumo(8.0, 0.0, 0.0, 4.0)]
+    [10.0, 0.0, 90.0]
+    """
+    fx = cx + 0.5 * length_m * math.cos(heading_rad)
+    fy = cy + 0.5 * length_m * math.sin(heading_rad)
+    return fx, fy, (90.0 - math.degrees(heading_rad)) % 360.0
+
+
+@dataclass(frozen=True)
+class BaselineObservation:
+    """One step of SUMO's own driver: front bumper position, speed, gap (bumper to bumper, SUMO's
+    leader query) and TTC to its leader (inf without one), the road and lane it is on, its route index."""
+
+    front_x_m: float
+    front_y_m: float
+    speed_mps: float
+    gap_m: float
+    ttc_s: float
+    road_id: str
+    lane_index: int
+    route_index: int
+
+
+class SumoEgo:
+    """The ego vehicle ``ego_id`` in a running libsumo simulation (``traci`` is the libsumo module)."""
+
+    def __init__(self, traci, *, length_m: float, max_speed_mps: float, step_length_s: float,
+                 ego_id: str = EGO_ID) -> None:
+        self._traci = traci
+        self.id = ego_id
+        self.length_m = length_m
+        self._max_step_m = max_speed_mps * step_length_s * JUMP_SLACK + JUMP_MARGIN_M
+        self._last_front: tuple[float, float] | None = None
+
+    def insert(self, route_edges, *, type_id: str, depart_s: float, depart_lane: int, depart_pos_m: float,
+               depart_speed_mps: float) -> None:
+        """Add the ego on its whole route (so other drivers see where it goes); it exists after the
+        next simulation step at or after ``depart_s``."""
+        self._traci.route.add(f"{self.id}_route", list(route_edges))
+        self._traci.vehicle.add(self.id, f"{self.id}_route", typeID=type_id, depart=f"{depart_s:g}",
+                                departLane=str(depart_lane), departPos=f"{depart_pos_m:g}",
+                                departSpeed=f"{depart_speed_mps:g}")
+
+    def present(self) -> bool:
+        return self.id in self._traci.vehicle.getIDList()
+
+    def take_control(self) -> None:
+        """SUMO's own car-following and lane-changing stop acting on the ego."""
+        self._traci.vehicle.setSpeedMode(self.id, 0)
+        self._traci.vehicle.setLaneChangeMode(self.id, 0)
+
+    def centre_pose(self) -> tuple[float, float, float]:
+        """(centre x, centre y, heading rad CCW from east) as SUMO has it now."""
+        fx, fy = self._traci.vehicle.getPosition(self.id)
+        return sumo_to_centre(fx, fy, self._traci.vehicle.getAngle(self.id), self.length_m)
+
+    def speed_mps(self) -> float:
+        return self._traci.vehicle.getSpeed(self.id)
+
+    def write_pose(self, cx: float, cy: float, heading_rad: float, edge: str, lane_index: int, time_s: float) -> None:
+        """Move the ego to a centre pose (takes effect at the next step; keepRoute=2 keeps the exact
+        pose). Raises ``SimulationError`` for a non-finite pose or one that jumps farther than the ego
+        could drive in a step."""
+        fx, fy, angle = centre_to_sumo(cx, cy, heading_rad, self.length_m)
+        if not all(math.isfinite(v) for v in (fx, fy, angle)):
+            raise SimulationError(f"non-finite ego pose at t={time_s:g} s")
+        if self._last_front is not None and math.dist(self._last_front, (fx, fy)) > self._max_step_m:
+            raise SimulationError(f"ego pose jumped {math.dist(self._last_front, (fx, fy)):.2f} m at t={time_s:g} s")
+        self._last_front = (fx, fy)
+        self._traci.vehicle.moveToXY(self.id, edge, lane_index, fx, fy, angle, 2)
+
+    def remove(self) -> None:
+        if self.present():
+            self._traci.vehicle.remove(self.id)
+
+    def observe_sumo_driver(self, leader_range_m: float = 100.0) -> BaselineObservation:
+        """What SUMO's own driver did this step (the baseline)."""
+        v = self._traci.vehicle
+        fx, fy = v.getPosition(self.id)
+        speed = v.getSpeed(self.id)
+        leader = v.getLeader(self.id, leader_range_m)
+        gap, ttc = math.inf, math.inf
+        if leader:
+            gap = leader[1]
+            closing = speed - v.getSpeed(leader[0])
+            ttc = gap / closing if closing > 1e-6 else math.inf
+        return BaselineObservation(fx, fy, speed, gap, ttc, v.getRoadID(self.id), v.getLaneIndex(self.id),
+                                   v.getRouteIndex(self.id))

@@ -1,0 +1,35 @@
+"""The route file of a scenario's ego type and scripted vehicles, written with an XML library (ids
+and values are escaped, never pasted into markup)."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from adrrt_sumo.scenario import Scenario
+
+__all__ = ["write_scripted_routes"]
+
+SCRIPTED_LC = {"lcStrategic": "-1", "lcSpeedGain": "0", "lcKeepRight": "0", "lcCooperative": "0"}
+
+
+def write_scripted_routes(scenario: Scenario, path: Path) -> None:
+    """``ego_type`` (the ego's size and top speed) and one vType and vehicle per scripted vehicle (which
+    never changes lanes on its own), in departure order, with its stop when it has one."""
+    ego = scenario.ego
+    root = ET.Element("routes")
+    ET.SubElement(root, "vType", id="ego_type", vClass="passenger", length=f"{ego.length_m:g}",
+                  width=f"{ego.width_m:g}", maxSpeed=f"{ego.max_speed_mps:g}", color="1,0,0")
+    for v in scenario.vehicles:
+        ET.SubElement(root, "vType", id=f"scripted_{v.id}", vClass="passenger", color="0,0,1",
+                      maxSpeed=f"{v.max_speed_mps:g}", **SCRIPTED_LC)
+    for v in sorted(scenario.vehicles, key=lambda v: v.depart_s):
+        veh = ET.SubElement(root, "vehicle", id=v.id, type=f"scripted_{v.id}", depart=f"{v.depart_s:g}",
+                            departLane=str(v.depart_lane), departPos=f"{v.depart_pos_m:g}", departSpeed="0")
+        ET.SubElement(veh, "route", edges=" ".join(v.route))
+        if v.stop_pos_m is not None:
+            lane = v.stop_lane if v.stop_lane is not None else v.depart_lane
+            ET.SubElement(veh, "stop", lane=f"{v.route[0]}_{lane}", endPos=f"{v.stop_pos_m:g}",
+                          duration=f"{v.stop_duration_s:g}")
+    ET.indent(root, space="    ")
+    ET.ElementTree(root).write(path, encoding="UTF-8", xml_declaration=True)

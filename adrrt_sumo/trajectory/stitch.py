@@ -1,0 +1,26 @@
+"""Joining a new plan to the path being driven: the stretch already committed to, then the plan, then
+the target beyond the plan's goal (and the reference beyond a passing path's end)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from adrrt_sumo.trajectory.path import LanePath, chaikin, resample
+
+__all__ = ["stitch"]
+
+
+def stitch(committed: LanePath, s_now_m: float, s_stitch_m: float, plan_xy: np.ndarray, goal_xy,
+           target: LanePath, reference: LanePath) -> LanePath:
+    """The new path: ``committed`` from ``s_now_m`` to ``s_stitch_m`` (where the plan starts), the
+    plan's points after its start, then ``target`` from the goal on (and, when the target is not the
+    reference, the reference from the target's end on); the joins are rounded (two Chaikin passes at
+    2 m) and the whole resampled at 1 m. Arc length 0 of the result is the ego's position now."""
+    kept = committed.piece(s_now_m, s_stitch_m)
+    ts, _ = target.local_coordinates(*goal_xy)
+    rest = target.piece(ts, target.length_m)
+    if target is not reference:
+        rs, _ = reference.local_coordinates(*target.xy[-1])
+        rest = np.vstack([rest, reference.piece(rs, reference.length_m)])
+    ahead = chaikin(resample(np.vstack([kept[-1:], plan_xy[1:], rest[1:]]), 2.0), 2)
+    return LanePath.from_points(resample(np.vstack([kept, ahead[1:]]), 1.0))
