@@ -52,7 +52,7 @@ def menger_curvature(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     """Curvature (1/m) of the circle through each triple of points (rows of a, b, c); 0 where they are
     collinear or coincide.
 
-    >>> float(menger_curvature(np.array([[1.0, 0.0]]), np.array([[0.0, 1.0]]), np.array([[-1.0, 0.0]]))[0])
+    >>> round(float(menger_curvature(np.array([[1.0, 0.0]]), np.array([[0.0, 1.0]]), np.array([[-1.0, 0.0]]))[0]), 9)
     1.0
     """
     ab, bc, ca = np.hypot(*(b - a).T), np.hypot(*(c - b).T), np.hypot(*(a - c).T)
