@@ -1,9 +1,9 @@
 """Per-call cost of the collision checker's compiled point test, with and without numba's reference
-counting, side by side (the reason ``_kernels`` compiles its per-sample helpers as ``_leaf``).
+counting, side by side (the reason ``planner.kernels`` compiles its per-sample helpers as ``leaf``).
 
 Usage: ``python analysis/bench_kernels.py [--points 200000] [--repeats 5]``
 
-Both variants are the same Python function (``_kernels.point_free``), compiled twice and called once per
+Both variants are the same Python function (``kernels.collision.point_free``), compiled twice and called once per
 point from a compiled loop on a 100-box corridor world (seed 0); the figure is the best of the repeats.
 """
 
@@ -21,7 +21,7 @@ import numpy as np  # noqa: E402
 from numba import njit  # noqa: E402
 
 from adrrt_sumo.obstacles.synthetic import corridor_world  # noqa: E402
-from adrrt_sumo.planner import _kernels as _k  # noqa: E402
+from adrrt_sumo.planner.kernels import collision as _k  # noqa: E402
 from adrrt_sumo.planner.collision import PolygonCollisionChecker  # noqa: E402
 from analysis.machine import describe  # noqa: E402
 

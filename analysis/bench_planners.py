@@ -31,6 +31,7 @@ from adrrt_sumo.planner.collision import PolygonCollisionChecker  # noqa: E402
 from adrrt_sumo.planner.oracle import optimal_path  # noqa: E402
 from adrrt_sumo.planner.result import Termination  # noqa: E402
 from adrrt_sumo.planner.rrt_star import RRTStar  # noqa: E402
+from adrrt_sumo.planner.warmup import warm_up  # noqa: E402
 from analysis.machine import describe  # noqa: E402
 
 
@@ -107,6 +108,7 @@ def main() -> None:
     parser.add_argument("--sizes", type=int, nargs="+", default=[50, 100])
     parser.add_argument("--no-ompl", action="store_true")
     args = parser.parse_args()
+    warm_up()  # compile the kernels before anything is timed
     print(f"# {describe('numpy', 'numba', 'shapely', 'ompl')}")
     print(f"# python analysis/bench_planners.py --seeds {args.seeds} --budgets {' '.join(map(str, args.budgets))}"
           f" --sizes {' '.join(map(str, args.sizes))}{' --no-ompl' if args.no_ompl else ''}")

@@ -34,7 +34,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from adrrt_sumo.planner import _kernels as _k
+from adrrt_sumo.planner.kernels import guide as kg
+from adrrt_sumo.planner.kernels import tree as kt
 from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
 from adrrt_sumo.planner.guide import grid_guide
 from adrrt_sumo.planner.sampling import sample_box, sample_informed, sample_near_path
@@ -99,7 +100,7 @@ class SectorRegion:
 
 def project_on_polyline(poly: np.ndarray, cum: np.ndarray, pts: np.ndarray, with_distance: bool = False):
     """Arc length along ``poly`` of each point's closest point on it (and the distance to it)."""
-    s, dist = _k.project_polyline(np.ascontiguousarray(poly, dtype=np.float64),
+    s, dist = kg.project_polyline(np.ascontiguousarray(poly, dtype=np.float64),
                                   np.ascontiguousarray(cum, dtype=np.float64),
                                   np.ascontiguousarray(np.asarray(pts, dtype=np.float64).reshape(-1, 2)))
     return (s, dist) if with_distance else s
@@ -212,7 +213,7 @@ class ADRRTStar(SamplingPlanner):
                 n_guide = int(rng.binomial(k, self.params.guide_bias))
                 pts = np.empty((k, 2))
                 self._guide_samples(rng, pts, n_guide)
-                _k.sector_points(pts, n_guide, rng.random(3 * (k - n_guide)), r.apex[0], r.apex[1], r.axis_rad,
+                kg.sector_points(pts, n_guide, rng.random(3 * (k - n_guide)), r.apex[0], r.apex[1], r.axis_rad,
                                  r.length_m, r.half_angle_rad, r.band_m)
             region = r
         if self.record_samples:
@@ -228,7 +229,7 @@ class ADRRTStar(SamplingPlanner):
         end = min(self._s_apex + self.length_m, self._cum_list[-1])
         lo = min(max(self._s_front, self._s_apex), end)
         s = lo + rng.random(k) * (min(lo + 2 * self._step, end) - lo)
-        _k.polyline_points(out, 0, self.guide, self._cum, s)
+        kg.polyline_points(out, 0, self.guide, self._cum, s)
 
     # between batches -------------------------------------------------------------------------------------
     def _after_batch(self, tree, samples, accepted, best_cost, improved) -> None:
@@ -236,20 +237,20 @@ class ADRRTStar(SamplingPlanner):
         if improved:
             self._solved = True
             self._c_best = best_cost
-            node, _ = _k.best_goal(tree.arrays, *self._problem.goal)
+            node, _ = kt.best_goal(tree.arrays, *self._problem.goal)
             path = tree.path_to(int(node))
             self._best_path = np.vstack([path, self._problem.goal])
             if p.prune:
-                removed = _k.prune_tree(tree.arrays, self._problem.goal[0], self._problem.goal[1], best_cost)
+                removed = kt.prune_tree(tree.arrays, self._problem.goal[0], self._problem.goal[1], best_cost)
                 if removed:
-                    _k.rebuild_grid(tree.arrays)
+                    kt.rebuild_grid(tree.arrays)
                     self.pruned += int(removed)
             return
         if self._solved:
             return
         new = accepted[accepted >= 0]
         if len(new):
-            s, dist = _k.project_polyline(self.guide, self._cum, tree.X[new])
+            s, dist = kg.project_polyline(self.guide, self._cum, tree.X[new])
             near_guide = dist <= 0.25 * self._step
             if near_guide.any():
                 self._s_front = max(self._s_front, float(s[near_guide].max()))

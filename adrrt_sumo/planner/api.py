@@ -12,6 +12,7 @@ from adrrt_sumo.planner.collision import CollisionChecker, PolygonCollisionCheck
 from adrrt_sumo.planner.problem import PlanningProblem
 from adrrt_sumo.planner.result import PlanResult, PlanStatus, Termination
 from adrrt_sumo.planner.rrt_star import RRTStar
+from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.planner.smoothing import max_curvature, path_length, shortcut
 
 __all__ = ["PLANNERS", "DRIVERS", "make_planner", "plan"]
@@ -24,6 +25,7 @@ def make_planner(name: str, core: CoreParams | None = None) -> SamplingPlanner:
     """A planner by name (``ad-rrt-star`` or ``rrt-star``)."""
     if name not in PLANNERS:
         raise InvalidRequest(f"unknown planner {name!r}; choose from {', '.join(PLANNERS)}")
+    warm_up()
     return PLANNERS[name](core)
 
 
@@ -47,6 +49,7 @@ def plan(
 
     Raises ``InvalidRequest`` for an unknown planner or a bad budget.
     """
+    warm_up()
     algo = make_planner(planner) if isinstance(planner, str) else planner
     term = termination or Termination(time_budget_s=time_budget_s, max_nodes=max_nodes)
     checker = checker or PolygonCollisionChecker.for_problem(problem)

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from adrrt_sumo.planner import _kernels as _k
+from adrrt_sumo.planner.kernels.tree import best_goal, extend_tree
 from adrrt_sumo.planner.collision import CollisionChecker
 from adrrt_sumo.planner.problem import PlanningProblem
 from adrrt_sumo.planner.result import PlanResult, PlanStatus, Termination
@@ -67,7 +67,6 @@ class SamplingPlanner(ABC):
     def solve(self, problem: PlanningProblem, checker: CollisionChecker,
               termination: Termination | None = None, seed: int = 0) -> PlanResult:
         term = termination or Termination()
-        _k.warm_up()
         rng = np.random.default_rng(seed)
         # the free-space measure is a property of the problem (computed once, like the checker), not
         # planning work: it stays outside the timed part
@@ -109,9 +108,9 @@ class SamplingPlanner(ABC):
                 samples[goal_mask] = (gx, gy)
             samples = np.ascontiguousarray(samples)
             tree.ensure_capacity(k + 1)
-            _k.extend_tree(tree.arrays, cd, samples, step, gamma, gx, gy, tol, accepted[:k])
+            extend_tree(tree.arrays, cd, samples, step, gamma, gx, gy, tol, accepted[:k])
             samples_done += k
-            node, cost = _k.best_goal(tree.arrays, gx, gy)
+            node, cost = best_goal(tree.arrays, gx, gy)
             improved = node >= 0 and cost < best_cost - 1e-12
             if improved:
                 best_node, best_cost = int(node), float(cost)
@@ -128,7 +127,7 @@ class SamplingPlanner(ABC):
             batch = min(256, batch * 2) if time_first is not None or samples_done > 512 else 32
         elapsed = time.perf_counter() - t0
         if best_node >= 0:
-            best_node, best_cost = (int(v) if i == 0 else float(v) for i, v in enumerate(_k.best_goal(tree.arrays, gx, gy)))
+            best_node, best_cost = (int(v) if i == 0 else float(v) for i, v in enumerate(best_goal(tree.arrays, gx, gy)))
         if best_node >= 0:
             path = tree.path_to(best_node)
             if math.dist(path[-1], (gx, gy)) > 0:

@@ -16,7 +16,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 import shapely
 
-from adrrt_sumo.planner import _kernels as _k
+from adrrt_sumo.planner.kernels import collision as _k
 from adrrt_sumo.planner.problem import PlanningProblem
 
 __all__ = ["CollisionChecker", "PolygonCollisionChecker"]
@@ -27,7 +27,7 @@ class CollisionChecker(Protocol):
     """What a planner may ask about the world. Points are (x, y) in metres.
 
     The compiled planners (``adrrt_sumo.planner.base``) run their inner loop on ``kernel_data()``, the
-    arrays ``_kernels`` documents, and size their near radius by ``free_area_m2``; the other methods
+    arrays ``kernels.collision.CollisionData`` documents, and size their near radius by ``free_area_m2``; the other methods
     serve the Python side (validity of start and goal, shortcutting, smoothing, tests).
     """
 
@@ -36,7 +36,7 @@ class CollisionChecker(Protocol):
         """The measure of the free space (where states are valid), m^2."""
         ...
 
-    def kernel_data(self) -> tuple: ...
+    def kernel_data(self) -> _k.CollisionData: ...
 
     def state_valid(self, p: np.ndarray) -> bool: ...
 
@@ -69,7 +69,7 @@ class PolygonCollisionChecker:
     may lie. Both as shapely geometries in metres. A grid of cells is classified once (free, blocked,
     mixed) and lists the edges and polygons that touch each cell; point queries test only the polygons of
     a mixed cell, segment queries only the edges in the cells the segment's box covers. The tests run in
-    compiled loops (``_kernels``); a batch of motions from one point is one call.
+    compiled loops (``kernels.collision``); a batch of motions from one point is one call.
     """
 
     def __init__(self, bounds, obstacles=(), space: shapely.Geometry | None = None,
@@ -159,7 +159,7 @@ class PolygonCollisionChecker:
         if space_hi > space_lo:
             sp_ptr, sp_idx = csr(ex0[space_lo:], ey0[space_lo:], ex1[space_lo:], ey1[space_lo:])
             cell_space = np.diff(sp_ptr) > 0
-        self._cd = (
+        self._cd = _k.CollisionData(
             np.asarray(self.bounds, dtype=np.float64),
             np.asarray([h, ncx, ncy], dtype=np.float64),
             state,
@@ -171,8 +171,8 @@ class PolygonCollisionChecker:
             np.zeros(len(a) + 1, dtype=np.int64),  # stamp[0] counter, stamp[1:] per-edge marks
         )
 
-    def kernel_data(self) -> tuple:
-        """The arrays the compiled planner core reads (see ``_kernels``)."""
+    def kernel_data(self) -> _k.CollisionData:
+        """The arrays the compiled planner core reads (``kernels.collision.CollisionData``)."""
         return self._cd
 
     # the CollisionChecker interface ----------------------------------------------------------------------

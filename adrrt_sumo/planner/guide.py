@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from adrrt_sumo.planner import _kernels as _k
+from adrrt_sumo.planner.kernels.guide import grid_astar
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.smoothing import shortcut
 
@@ -47,7 +47,7 @@ def grid_guide(start, goal, bounds, checker: PolygonCollisionChecker, cell_m: fl
     s, g = attach(np.asarray(start, float)), attach(np.asarray(goal, float))
     if s is None or g is None:
         return None
-    cells = _k.grid_astar(checker.kernel_data(), float(xmin), float(ymin), float(cell_m), ncx, ncy, s[0], s[1], g[0],
+    cells = grid_astar(checker.kernel_data(), float(xmin), float(ymin), float(cell_m), ncx, ncy, s[0], s[1], g[0],
                           g[1], float(heuristic_weight))
     if len(cells) == 0:
         return None

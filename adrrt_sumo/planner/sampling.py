@@ -6,7 +6,6 @@ import math
 
 import numpy as np
 
-from adrrt_sumo.planner import _kernels as _k
 
 __all__ = ["sample_box", "sample_informed", "sample_near_path"]
 

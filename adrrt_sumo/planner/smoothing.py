@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from adrrt_sumo.geometry import menger_curvature, polyline_length
-from adrrt_sumo.planner import _kernels as _k
+from adrrt_sumo.planner.kernels.collision import shortcut_indices
 from adrrt_sumo.planner.collision import CollisionChecker
 
 __all__ = ["shortcut", "path_length", "max_curvature"]
@@ -24,7 +24,7 @@ def shortcut(path: np.ndarray, checker: CollisionChecker) -> np.ndarray:
     path = np.asarray(path, dtype=float)
     if len(path) <= 2:
         return path.copy()
-    return path[_k.shortcut_indices(checker.kernel_data(), np.ascontiguousarray(path))]
+    return path[shortcut_indices(checker.kernel_data(), np.ascontiguousarray(path))]
 
 
 def max_curvature(path: np.ndarray) -> float:

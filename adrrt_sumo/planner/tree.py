@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from adrrt_sumo.planner.kernels.tree import TreeArrays
 from adrrt_sumo.planner.result import TreeSnapshot
 
 __all__ = ["Tree"]
@@ -64,9 +65,11 @@ class Tree:
             dst[: len(src)] = src
 
     @property
-    def arrays(self) -> tuple:
-        return (self.X, self.parent, self.cost, self.alive, self.first_child, self.next_sibling, self._cell_head,
-                self.cell_next, self._tg, self._meta, self.goal_ids, *self._buffers, self.stack)
+    def arrays(self) -> TreeArrays:
+        """The arrays the compiled core reads and updates (``kernels.tree.TreeArrays``)."""
+        return TreeArrays(self.X, self.parent, self.cost, self.alive, self.first_child, self.next_sibling,
+                          self._cell_head, self.cell_next, self._tg, self._meta, self.goal_ids, *self._buffers,
+                          self.stack)
 
     @property
     def n_total(self) -> int:

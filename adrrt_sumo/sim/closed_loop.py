@@ -39,6 +39,7 @@ from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
 from adrrt_sumo.planner.api import DRIVERS, plan
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.result import Termination
+from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.route.route import Route, plan_route
 from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.scenario import Scenario
@@ -193,9 +194,7 @@ class ClosedLoop:
         self._s_route = 0.0
         self._last_plan = -math.inf
         if self.plans:
-            from adrrt_sumo.planner import _kernels
-
-            _kernels.warm_up()  # compile or load the planner core now, not inside the first plan
+            warm_up()  # compile or load the planner core now, not inside the first plan
 
     def run(self) -> None:
         sc, rec = self.sc, self.rec

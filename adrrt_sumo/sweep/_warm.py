@@ -19,6 +19,6 @@ try:
 except Exception:  # noqa: BLE001 - matplotlib is optional; a run without it skips its plot
     pass
 
-from adrrt_sumo.planner import _kernels  # noqa: E402
+from adrrt_sumo.planner.warmup import warm_up  # noqa: E402
 
-_kernels.warm_up()
+warm_up()

@@ -1,0 +1,3 @@
+"""Compiled (numba) inner loops, by concern: ``collision`` (point and segment tests), ``tree`` (the
+RRT* core), ``guide`` (AD-RRT*'s guide search and samples). Python builds their arrays; they only read
+the collision data and update the tree in place."""

@@ -1,0 +1,150 @@
+"""Compiled helpers of AD-RRT*'s sampling: the grid A* guide, projection onto a polyline, sector and
+polyline samples."""
+
+from __future__ import annotations
+
+import math
+from heapq import heappop as heapq_pop
+from heapq import heappush as heapq_push
+
+import numpy as np
+from numba import njit
+
+from adrrt_sumo.planner.kernels.collision import point_free, segment_free
+
+__all__ = ["grid_astar", "project_polyline", "sector_points", "polyline_points"]
+
+
+@njit(cache=True)
+def grid_astar(cd, x0, y0, h, ncx, ncy, si, sj, gi, gj, weight=1.0):
+    """8-connected A* over cell centres (x0 + (i + 0.5) h, y0 + (j + 0.5) h); a cell is usable when its
+    centre is a free state, a move when its segment is a free motion. ``weight`` > 1 inflates the
+    heuristic (weighted A*: fewer expansions, a path at most ``weight`` times the grid optimum). Returns
+    the cell path as an (n, 2) int array (empty when unreachable)."""
+    n = ncx * ncy
+    g = np.full(n, np.inf)
+    prev = np.full(n, -1, dtype=np.int64)
+    closed = np.zeros(n, dtype=np.bool_)
+    free = np.full(n, -1, dtype=np.int8)
+    start = si * ncy + sj
+    goal = gi * ncy + gj
+    g[start] = 0.0
+    heap = [(0.0, start)]
+    gx = x0 + (gi + 0.5) * h
+    gy = y0 + (gj + 0.5) * h
+    while len(heap) > 0:
+        f, u = heapq_pop(heap)
+        if closed[u]:
+            continue
+        if u == goal:
+            break
+        closed[u] = True
+        ui = u // ncy
+        uj = u % ncy
+        ux = x0 + (ui + 0.5) * h
+        uy = y0 + (uj + 0.5) * h
+        for di in range(-1, 2):
+            for dj in range(-1, 2):
+                if di == 0 and dj == 0:
+                    continue
+                vi = ui + di
+                vj = uj + dj
+                if vi < 0 or vj < 0 or vi >= ncx or vj >= ncy:
+                    continue
+                v = vi * ncy + vj
+                if closed[v]:
+                    continue
+                vx = x0 + (vi + 0.5) * h
+                vy = y0 + (vj + 0.5) * h
+                if free[v] == -1:
+                    free[v] = 1 if point_free(cd, vx, vy) else 0
+                if free[v] == 0:
+                    continue
+                w = h * (1.4142135623730951 if di != 0 and dj != 0 else 1.0)
+                nc = g[u] + w
+                if nc < g[v]:
+                    if not segment_free(cd, ux, uy, vx, vy):
+                        continue
+                    g[v] = nc
+                    prev[v] = u
+                    hh = math.sqrt((vx - gx) ** 2 + (vy - gy) ** 2)
+                    heapq_push(heap, (nc + weight * hh, v))
+    if not np.isfinite(g[goal]):
+        return np.zeros((0, 2), dtype=np.int64)
+    count = 0
+    c = goal
+    while c >= 0:
+        count += 1
+        c = prev[c]
+    out = np.zeros((count, 2), dtype=np.int64)
+    c = goal
+    k = count - 1
+    while c >= 0:
+        out[k, 0] = c // ncy
+        out[k, 1] = c % ncy
+        k -= 1
+        c = prev[c]
+    return out
+
+
+@njit(cache=True)
+def project_polyline(poly, cum, pts):
+    """Arc length along ``poly`` (cumulative lengths ``cum``) of each point's closest point on it, and
+    the distance to it (the first segment wins a tie)."""
+    n = pts.shape[0]
+    s_out = np.empty(n)
+    d_out = np.empty(n)
+    m = poly.shape[0] - 1
+    for k in range(n):
+        px = pts[k, 0]
+        py = pts[k, 1]
+        best = np.inf
+        best_s = 0.0
+        for i in range(m):
+            ax = poly[i, 0]
+            ay = poly[i, 1]
+            dx = poly[i + 1, 0] - ax
+            dy = poly[i + 1, 1] - ay
+            l2 = max(dx * dx + dy * dy, 1e-18)
+            t = ((px - ax) * dx + (py - ay) * dy) / l2
+            t = min(max(t, 0.0), 1.0)
+            ex = px - (ax + t * dx)
+            ey = py - (ay + t * dy)
+            d2 = ex * ex + ey * ey
+            if d2 < best:
+                best = d2
+                best_s = cum[i] + t * math.sqrt(l2)
+        s_out[k] = best_s
+        d_out[k] = math.sqrt(best)
+    return s_out, d_out
+
+
+@njit(cache=True)
+def sector_points(out, row0, u, apex_x, apex_y, axis_rad, length_m, half_angle_rad, band_m):
+    """Fill ``out[row0:row0 + k]`` with sector samples from ``u`` (3k uniforms in [0, 1): k radii,
+    then k angles, then k lateral shifts)."""
+    k = u.shape[0] // 3
+    half = min(half_angle_rad, math.pi)
+    ca = math.cos(axis_rad)
+    sa = math.sin(axis_rad)
+    for i in range(k):
+        r = length_m * math.sqrt(u[i])
+        phi = axis_rad + (2.0 * u[k + i] - 1.0) * half
+        lat = (2.0 * u[2 * k + i] - 1.0) * band_m
+        out[row0 + i, 0] = apex_x + r * math.cos(phi) - lat * sa
+        out[row0 + i, 1] = apex_y + r * math.sin(phi) + lat * ca
+
+
+@njit(cache=True)
+def polyline_points(out, row0, poly, cum, s):
+    """Fill ``out[row0:row0 + len(s)]`` with the points of ``poly`` at arc lengths ``s`` (increasing
+    ``cum``, clamped to the ends)."""
+    m = poly.shape[0]
+    for k in range(s.shape[0]):
+        v = min(max(s[k], cum[0]), cum[m - 1])
+        i = np.searchsorted(cum, v, side="right") - 1
+        i = min(max(i, 0), m - 2)
+        span = cum[i + 1] - cum[i]
+        t = (v - cum[i]) / span if span > 0 else 0.0
+        out[row0 + k, 0] = poly[i, 0] + t * (poly[i + 1, 0] - poly[i, 0])
+        out[row0 + k, 1] = poly[i, 1] + t * (poly[i + 1, 1] - poly[i, 1])

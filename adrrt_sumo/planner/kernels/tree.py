@@ -1,0 +1,299 @@
+"""The compiled RRT* core shared by every planner: Nearest, Steer, CollisionCheck, Near, ChooseParent,
+Insert and Rewire once per sample, the goal query, Prune Path and the spatial buckets.
+
+``TreeArrays`` holds the tree (built by ``adrrt_sumo.planner.tree.Tree``, updated in place here): node
+positions ``X`` [N, 2], ``parent``, cost-to-come ``cost``, ``alive`` flags, child lists
+(``first_child``, ``next_sibling``), grid buckets (``cell_head`` per cell, ``cell_next`` per node) over
+``tgrid`` [5] = (x0, y0, cell_m, ncx, ncy), ``meta`` [4] = (nodes in all, alive, in the goal region, -),
+the goal-region nodes ``goal_ids``, and scratch buffers.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import namedtuple
+
+import numpy as np
+from numba import njit
+
+from adrrt_sumo.planner.kernels.collision import leaf, point_free, segment_free
+
+__all__ = ["TreeArrays", "extend_tree", "best_goal", "prune_tree", "rebuild_grid"]
+
+TreeArrays = namedtuple("TreeArrays", [
+    "X", "parent", "cost", "alive", "first_child", "next_sibling", "cell_head", "cell_next", "tgrid", "meta",
+    "goal_ids", "near_buf", "near_d", "near_c", "near_ok", "stack"])
+
+
+@njit(cache=True, inline="always")
+def _tcell(tg, x, y):
+    ncx = int(tg[3])
+    ncy = int(tg[4])
+    i = max(0, min(int((x - tg[0]) / tg[2]), ncx - 1))
+    j = max(0, min(int((y - tg[1]) / tg[2]), ncy - 1))
+    return i, j
+
+
+@leaf
+def _nearest(X, alive, cell_head, cell_next, tg, x, y):
+    ncx = int(tg[3])
+    ncy = int(tg[4])
+    h = tg[2]
+    ci, cj = _tcell(tg, x, y)
+    best = -1
+    bd2 = np.inf
+    rmax = max(ncx, ncy)
+    for ring in range(rmax + 1):
+        if best >= 0 and ring > 0 and ((ring - 1) * h) ** 2 > bd2:
+            break
+        for i in range(ci - ring, ci + ring + 1):
+            if i < 0 or i >= ncx:
+                continue
+            edge_row = i == ci - ring or i == ci + ring
+            step = 1 if edge_row else 2 * ring
+            j = cj - ring
+            while j <= cj + ring:
+                if 0 <= j < ncy:
+                    n = cell_head[i * ncy + j]
+                    while n >= 0:
+                        if alive[n]:
+                            dx = X[n, 0] - x
+                            dy = X[n, 1] - y
+                            d2 = dx * dx + dy * dy
+                            if d2 < bd2:
+                                bd2 = d2
+                                best = n
+                        n = cell_next[n]
+                if step == 0:
+                    break
+                j += step
+    return best
+
+
+@leaf
+def _detach(first_child, next_sibling, parent, node):
+    p = parent[node]
+    if p < 0:
+        return
+    c = first_child[p]
+    if c == node:
+        first_child[p] = next_sibling[node]
+    else:
+        while c >= 0:
+            nxt = next_sibling[c]
+            if nxt == node:
+                next_sibling[c] = next_sibling[node]
+                break
+            c = nxt
+    next_sibling[node] = -1
+
+
+@leaf
+def _attach(first_child, next_sibling, parent, node, p):
+    parent[node] = p
+    next_sibling[node] = first_child[p]
+    first_child[p] = node
+
+
+@leaf
+def _propagate(cost, first_child, next_sibling, stack, root, delta):
+    top = 0
+    c = first_child[root]
+    while c >= 0:
+        stack[top] = c
+        top += 1
+        c = next_sibling[c]
+    while top > 0:
+        top -= 1
+        n = stack[top]
+        cost[n] += delta
+        c = first_child[n]
+        while c >= 0:
+            stack[top] = c
+            top += 1
+            c = next_sibling[c]
+
+
+@njit(cache=True)
+def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
+    """Run the RRT* core (Nearest, Steer, CollisionCheck, Near, ChooseParent, Insert, Rewire) once per
+    sample. ``accepted[k]`` is set to the new node's index or -1. Returns the number of nodes added."""
+    (X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, goal_ids,
+     near_buf, near_d, near_c, near_ok, stack) = tree
+    ncy = int(tg[4])
+    h = tg[2]
+    added = 0
+    cap = X.shape[0]
+    for s in range(samples.shape[0]):
+        accepted[s] = -1
+        n_total = meta[0]
+        if n_total >= cap:
+            break
+        sx = samples[s, 0]
+        sy = samples[s, 1]
+        nn = _nearest(X, alive, cell_head, cell_next, tg, sx, sy)
+        if nn < 0:
+            continue
+        dx = sx - X[nn, 0]
+        dy = sy - X[nn, 1]
+        d = math.sqrt(dx * dx + dy * dy)
+        if d < 1e-9:
+            continue
+        if d > eta:
+            nx_ = X[nn, 0] + eta * dx / d
+            ny_ = X[nn, 1] + eta * dy / d
+        else:
+            nx_ = sx
+            ny_ = sy
+        if not point_free(cd, nx_, ny_):
+            continue
+        n_alive = meta[1]
+        r = min(gamma * math.sqrt(math.log(n_alive + 1.0) / (n_alive + 1.0)), eta)
+        r2 = r * r
+        # Near: every alive node within r, plus the nearest node itself
+        k = 0
+        ci, cj = _tcell(tg, nx_, ny_)
+        span = int(math.ceil(r / h))
+        ncx = int(tg[3])
+        has_nn = False
+        for i in range(max(0, ci - span), min(ncx, ci + span + 1)):
+            for j in range(max(0, cj - span), min(ncy, cj + span + 1)):
+                n = cell_head[i * ncy + j]
+                while n >= 0:
+                    if alive[n]:
+                        ex = X[n, 0] - nx_
+                        ey = X[n, 1] - ny_
+                        e2 = ex * ex + ey * ey
+                        if e2 <= r2 and k < near_buf.shape[0]:
+                            near_buf[k] = n
+                            near_d[k] = math.sqrt(e2)
+                            k += 1
+                            if n == nn:
+                                has_nn = True
+                    n = cell_next[n]
+        if not has_nn and k < near_buf.shape[0]:
+            ex = X[nn, 0] - nx_
+            ey = X[nn, 1] - ny_
+            near_buf[k] = nn
+            near_d[k] = math.sqrt(ex * ex + ey * ey)
+            k += 1
+        # ChooseParent: cheapest cost-to-come whose motion is free (checked in cost order, lazily)
+        for q in range(k):
+            near_c[q] = cost[near_buf[q]] + near_d[q]
+            near_ok[q] = -1
+        order = np.argsort(near_c[:k])
+        best = -1
+        for oi in range(k):
+            q = order[oi]
+            m = near_buf[q]
+            ok = segment_free(cd, X[m, 0], X[m, 1], nx_, ny_)
+            near_ok[q] = 1 if ok else 0
+            if ok:
+                best = q
+                break
+        if best < 0:
+            continue
+        node = n_total
+        X[node, 0] = nx_
+        X[node, 1] = ny_
+        cost[node] = near_c[best]
+        alive[node] = 1
+        first_child[node] = -1
+        next_sibling[node] = -1
+        _attach(first_child, next_sibling, parent, node, near_buf[best])
+        ci, cj = _tcell(tg, nx_, ny_)
+        cidx = ci * ncy + cj
+        cell_next[node] = cell_head[cidx]
+        cell_head[cidx] = node
+        meta[0] = n_total + 1
+        meta[1] = n_alive + 1
+        added += 1
+        accepted[s] = node
+        # Rewire: neighbours that get cheaper through the new node; descendants follow
+        cn = cost[node]
+        for q in range(k):
+            m = near_buf[q]
+            if q == best or m == parent[node]:
+                continue
+            newc = cn + near_d[q]
+            if newc < cost[m] - 1e-12:
+                if near_ok[q] == -1:
+                    near_ok[q] = 1 if segment_free(cd, nx_, ny_, X[m, 0], X[m, 1]) else 0
+                if near_ok[q] == 1:
+                    delta = newc - cost[m]
+                    _detach(first_child, next_sibling, parent, m)
+                    _attach(first_child, next_sibling, parent, m, node)
+                    cost[m] = newc
+                    _propagate(cost, first_child, next_sibling, stack, m, delta)
+        # goal region
+        gdx = gx - nx_
+        gdy = gy - ny_
+        if gdx * gdx + gdy * gdy <= goal_tol * goal_tol and meta[2] < goal_ids.shape[0]:
+            if segment_free(cd, nx_, ny_, gx, gy):
+                goal_ids[meta[2]] = node
+                meta[2] += 1
+    return added
+
+
+@njit(cache=True)
+def best_goal(tree, gx, gy):
+    """(node, cost to the exact goal point) of the cheapest alive goal-region node, or (-1, inf)."""
+    X, cost, alive, meta, goal_ids = tree.X, tree.cost, tree.alive, tree.meta, tree.goal_ids
+    best = -1
+    bc = np.inf
+    for k in range(meta[2]):
+        n = goal_ids[k]
+        if alive[n]:
+            c = cost[n] + math.sqrt((X[n, 0] - gx) ** 2 + (X[n, 1] - gy) ** 2)
+            if c < bc:
+                bc = c
+                best = n
+    return best, bc
+
+
+@njit(cache=True)
+def prune_tree(tree, gx, gy, c_best):
+    """Prune Path: drop nodes that cannot lie on a path cheaper than ``c_best`` (cost-to-come plus the
+    straight line to the goal exceeds it). Such a node's descendants satisfy the same inequality
+    (triangle inequality), so whole subtrees go. Returns the number removed."""
+    X, parent, cost, alive = tree.X, tree.parent, tree.cost, tree.alive
+    first_child, next_sibling, meta = tree.first_child, tree.next_sibling, tree.meta
+    removed = 0
+    limit = c_best * (1.0 + 1e-9) + 1e-9
+    for n in range(1, meta[0]):
+        if alive[n]:
+            h = math.sqrt((X[n, 0] - gx) ** 2 + (X[n, 1] - gy) ** 2)
+            if cost[n] + h > limit:
+                alive[n] = 0
+                removed += 1
+    # a live node under a dead parent (possible only through rounding) goes too
+    changed = True
+    while changed:
+        changed = False
+        for n in range(1, meta[0]):
+            if alive[n] and parent[n] >= 0 and not alive[parent[n]]:
+                alive[n] = 0
+                removed += 1
+                changed = True
+    # unlink dead children from live parents so the child lists only hold live nodes
+    for n in range(1, meta[0]):
+        if not alive[n] and parent[n] >= 0 and alive[parent[n]]:
+            _detach(first_child, next_sibling, parent, n)
+            parent[n] = -1
+    meta[1] -= removed
+    return removed
+
+
+@njit(cache=True)
+def rebuild_grid(tree):
+    """Relink the spatial buckets so they hold only alive nodes (after pruning)."""
+    X, alive, cell_head, cell_next, tg, meta = tree.X, tree.alive, tree.cell_head, tree.cell_next, tree.tgrid, tree.meta
+    ncy = int(tg[4])
+    cell_head[:] = -1
+    for n in range(meta[0]):
+        cell_next[n] = -1
+        if alive[n]:
+            i, j = _tcell(tg, X[n, 0], X[n, 1])
+            c = i * ncy + j
+            cell_next[n] = cell_head[c]
+            cell_head[c] = n

@@ -1,0 +1,48 @@
+"""Compile (or load from numba's cache) every kernel once per process, before anything is timed."""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
+from adrrt_sumo.planner.collision import PolygonCollisionChecker
+from adrrt_sumo.planner.kernels import guide as kg
+from adrrt_sumo.planner.kernels import tree as kt
+from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.planner.result import Termination
+from adrrt_sumo.planner.rrt_star import RRTStar
+from adrrt_sumo.planner.tree import Tree
+
+__all__ = ["warm_up"]
+
+_WARM = [False]
+
+
+def warm_up() -> None:
+    """Run every kernel on a tiny problem, then one short run of each planner, so that no planner's
+    timed run pays for compilation. Cheap after the first call in a process (``make_planner`` and the
+    closed loop call it)."""
+    if _WARM[0]:
+        return
+    _WARM[0] = True
+    space = shapely.Polygon([(0, 0), (10, 0), (10, 10), (0, 10)]).buffer(-0.1)
+    checker = PolygonCollisionChecker((0, 0, 10, 10), [shapely.box(4, 4, 6, 6)], space=space)
+    cd = checker.kernel_data()
+    checker.states_valid(np.array([[1.0, 1.0], [5.0, 5.0]]))
+    checker.motions_valid(np.array([1.0, 1.0]), np.array([[9.0, 9.0], [2.0, 2.0]]))
+    checker.path_motions_valid(np.array([[1.0, 1.0], [2.0, 2.0], [9.0, 9.0]]))
+    tree = Tree(np.array([1.0, 1.0]), (0, 0, 10, 10), cell_m=1.0, capacity=64)
+    samples = np.array([[2.0, 2.0], [9.0, 9.0], [3.0, 8.0], [8.0, 2.0]])
+    kt.extend_tree(tree.arrays, cd, samples, 1.0, 5.0, 9.0, 9.0, 1.0, np.zeros(4, dtype=np.int64))
+    kt.best_goal(tree.arrays, 9.0, 9.0)
+    kt.prune_tree(tree.arrays, 9.0, 9.0, 1e9)
+    kt.rebuild_grid(tree.arrays)
+    kg.grid_astar(cd, 0.0, 0.0, 1.0, 10, 10, 1, 1, 8, 8, 1.0)
+    kg.project_polyline(samples, np.arange(4.0), samples)
+    kg.sector_points(np.zeros((2, 2)), 0, np.full(6, 0.5), 0.0, 0.0, 0.0, 1.0, 0.5, 0.1)
+    kg.polyline_points(np.zeros((2, 2)), 0, samples, np.arange(4.0), np.array([0.5, 2.5]))
+    problem = PlanningProblem.create((0, 0, 20, 10), (1, 5), (19, 5), [[(8, 2), (12, 2), (12, 8), (8, 8)]])
+    small = PolygonCollisionChecker.for_problem(problem)
+    for planner in (ADRRTStar(), RRTStar()):
+        planner.solve(problem, small, Termination(time_budget_s=1.0, max_samples=600))
