@@ -8,11 +8,10 @@ import os
 import sys
 from collections.abc import Sequence
 
-from adrrt_sumo.errors import AdrrtError
+from adrrt_sumo.errors import EXIT_BAD_INPUT, AdrrtError, run_guarded
+from adrrt_sumo.sim.command import RUN_DESCRIPTION, add_run_arguments, run_command
 
 __all__ = ["main"]
-
-EXIT_BAD_INPUT = 2
 
 
 def _cmd_nets(args: argparse.Namespace) -> int:
@@ -105,50 +104,6 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     return 0 if result.solved and math.isfinite(result.cost_m) else 1
 
 
-def _print_summary(summary, out_dir) -> None:
-    s = summary
-    print(f"{s.scenario} [{s.driver}, seed {s.seed}]: {s.outcome}{' (' + s.reason + ')' if s.reason else ''}")
-    if s.travel_time_s is not None:
-        print(f"travel time {s.travel_time_s:.1f} s, distance {s.distance_m:.1f} m of {s.route_length_m:.1f} m")
-    print(f"lane changes {s.lane_changes}, turns {s.turns_made}/{s.turns_on_route}, collisions sumo {s.collisions_sumo}"
-          f" own {s.collisions_own}, min gap {s.min_gap_m if s.min_gap_m is not None else '-'} m, "
-          f"min TTC {s.min_ttc_s if s.min_ttc_s is not None else '-'} s")
-    if s.replans:
-        kept = ", ".join(f"{getattr(s, 'replans_' + key)} {label}" for key, label in (
-            ("too_sharp", "too sharp to drive"), ("no_solution", "unsolved"), ("blocked_ends", "start/goal blocked"),
-            ("no_free_region", "no free region")) if getattr(s, "replans_" + key))
-        print(f"replans {s.replans} ({s.replans_failed} kept the previous path{': ' + kept if kept else ''}), "
-              f"planning p50 {s.planning_time_p50_ms} ms "
-              f"p95 {s.planning_time_p95_ms} ms max {s.planning_time_max_ms} ms, nodes/plan {s.nodes_per_plan_mean}")
-    print(f"{s.sim_time_s:.1f} s simulated in {s.wall_time_s:.1f} s; outputs in {out_dir}")
-
-
-def _cmd_run(args: argparse.Namespace) -> int:
-    from pathlib import Path
-
-    from adrrt_sumo.scenario import load_scenario, parse_override
-    from adrrt_sumo.sim.closed_loop import prepare_run, run_scenario
-
-    overrides = dict(parse_override(o) for o in (getattr(args, "set", None) or []))
-    scenario = load_scenario(args.scenario, overrides)
-    planner = args.planner or scenario.planner.name
-    prepared = prepare_run(scenario, planner)  # bad input fails here, before anything is written
-    seed = scenario.seed if args.seed is None else args.seed
-    out = Path(args.out) if args.out else Path("results") / f"{scenario.name}-{planner}-seed{seed}"
-    summary = run_scenario(scenario, out, planner=planner, seed=seed, prepared=prepared)
-    _print_summary(summary, out)
-    if args.baseline and planner != "sumo":
-        # libsumo runs one simulation per process (a second start in the same process can crash), so the
-        # baseline runs in a child process
-        import subprocess
-
-        base_out = out / "baseline-sumo"
-        sets = [x for o in (getattr(args, "set", None) or []) for x in ("--set", o)]
-        subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "run", str(args.scenario), "--planner", "sumo",
-                        "--seed", str(seed), "--out", str(base_out), *sets], check=False)
-    return 0 if summary.outcome == "arrived" and not (summary.collisions_sumo or summary.collisions_own) else 1
-
-
 DEMO_SCENARIO = "grid_three_turns"  # on the shipped default network (sumo_nets/index.toml)
 
 
@@ -160,7 +115,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     args.planner = None
     args.seed = None
     args.baseline = True
-    return _cmd_run(args)
+    return run_command(args)
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
@@ -191,7 +146,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
 
 def _cmd_report(args: argparse.Namespace) -> int:
     from adrrt_sumo.report.benchmark import is_benchmark, write_benchmark_report
-    from adrrt_sumo.sweep.report import write_report
+    from adrrt_sumo.report.sweep import write_report
 
     # a sweep's results folder, or a planner benchmark's (analysis/table1.py writes one)
     path = (write_benchmark_report if is_benchmark(args.results) else write_report)(args.results, args.out)
@@ -233,16 +188,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="FILE.png")
     p.set_defaults(func=_cmd_plan)
 
-    p = sub.add_parser("run", help="run a closed-loop scenario in SUMO",
-                       description="Exit code 0: arrived without collision; 1: not; 2: bad input.")
-    p.add_argument("scenario", metavar="SCENARIO.toml")
-    p.add_argument("--planner", help="ad-rrt-star, rrt-star, or sumo (SUMO's own driver)")
-    p.add_argument("--seed", type=int)
-    p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME-PLANNER-seedK)")
-    p.add_argument("--baseline", action="store_true", help="also drive the trip with SUMO's own driver")
-    p.add_argument("--set", action="append", metavar="KEY=VALUE",
-                   help="override a scenario key (dotted, value as TOML), e.g. --set planner.lookahead_m=30")
-    p.set_defaults(func=_cmd_run)
+    p = sub.add_parser("run", help="run a closed-loop scenario in SUMO", description=RUN_DESCRIPTION)
+    add_run_arguments(p)
+    p.set_defaults(func=run_command)
 
     p = sub.add_parser("sweep", help="run a sweep (scenarios x densities x seeds x planners)",
                        description="Exit code 0: every run finished; 1: some failed; 2: bad input.")
@@ -269,19 +217,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    if os.environ.get("ADRRT_DIE_WITH", "").isdigit():  # a sweep's run in a fresh interpreter (sweep.launch)
-        from adrrt_sumo.sweep.launch import die_with
-
-        die_with(int(os.environ.pop("ADRRT_DIE_WITH")))
     args = build_parser().parse_args(argv)
-    try:
-        return args.func(args)
-    except AdrrtError as exc:
-        print(f"adrrt: error: {exc.message}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except KeyboardInterrupt:
-        print("adrrt: interrupted", file=sys.stderr)
-        return 130
+    return run_guarded(args.func, args)
 
 
 if __name__ == "__main__":

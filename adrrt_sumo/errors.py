@@ -3,7 +3,14 @@ the CLI prints that line and exits with code 2."""
 
 from __future__ import annotations
 
+import sys
+from collections.abc import Callable
+
+EXIT_BAD_INPUT = 2
+
 __all__ = [
+    "EXIT_BAD_INPUT",
+    "run_guarded",
     "AdrrtError",
     "NetworkError",
     "NetworkFileNotFound",
@@ -95,3 +102,16 @@ class ScenarioError(AdrrtError):
 
 class SimulationError(AdrrtError):
     """SUMO failed during a run (the run's summary records it)."""
+
+
+def run_guarded(command: Callable[..., int], *args) -> int:
+    """``command(*args)``'s exit code; an ``AdrrtError`` becomes its one line on stderr and
+    ``EXIT_BAD_INPUT``, Ctrl-C exit code 130."""
+    try:
+        return command(*args)
+    except AdrrtError as exc:
+        print(f"adrrt: error: {exc.message}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("adrrt: interrupted", file=sys.stderr)
+        return 130

@@ -34,7 +34,7 @@ REFERENCE = ROOT / "analysis" / "loop_regression" / "reference.json"
 def one(scenario: str, driver: str, seed: int, out: Path) -> dict:
     run_dir = out / f"{scenario}-{driver}-seed{seed}"
     (run_dir / "summary.json").unlink(missing_ok=True)
-    launch_run(["run", str(ROOT / "scenarios" / f"{scenario}.toml"), "--planner", driver, "--seed", str(seed),
+    launch_run([str(ROOT / "scenarios" / f"{scenario}.toml"), "--planner", driver, "--seed", str(seed),
                 "--set", "planner.time_budget_s=10.0", "--out", str(run_dir)], run_dir, timeout_s=1800.0)
     try:
         summary = json.loads((run_dir / "summary.json").read_text())

@@ -27,7 +27,7 @@ SCENARIOS = ["arterial_overtake", "arterial_left_turn", "grid_three_turns", "gri
 def one(scenario: str, seed: int, planner: str, out: Path) -> dict:
     run_dir = out / f"{scenario}-{planner}-seed{seed}"
     (run_dir / "summary.json").unlink(missing_ok=True)
-    launch_run(["run", str(ROOT / "scenarios" / f"{scenario}.toml"), "--planner", planner, "--seed", str(seed),
+    launch_run([str(ROOT / "scenarios" / f"{scenario}.toml"), "--planner", planner, "--seed", str(seed),
                 "--out", str(run_dir)], run_dir, timeout_s=1800.0)
     try:
         return json.loads((run_dir / "summary.json").read_text())

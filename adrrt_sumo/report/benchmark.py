@@ -118,7 +118,7 @@ def _plot(df: pd.DataFrame, path: Path, title: str) -> Path:
 def write_benchmark_report(folder: str | os.PathLike[str], out_dir: str | os.PathLike[str]) -> Path:
     """``summary.csv``, ``runs.csv``, ``benchmark.png`` and ``report.md`` for a benchmark folder;
     returns the markdown report's path."""
-    from adrrt_sumo.sweep.report import markdown_table
+    from adrrt_sumo.report.tables import markdown_table
 
     folder = Path(folder)
     meta = _meta(folder)

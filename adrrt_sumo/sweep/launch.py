@@ -6,7 +6,7 @@ and the compiled planner kernels already loaded), which saves each run the ~1.5 
 spends importing and loading kernels. The server itself never starts a simulation. Where forking is
 not possible (a daemonic worker process, as in Dask's default workers, or a platform without fork),
 the run starts a fresh interpreter instead; both paths run the same CLI entry point with the same
-arguments and write the run's console output to ``RUN_DIR/run.log``; while a run is in flight,
+arguments (``adrrt_sumo.sim.command``) and write the run's console output to ``RUN_DIR/run.log``; while a run is in flight,
 ``RUN_DIR/run.pid`` holds its process id.
 """
 
@@ -20,7 +20,9 @@ import threading
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["RunProcess", "launch_run", "forking_available", "start_warm_server", "die_with"]
+from adrrt_sumo.lifeline import die_with
+
+__all__ = ["RunProcess", "launch_run", "forking_available", "start_warm_server"]
 
 _PRELOAD = "adrrt_sumo.sweep._warm"
 _LOCK = threading.Lock()
@@ -70,38 +72,9 @@ def start_warm_server() -> bool:
     return proc.exitcode == 0
 
 
-def die_with(pid: int) -> None:
-    """Kill this process as soon as process ``pid`` (the one waiting for this run) is gone, so a run does
-    not outlive its sweep or its Dask worker and go on writing a run folder that a resumed or retried
-    sweep uses. A daemon thread waits on a pidfd (Linux), else polls every half second."""
-    import select
-    import signal
-    import time
-
-    def watch() -> None:
-        try:
-            fd = os.pidfd_open(pid)
-        except (AttributeError, OSError):  # no pidfd here, or the process is already gone
-            fd = None
-        if fd is not None:
-            select.select([fd], [], [])
-        else:
-            while True:
-                try:
-                    os.kill(pid, 0)
-                except ProcessLookupError:
-                    break
-                except PermissionError:
-                    pass
-                time.sleep(0.5)
-        os.kill(os.getpid(), signal.SIGKILL)
-
-    threading.Thread(target=watch, daemon=True, name="die-with-launcher").start()
-
-
 def _child(argv: list[str], log_path: str, launcher: int) -> None:
     """In the forked process: console output to the log (file descriptors too, for SUMO's own
-    messages), then the CLI, whose return value becomes the exit code. Dies with ``launcher``, the
+    messages), then ``adrrt run``, whose return value becomes the exit code. Dies with ``launcher``, the
     process that waits for it (not its parent: that is the warm server, which outlives a killed sweep
     while any run it forked is alive)."""
     die_with(launcher)
@@ -111,7 +84,7 @@ def _child(argv: list[str], log_path: str, launcher: int) -> None:
     os.dup2(fd, 1)
     os.dup2(fd, 2)
     os.close(fd)
-    from adrrt_sumo.cli import main
+    from adrrt_sumo.sim.command import main
 
     Path(log_path).with_name("run.pid").write_text(f"{os.getpid()}\n")
     code = main(argv)
@@ -129,7 +102,8 @@ def _last_line(log_path: Path) -> str:
 
 
 def launch_run(argv: list[str], run_dir: Path, timeout_s: float) -> RunProcess:
-    """Run ``adrrt <argv>`` in a process of its own, at most ``timeout_s`` seconds (then it is killed)."""
+    """Run ``adrrt run <argv>`` in a process of its own, at most ``timeout_s`` seconds (then it is
+    killed)."""
     run_dir.mkdir(parents=True, exist_ok=True)
     log = run_dir / "run.log"
     pid_file = run_dir / "run.pid"
@@ -144,7 +118,7 @@ def launch_run(argv: list[str], run_dir: Path, timeout_s: float) -> RunProcess:
                 return RunProcess(None, _last_line(log), "forked")
             return RunProcess(proc.exitcode, _last_line(log), "forked")
         with open(log, "wb") as out:
-            child = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", *argv], stdout=out,
+            child = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.sim.command", *argv], stdout=out,
                                      stderr=subprocess.STDOUT, env={**os.environ, "ADRRT_DIE_WITH": str(os.getpid())})
             pid_file.write_text(f"{child.pid}\n")
             try:

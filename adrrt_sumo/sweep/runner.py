@@ -46,16 +46,15 @@ def _versions() -> str:
     return ", ".join(out)
 
 
-def execute_run(job: tuple[RunSpec, str]) -> dict[str, Any]:
-    """Run one closed-loop run in its own process (``launch.launch_run``) and return its row (never
-    raises for a failed run)."""
-    run, out_dir = job
+def execute_run(job: tuple[RunSpec, str, float]) -> dict[str, Any]:
+    """Run one closed-loop run (the job: the run, the sweep's folder, the time limit in seconds) in its
+    own process (``launch.launch_run``) and return its row (never raises for a failed run)."""
+    run, out_dir, timeout = job
     run_dir = Path(out_dir) / "runs" / run.run_id
-    argv = ["run", run.scenario, "--planner", run.planner, "--seed", str(run.seed), "--out", str(run_dir),
+    argv = [run.scenario, "--planner", run.planner, "--seed", str(run.seed), "--out", str(run_dir),
             "--set", f"traffic.density_veh_per_h_per_km={run.density_veh_per_h_per_km!r}"]
     for key, value in run.overrides:
         argv += ["--set", f"{key}={json.dumps(value)}"]
-    timeout = float(os.environ.get("ADRRT_RUN_TIMEOUT_S", "600"))
     t0 = time.perf_counter()
     row: dict[str, Any] = {"run_id": run.run_id, **{k: v for k, v in run.params.items() if k != "overrides"},
                            "overrides": json.dumps(dict(run.overrides), sort_keys=True)}
@@ -169,11 +168,10 @@ def run_sweep(spec: SweepSpec, out_dir: str | os.PathLike[str], executor: Execut
         except Exception:  # noqa: BLE001 - an unreadable row is re-run
             continue
     todo = [r for r in runs if r.run_id not in done or (retry_failed and done[r.run_id] != "ok")]
-    os.environ["ADRRT_RUN_TIMEOUT_S"] = f"{spec.timeout_s:g}"
     show = sys.stderr.isatty() if progress is None else progress
     t0 = time.perf_counter()
     finished = failed = 0
-    for run, row in executor.map_unordered(execute_run, [(r, str(out)) for r in todo]):
+    for (run, _, _), row in executor.map_unordered(execute_run, [(r, str(out), spec.timeout_s) for r in todo]):
         if isinstance(row, BaseException):
             row = {"run_id": run.run_id, **{k: v for k, v in run.params.items() if k != "overrides"},
                    "overrides": json.dumps(dict(run.overrides), sort_keys=True), "status": "failed",

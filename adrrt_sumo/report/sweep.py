@@ -12,9 +12,10 @@ import numpy as np
 import pandas as pd
 
 from adrrt_sumo.report.stats import ci95
+from adrrt_sumo.report.tables import markdown_table
 from adrrt_sumo.sweep.runner import load_results
 
-__all__ = ["summary_table", "write_report", "markdown_table", "METRICS"]
+__all__ = ["summary_table", "write_report", "METRICS"]
 
 # metric column -> (label, unit)
 METRICS = {
@@ -118,15 +119,3 @@ def write_report(results_dir: str | os.PathLike[str], out_dir: str | os.PathLike
     path = out / "report.md"
     path.write_text("\n".join(lines) + "\n")
     return path
-
-
-def markdown_table(df: pd.DataFrame) -> str:
-    """A pipe table (pandas' own needs the optional tabulate package)."""
-    def cell(v):
-        if isinstance(v, float):
-            return "-" if math.isnan(v) else f"{v:g}"
-        return str(v)
-
-    lines = ["| " + " | ".join(map(str, df.columns)) + " |", "|" + "---|" * len(df.columns)]
-    lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in df.itertuples(index=False)]
-    return "\n".join(lines)
