@@ -7,7 +7,7 @@ Usage::
     python analysis/loop_regression.py                                                     # after it: compare
 
 Plans are capped by samples only here (``planner.time_budget_s`` raised to 10 s), so a loaded machine
-cannot change a seed's run; the timing fields (wall times, planning times) are left out of the comparison.
+cannot change a seed's run; the timing fields (wall times, planning times, the loop's ``wall_*`` breakdown) are left out of the comparison.
 Exit code 1 when any run differs, with every differing field printed.
 """
 
@@ -40,7 +40,7 @@ def one(scenario: str, driver: str, seed: int, out: Path) -> dict:
         summary = json.loads((run_dir / "summary.json").read_text())
     except (OSError, json.JSONDecodeError) as exc:
         summary = {"outcome": "error", "reason": f"no summary: {exc}"}
-    return {k: v for k, v in summary.items() if k not in TIMING}
+    return {k: v for k, v in summary.items() if k not in TIMING and not k.startswith("wall_")}
 
 
 def main() -> int:

@@ -81,18 +81,18 @@ def build_local_problem(start_pose: tuple[float, float, float], guide: np.ndarra
     drivable = list(shapely.simplify(shapely.Polygon(region.exterior), params.simplify_m).exterior.coords)[:-1]
     bounds = (xmin, ymin, xmax, ymax)
 
-    def create(end: int) -> PlanningProblem:
-        return PlanningProblem.create(bounds, (sx, sy), tuple(guide[end]), polygons, robot_radius_m=radius,
-                                      goal_tolerance_m=params.goal_tolerance_m,
-                                      guide=[tuple(p) for p in guide[:end + 1]], drivable=drivable)
-
     try:
-        return create(len(guide) - 1)
+        problem = PlanningProblem.create(bounds, (sx, sy), tuple(guide[-1]), polygons, robot_radius_m=radius,
+                                         goal_tolerance_m=params.goal_tolerance_m, guide=[tuple(p) for p in guide],
+                                         drivable=drivable, check_ends=False)
     except InvalidProblem:
-        pass
-    for back in np.arange(len(guide) - 2, 0, -params.goal_backoff_points):
-        try:
-            return create(int(back))
-        except InvalidProblem:
-            continue
+        raise NoLocalProblem("blocked_ends") from None
+    if not problem.point_free(problem.start):
+        raise NoLocalProblem("blocked_ends")
+    if problem.point_free(problem.goal):
+        return problem
+    # the goal is taken: pull it back along the guide
+    for back in range(len(guide) - 2, 0, -params.goal_backoff_points):
+        if problem.point_free(tuple(guide[back])):
+            return problem.with_goal(tuple(guide[back]), [tuple(p) for p in guide[:back + 1]])
     raise NoLocalProblem("blocked_ends")

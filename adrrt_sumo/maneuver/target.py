@@ -4,6 +4,7 @@ gap; else a goal short of the leader."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,7 +58,12 @@ def slow_leader(corridor: RouteCorridor, vehicles, s_start: float,
     within ``leader_range_m`` ahead of ``s_start``, or None."""
     ref = corridor.reference
     best = None
+    mx, my = ref.position_at(s_start + params.leader_range_m / 2)
+    # a leader's centre lies within leader_lateral_m of the reference at most half the range from its middle
+    near_m = params.leader_range_m / 2 + params.leader_lateral_m + 1e-6
     for v in vehicles:
+        if math.hypot(v.x_m - mx, v.y_m - my) > near_m:
+            continue
         s, d = ref.local_coordinates(v.x_m, v.y_m, s_hint=s_start + params.leader_range_m / 2,
                                      window_m=params.leader_range_m / 2 + 20.0)
         if s <= s_start or s - s_start > params.leader_range_m or abs(d) > params.leader_lateral_m:

@@ -11,9 +11,28 @@ import numpy as np
 from adrrt_sumo.metrics.safety import CollisionLog
 from adrrt_sumo.metrics.summary import RunSummary
 
-__all__ = ["RunRecorder", "LANE_CHANGE_DWELL_S"]
+__all__ = ["RunRecorder", "StageClock", "LANE_CHANGE_DWELL_S"]
 
 LANE_CHANGE_DWELL_S = 1.0  # a lane change counts once the ego has been this long in the new lane
+
+
+class StageClock:
+    """Wall time per stage of the loop: ``lap(stage)`` books the time since the previous lap to
+    ``stage`` (a ``RunSummary.wall_<stage>_s`` field)."""
+
+    STAGES = ("sumo_step", "perception", "planning", "collision_check", "speed_control", "write_back", "other")
+
+    def __init__(self) -> None:
+        self.restart()
+
+    def restart(self) -> None:
+        self.totals_s = dict.fromkeys(self.STAGES, 0.0)
+        self._last = time.perf_counter()
+
+    def lap(self, stage: str) -> None:
+        now = time.perf_counter()
+        self.totals_s[stage] += now - self._last
+        self._last = now
 
 
 class RunRecorder:
@@ -38,6 +57,7 @@ class RunRecorder:
         self._min_ttc_s = math.inf
         self._depart_s: float | None = None
         self._depart_wall: float | None = None
+        self.clock = StageClock()
 
     # per step ----------------------------------------------------------------------------------------------
     def tick(self, time_s: float) -> None:
@@ -47,6 +67,7 @@ class RunRecorder:
     def departed(self, time_s: float) -> None:
         self._depart_s = time_s
         self._depart_wall = time.perf_counter()
+        self.clock.restart()
 
     def sumo_step(self, time_s: float, collisions, vehicle_count: int) -> None:
         """SUMO's collision reports of this step and the number of vehicles in the network."""
@@ -107,6 +128,8 @@ class RunRecorder:
         if self._depart_s is not None and self._depart_wall is not None:
             s.ego_sim_time_s = round(now_s - self._depart_s, 3)
             s.ego_wall_time_s = round(time.perf_counter() - self._depart_wall, 3)
+        for stage, total in self.clock.totals_s.items():
+            setattr(s, f"wall_{stage}_s", round(total, 3))
         s.vehicles_mean = round(self._vehicle_sum / self._vehicle_steps, 1) if self._vehicle_steps else 0.0
         s.distance_m = round(self._odometer_m, 3)
         log = self.collisions

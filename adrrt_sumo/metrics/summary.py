@@ -49,6 +49,16 @@ class RunSummary:
     ego_sim_time_s: float = 0.0
     ego_wall_time_s: float = 0.0
     vehicles_mean: float = 0.0
+    # where the loop's wall time went after the ego's departure (s): SUMO's steps, reading the traffic
+    # around the ego, replanning (target, local problem, plan, smoothing, stitching), collision and
+    # blocking checks, speed control, the pose write-back, and the rest (bookkeeping)
+    wall_sumo_step_s: float = 0.0
+    wall_perception_s: float = 0.0
+    wall_planning_s: float = 0.0
+    wall_collision_check_s: float = 0.0
+    wall_speed_control_s: float = 0.0
+    wall_write_back_s: float = 0.0
+    wall_other_s: float = 0.0
     collision_events: list = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:

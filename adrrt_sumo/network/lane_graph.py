@@ -66,6 +66,17 @@ class LaneGraph:
         lines = [shapely.LineString(self.shape_of(lid)) for lid in lane_ids]
         return shapely.STRtree(lines), lane_ids, lines
 
+    @cached_property
+    def _lines(self) -> dict[str, shapely.LineString]:
+        return {}
+
+    def line_of(self, lane_id: str) -> shapely.LineString:
+        """``shape_of`` as a shapely line (cached)."""
+        lines = self._lines
+        if lane_id not in lines:
+            lines[lane_id] = shapely.LineString(self.shape_of(lane_id))
+        return lines[lane_id]
+
     def shape_of(self, lane_id: str) -> np.ndarray:
         """Centre line of any lane, internal ones included, as an (n, 2) array (cached)."""
         shapes = self._shapes

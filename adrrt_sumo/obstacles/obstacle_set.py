@@ -46,19 +46,12 @@ class VehicleState:
         """The region it may cover within ``horizon_s`` at its current speed (plus ``accel_mps2`` of
         acceleration), following its lane's centre line when the lane is known (the hull of its boxes at
         0, H/2 and H)."""
-        travel = self.speed_mps * horizon_s + 0.5 * accel_mps2 * horizon_s ** 2
+        travel = self.travel_m(horizon_s, accel_mps2)
         boxes = [self.footprint(grow_length_m)]
         if travel > 0.05:
-            shape = None
-            if lane_graph is not None and self.lane_id:
-                try:
-                    shape = lane_graph.shape_of(self.lane_id)
-                except (KeyError, IndexError, ValueError):
-                    shape = None
+            line, s0 = self._on_lane(lane_graph)
             for frac in (0.5, 1.0):
-                if shape is not None and len(shape) >= 2:
-                    line = shapely.LineString(shape)
-                    s0 = line.project(shapely.Point(self.x_m, self.y_m))
+                if line is not None:
                     if s0 + frac * travel <= line.length:
                         p = line.interpolate(s0 + frac * travel)
                         q = line.interpolate(min(line.length, s0 + frac * travel + 0.5))
@@ -69,6 +62,35 @@ class VehicleState:
                                  self.y_m + frac * travel * math.sin(self.heading_rad), self.heading_rad,
                                  self.length_m + grow_length_m, self.width_m))
         return shapely.union_all(boxes).convex_hull if len(boxes) > 1 else boxes[0]
+
+    def travel_m(self, horizon_s: float, accel_mps2: float = 0.0) -> float:
+        """How far it goes within ``horizon_s`` at its speed plus ``accel_mps2``."""
+        return self.speed_mps * horizon_s + 0.5 * accel_mps2 * horizon_s ** 2
+
+    def _on_lane(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float]:
+        """Its lane's centre line and the arc length of its centre's projection on it (None, 0 when
+        the lane is unknown)."""
+        if lane_graph is None or not self.lane_id:
+            return None, 0.0
+        try:
+            line = lane_graph.line_of(self.lane_id)
+        except (KeyError, IndexError, ValueError, shapely.errors.GEOSException):
+            return None, 0.0
+        if len(line.coords) < 2:
+            return None, 0.0
+        return line, line.project(shapely.Point(self.x_m, self.y_m))
+
+    def predicted_reach_m(self, horizon_s: float, lane_graph: LaneGraph | None, grow_length_m: float = 0.0,
+                          accel_mps2: float = 0.0) -> float:
+        """An upper bound on how far from its centre ``predicted`` reaches: its travel (a chord is no
+        longer than its arc), its distance to its lane, and half its box's diagonal."""
+        travel = self.travel_m(horizon_s, accel_mps2)
+        lateral = 0.0
+        if travel > 0.05:
+            line, s0 = self._on_lane(lane_graph)
+            if line is not None:
+                lateral = line.distance(shapely.Point(self.x_m, self.y_m))
+        return max(travel, 0.0) + lateral + 0.5 * math.hypot(self.length_m + grow_length_m, self.width_m)
 
 
 @dataclass(frozen=True, eq=False)

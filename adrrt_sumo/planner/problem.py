@@ -26,7 +26,7 @@ from __future__ import annotations
 import json
 import math
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from typing import Any
 
@@ -91,8 +91,10 @@ class PlanningProblem:
         guide=None,
         drivable=None,
         name: str = "",
+        check_ends: bool = True,
     ) -> PlanningProblem:
-        """Validate and build. Raises ``InvalidProblem`` naming the bad value."""
+        """Validate and build. Raises ``InvalidProblem`` naming the bad value; with ``check_ends=False``
+        start and goal may lie outside the free space (see ``ends_free`` and ``with_goal``)."""
         try:
             b = tuple(float(v) for v in bounds)
         except (TypeError, ValueError):
@@ -132,10 +134,26 @@ class PlanningProblem:
             if not dpoly.is_valid or dpoly.area <= 0:
                 raise InvalidProblem(f"drivable area is not a simple polygon: {explain_validity(dpoly)}")
         problem = cls(b, s, g, tuple(polys), radius, tol, gd, dr, str(name), tuple(grown))
-        for what, p in (("start", s), ("goal", g)):
-            if not problem.point_free(p):
-                where = "outside the bounds or drivable area" if not problem.point_in_space(p) else "inside an obstacle"
-                raise InvalidProblem(f"{what} {list(p)} is {where}")
+        if check_ends:
+            problem._check_free("start", s)
+            problem._check_free("goal", g)
+        return problem
+
+    def _check_free(self, what: str, p: tuple[float, float]) -> None:
+        if not self.point_free(p):
+            where = "outside the bounds or drivable area" if not self.point_in_space(p) else "inside an obstacle"
+            raise InvalidProblem(f"{what} {list(p)} is {where}")
+
+    def with_goal(self, goal, guide=None) -> PlanningProblem:
+        """The same problem towards another goal (and guide); the obstacles are not grown again.
+        Raises ``InvalidProblem`` when the goal is not free."""
+        g = _point(goal, "goal")
+        gd = _ring(guide, "guide", 2) if guide is not None else None
+        problem = replace(self, goal=g, guide=gd)
+        for name in ("space", "free_space", "free_area_m2"):  # they do not depend on the goal
+            if name in self.__dict__:
+                problem.__dict__[name] = self.__dict__[name]
+        problem._check_free("goal", g)
         return problem
 
     @property

@@ -135,7 +135,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
         if bg is not None:
             routes.append(bg)
         with SumoSession(prepared.net_path, route_files=routes, step_length_s=scenario.step_length_s, seed=seed,
-                         fcd_path=out_dir / "fcd.xml" if write_outputs else None,
+                         fcd_path=out_dir / "fcd.xml" if write_outputs else None, fcd_vehicles=(EGO_ID,),
+                         fcd_radius_m=scenario.planner.perception_radius_m,
                          end_s=scenario.duration_s + 1) as session:
             ClosedLoop(session, prepared, driver, seed, recorder).run()
     except (AdrrtError, OSError) as exc:
@@ -204,15 +205,18 @@ class ClosedLoop:
         try:
             depart_s, traffic, follower = self._depart()
             stuck_since = None
+            clock = rec.clock
             while True:
+                clock.lap("other")
                 t = self.session.step()
+                clock.lap("sumo_step")
                 rec.tick(t)
-                present = self.ego.present()
+                obstacles = traffic.snapshot(t)
+                clock.lap("perception")
                 rec.sumo_step(t, self.session.collisions(), self.session.vehicle_count())
-                if not present:
+                if not traffic.ego_present:
                     self._finish_missing(follower, t, depart_s)
                     break
-                obstacles = traffic.snapshot(t)
                 if follower is None:
                     done, speed = self._baseline_step(t), self.ego.speed_mps()
                 else:
@@ -237,7 +241,7 @@ class ClosedLoop:
         while True:
             t = self.session.step()
             self.rec.tick(t)
-            if self.ego.present():
+            if self.ego.departed_now():
                 break
             if t > self.sc.duration_s:
                 raise SimulationError("the ego was never inserted")
@@ -278,7 +282,7 @@ class ClosedLoop:
 
     # our ego ---------------------------------------------------------------------------------------------
     def _ego_step(self, ego: PathFollower, obstacles: ObstacleSet, t: float) -> bool:
-        sc, rec = self.sc, self.rec
+        sc, rec, clock = self.sc, self.rec, self.rec.clock
         others = obstacles.vehicles
         cx, cy, ch = ego.pose()
         rec.own_overlaps(t, footprint_overlaps(box(cx, cy, ch, sc.ego.length_m, sc.ego.width_m), others))
@@ -286,10 +290,13 @@ class ClosedLoop:
         self._s_route = s_route
         rec.summary.turns_made = self.corridor.turns_made(s_route)
         planned = False
-        if self._replan_due(ego, others, t, cx, cy):
+        due = self._replan_due(ego, others, t, cx, cy)
+        clock.lap("collision_check")
+        if due:
             self._replan(ego, obstacles, s_route)
             self._last_plan = t
             planned = True
+            clock.lap("planning")
         # longitudinal control
         leaders = self.speed.leaders(ego.path, ego.s_m, others)
         gap, ttc = gap_and_ttc(ego.s_m, ego.speed_mps, sc.ego.length_m, leaders)
@@ -298,11 +305,13 @@ class ClosedLoop:
         stop_gap = self.speed.red_light_gap(self.corridor.stop_lines, obstacles, s_route, ego.speed_mps)
         a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, gap, conflict, stop_gap)
         ego.advance(a, self.dt, sc.ego.max_speed_mps)
+        clock.lap("speed_control")
         rec.driven_curvature(ego.path.max_curvature_between(ego.s_m - 1, ego.s_m + 1), ego.speed_mps)
         # write-back
         nx, ny, nh = ego.pose()
         edge, lane_index = self.corridor.lane_on_route(nx, ny, s_route)
         self.ego.write_pose(nx, ny, nh, edge, lane_index, t)
+        clock.lap("write_back")
         rec.ego_step((nx, ny), (edge, lane_index), gap, ttc)
         rec.row(time_s=round(t, 3), x_m=round(nx, 3), y_m=round(ny, 3), heading_rad=round(nh, 4),
                 speed_mps=round(ego.speed_mps, 3), accel_mps2=round(ego.accel_mps2, 3), route_s_m=round(s_route, 2),

@@ -77,6 +77,11 @@ class SumoEgo:
     def present(self) -> bool:
         return self.id in self._traci.vehicle.getIDList()
 
+    def departed_now(self) -> bool:
+        """Whether the ego entered the network in the last step (cheaper than ``present`` with many
+        vehicles: the list holds only this step's departures)."""
+        return self.id in self._traci.simulation.getDepartedIDList()
+
     def take_control(self) -> None:
         """SUMO's own car-following and lane-changing stop acting on the ego."""
         self._traci.vehicle.setSpeedMode(self.id, 0)

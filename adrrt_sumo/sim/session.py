@@ -24,7 +24,8 @@ class SumoSession:
     traci = libsumo
 
     def __init__(self, net_path: Path, *, route_files: list[Path] = (), step_length_s: float = 0.1, seed: int = 1,
-                 fcd_path: Path | None = None, lateral_resolution_m: float = 0.8, end_s: float | None = None) -> None:
+                 fcd_path: Path | None = None, fcd_vehicles: tuple[str, ...] = (), fcd_radius_m: float = 0.0,
+                 lateral_resolution_m: float = 0.8, end_s: float | None = None) -> None:
         self.args = [str(sumo_binary("sumo")), "-n", str(net_path), "--step-length", f"{step_length_s:g}",
                      "--seed", str(seed), "--no-step-log", "true", "--no-warnings", "true",
                      "--collision.action", "warn", "--collision.check-junctions", "true",
@@ -34,6 +35,9 @@ class SumoSession:
             self.args += ["-r", ",".join(str(p) for p in route_files)]
         if fcd_path is not None:
             self.args += ["--fcd-output", str(fcd_path)]
+            if fcd_vehicles:  # only these vehicles and the ones within fcd_radius_m of them
+                self.args += ["--device.fcd.explicit", ",".join(fcd_vehicles), "--device.fcd.radius",
+                              f"{fcd_radius_m:g}"]
         if end_s is not None:
             self.args += ["--end", f"{end_s:g}"]
         self._open = False

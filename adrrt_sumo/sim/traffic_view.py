@@ -25,10 +25,14 @@ class LiveTraffic:
         self.ego_id = ego_id
         self._drivable = drivable
         self._tls = tuple(dict.fromkeys(tls_ids))
+        self.ego_present = True
         traci.vehicle.subscribeContext(ego_id, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, self._vars)
 
     def vehicles(self) -> tuple[VehicleState, ...]:
+        """The other vehicles now; sets ``ego_present`` (the subscription's results hold the ego itself
+        while it is in the network and nothing once it has left)."""
         data = self._traci.vehicle.getContextSubscriptionResults(self.ego_id) or {}
+        self.ego_present = self.ego_id in data or (not data and self.ego_id in self._traci.vehicle.getIDList())
         p, a, ln, w, v, lane, lpos = self._vars
         out = []
         for vid, d in data.items():

@@ -99,7 +99,7 @@ class LanePath:
 
     def _segment(self, s: float) -> tuple[int, float]:
         """(index of the segment holding arc length ``s``, fraction along it)."""
-        i = int(np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.s_m) - 2))
+        i = min(max(int(np.searchsorted(self.s_m, s, side="right")) - 1, 0), len(self.s_m) - 2)
         ds = self.s_m[i + 1] - self.s_m[i]
         return i, ((s - self.s_m[i]) / ds if ds > 0 else 0.0)
 
@@ -149,8 +149,8 @@ class LanePath:
         if len(a) == 0:
             return 0.0, float(math.hypot(x - pts[0, 0], y - pts[0, 1]))
         d = b - a
-        L2 = np.maximum((d ** 2).sum(axis=1), 1e-18)
-        t = np.clip(((x - a[:, 0]) * d[:, 0] + (y - a[:, 1]) * d[:, 1]) / L2, 0, 1)
+        L2 = np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-18)
+        t = np.minimum(np.maximum(((x - a[:, 0]) * d[:, 0] + (y - a[:, 1]) * d[:, 1]) / L2, 0.0), 1.0)
         cx, cy = a[:, 0] + t * d[:, 0], a[:, 1] + t * d[:, 1]
         dist = np.hypot(cx - x, cy - y)
         k = int(np.argmin(dist))

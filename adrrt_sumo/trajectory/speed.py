@@ -126,14 +126,18 @@ class LongitudinalController:
             return None
         line = shapely.LineString(ahead)
         best = None
+        horizon, accel = self.p.conflict_horizon_s, self.p.conflict_accel_mps2
         for v in vehicles:
             if v.id in leader_ids or math.hypot(v.x_m - cx, v.y_m - cy) > reach + self.p.conflict_search_m:
                 continue
             rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
             if rel < -self.length_m / 2:
                 continue  # behind the ego: it must yield to us
-            region = shapely.buffer(v.predicted(self.p.conflict_horizon_s, self.lane_graph,
-                                                accel_mps2=self.p.conflict_accel_mps2), self.width_m / 2)
+            # the region lies within its reach of its centre: a vehicle farther from the path cannot touch it
+            bound = v.predicted_reach_m(horizon, self.lane_graph, accel_mps2=accel) + self.width_m / 2
+            if line.distance(shapely.Point(v.x_m, v.y_m)) > bound + 1e-6:
+                continue
+            region = shapely.buffer(v.predicted(horizon, self.lane_graph, accel_mps2=accel), self.width_m / 2)
             hit = line.intersection(region)
             if hit.is_empty:
                 continue
