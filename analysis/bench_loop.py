@@ -1,10 +1,11 @@
 """Closed-loop speed with dense traffic: wall time per simulated second of the whole loop (SUMO steps,
 context queries, planning at >= 5 Hz, write-back) beside bare SUMO stepping the same traffic.
 
-Usage: ``python analysis/bench_loop.py [--density 450] [--seed 1] [--planner ad-rrt-star]``
+Usage: ``python analysis/bench_loop.py [--density 450] [--seed 1] [--planner ad-rrt-star] [--rounds 2]``
 
 Both run on the default grid from the same generated route file, each in its own process (libsumo: one
-simulation per process), one after the other. The interval timed is the ego's trip (it departs at 300 s,
+simulation per process), one after the other, in rounds of alternating order, so that the machine's drift
+shows in the spread of the ratios. The interval timed is the ego's trip (it departs at 300 s,
 when the network has filled up); bare SUMO is timed over the same simulated interval.
 """
 
@@ -12,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import subprocess
 import sys
 import textwrap
@@ -47,6 +49,7 @@ def main() -> None:
     parser.add_argument("--density", type=float, default=450.0, help="veh/h/km (randomTrips insertion density)")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--planner", default="ad-rrt-star")
+    parser.add_argument("--rounds", type=int, default=2, help="rounds of loop and bare SUMO, in alternating order")
     parser.add_argument("--out", default=str(ROOT / "results" / "bench_loop"))
     args = parser.parse_args()
     out = Path(args.out)
@@ -66,25 +69,52 @@ def main() -> None:
         end_s = 700.0
     """))
     print(f"# {describe('eclipse-sumo', 'libsumo', 'numba')}")
-    print(f"# python analysis/bench_loop.py --density {args.density:g} --seed {args.seed} --planner {args.planner}")
-    run_dir = out / "loop"
+    print(f"# python analysis/bench_loop.py --density {args.density:g} --seed {args.seed} --planner {args.planner} "
+          f"--rounds {args.rounds}")
     t = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "run", str(scenario), "--planner", args.planner,
-                    "--seed", str(args.seed), "--out", str(run_dir)], check=False)
-    summary = json.loads((run_dir / "summary.json").read_text())
-    t0 = 300.0
-    t1 = t0 + summary["ego_sim_time_s"]
-    bare = subprocess.run([sys.executable, "-c", BARE, str(run_dir / "background.rou.xml"), str(t0), str(t1),
-                           str(args.seed)], capture_output=True, text=True, check=True)
-    b = json.loads(bare.stdout.strip().splitlines()[-1])
-    loop_per_s = summary["ego_wall_time_s"] / max(summary["ego_sim_time_s"], 1e-9)
-    bare_per_s = b["wall_s"] / max(b["sim_s"], 1e-9)
+    run_dir = out / "loop"
+
+    def loop() -> dict:
+        subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "run", str(scenario), "--planner", args.planner,
+                        "--seed", str(args.seed), "--out", str(run_dir)], check=False, capture_output=True)
+        return json.loads((run_dir / "summary.json").read_text())
+
+    def bare(t1: float) -> dict:
+        done = subprocess.run([sys.executable, "-c", BARE, str(run_dir / "background.rou.xml"), "300.0", str(t1),
+                               str(args.seed)], capture_output=True, text=True, check=True)
+        return json.loads(done.stdout.strip().splitlines()[-1])
+
+    summary = loop()  # the first run also writes the route file both use
+    t1 = 300.0 + summary["ego_sim_time_s"]
+    ratios = []
+    for rnd in range(args.rounds):
+        if rnd % 2 == 0:  # loop first (the first round's loop ran above), then bare SUMO
+            if rnd > 0:
+                summary = loop()
+            b = bare(t1)
+        else:  # bare SUMO first, then the loop
+            b = bare(t1)
+            summary = loop()
+        loop_per_s = summary["ego_wall_time_s"] / max(summary["ego_sim_time_s"], 1e-9)
+        bare_per_s = b["wall_s"] / max(b["sim_s"], 1e-9)
+        ratios.append(loop_per_s / bare_per_s)
+        print(f"round {rnd + 1} ({'loop, then bare' if rnd % 2 == 0 else 'bare, then loop'}): "
+              f"loop {loop_per_s:.4f} s per simulated second, bare SUMO {bare_per_s:.4f}; loop / bare {ratios[-1]:.2f}")
     print(f"vehicles in the network (mean over the trip): loop {summary['vehicles_mean']:.0f}, bare "
           f"{b['vehicles_mean']:.0f}")
     print(f"trip: {summary['outcome']}, {summary['ego_sim_time_s']:.1f} s simulated, collisions sumo "
           f"{summary['collisions_sumo']} own {summary['collisions_own']}")
-    print(f"wall time per simulated second: loop {loop_per_s:.4f} s ({1 / loop_per_s:.1f}x real time), "
-          f"bare SUMO {bare_per_s:.4f} s ({1 / bare_per_s:.1f}x real time); loop / bare {loop_per_s / bare_per_s:.2f}")
+    print(f"loop / bare over {len(ratios)} round(s): median {statistics.median(ratios):.2f} "
+          f"(min {min(ratios):.2f}, max {max(ratios):.2f}); target <= 1.3")
+    stages = {k[5:-2]: v for k, v in summary.items() if k.startswith("wall_") and k != "wall_time_s"}
+    total = sum(stages.values())
+    print("where the last loop's time went over the trip: " + ", ".join(
+        f"{name.replace('_', ' ')} {v:.2f} s ({100 * v / max(total, 1e-9):.0f} %)" for name, v in stages.items()))
+    ours = total - stages.get("sumo_step", 0.0)
+    steps = max(round(summary["ego_sim_time_s"] / 0.1), 1)
+    print(f"the loop's own work: {1000 * ours / steps:.2f} ms per step; SUMO's step inside the loop "
+          f"{stages.get('sumo_step', 0.0) / max(summary['ego_sim_time_s'], 1e-9):.4f} s per simulated second "
+          f"(bare, last round: {bare_per_s:.4f})")
     print(f"planning: {summary['replans']} plans, p50 {summary['planning_time_p50_ms']} ms, "
           f"p95 {summary['planning_time_p95_ms']} ms, max {summary['planning_time_max_ms']} ms")
     print(f"(whole benchmark {time.perf_counter() - t:.0f} s wall)")

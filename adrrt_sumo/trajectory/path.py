@@ -118,6 +118,24 @@ class LanePath:
         dh = (h1 - h0 + math.pi) % (2 * math.pi) - math.pi
         return float(x), float(y), float(h0 + w * dh)
 
+    def poses_at(self, s) -> np.ndarray:
+        """``pose_at`` for an array of arc lengths: (k, 3) rows of x, y, heading."""
+        s = np.minimum(np.maximum(np.asarray(s, dtype=float), 0.0), self.length_m)
+        n = len(self.s_m)
+        if n == 1:
+            return np.tile([self.xy[0, 0], self.xy[0, 1], self.heading_rad[0]], (len(s), 1))
+        i = np.minimum(np.maximum(np.searchsorted(self.s_m, s, side="right") - 1, 0), n - 2)
+        ds = self.s_m[i + 1] - self.s_m[i]
+        t = np.where(ds > 0, (s - self.s_m[i]) / np.where(ds > 0, ds, 1.0), 0.0)
+        x = self.xy[i, 0] + t * (self.xy[i + 1, 0] - self.xy[i, 0])
+        y = self.xy[i, 1] + t * (self.xy[i + 1, 1] - self.xy[i, 1])
+        first = t < 0.5
+        h0 = np.where(first, self.heading_rad[np.maximum(i - 1, 0)], self.heading_rad[i])
+        h1 = np.where(first, self.heading_rad[i], self.heading_rad[np.minimum(i + 1, n - 1)])
+        w = np.where(first, t + 0.5, t - 0.5)
+        dh = np.mod(h1 - h0 + math.pi, 2 * math.pi) - math.pi
+        return np.column_stack([x, y, h0 + w * dh])
+
     def position_at(self, s: float) -> tuple[float, float]:
         """The point at arc length ``s`` (clamped)."""
         x, y, _ = self.pose_at(s)
@@ -157,6 +175,21 @@ class LanePath:
         side = d[k, 0] * (y - a[k, 1]) - d[k, 1] * (x - a[k, 0])
         return float(self.s_m[lo + k] + t[k] * math.sqrt(L2[k])), float(math.copysign(dist[k], side))
 
+    def distances_to(self, points: np.ndarray, s0: float, s1: float) -> np.ndarray:
+        """Each point's distance (m) to the path's segments that overlap arc lengths [s0, s1] (k,)."""
+        lo = max(0, int(np.searchsorted(self.s_m, s0)) - 1)
+        hi = min(len(self.xy) - 1, int(np.searchsorted(self.s_m, s1)) + 1)
+        a, b = self.xy[lo:hi], self.xy[lo + 1:hi + 1]
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        if len(a) == 0 or len(pts) == 0:
+            return np.hypot(pts[:, 0] - self.xy[0, 0], pts[:, 1] - self.xy[0, 1])
+        d = b - a
+        L2 = np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-18)
+        rx = pts[:, None, 0] - a[None, :, 0]
+        ry = pts[:, None, 1] - a[None, :, 1]
+        t = np.clip((rx * d[None, :, 0] + ry * d[None, :, 1]) / L2[None, :], 0.0, 1.0)
+        return np.hypot(rx - t * d[None, :, 0], ry - t * d[None, :, 1]).min(axis=1)
+
     def max_curvature_between(self, s0: float, s1: float) -> float:
         m = (self.s_m >= s0) & (self.s_m <= s1)
         return float(self.curvature_per_m[m].max()) if m.any() else 0.0
@@ -172,7 +205,7 @@ class LanePath:
         with smoothstep ramps of ``ramp_m`` at both ends, every ``step_m`` from ``s_from - ramp_m`` to
         ``s_to + ramp_m`` (clamped to the path)."""
         s = np.arange(max(0.0, s_from - ramp_m), min(self.length_m, s_to + ramp_m), step_m)
-        pts = np.array([self.pose_at(x) for x in s]).reshape(-1, 3)
+        pts = self.poses_at(s)
         w = np.clip(np.minimum((s - (s_from - ramp_m)) / ramp_m, ((s_to + ramp_m) - s) / ramp_m), 0, 1)
         w = w * w * (3 - 2 * w)
         nx, ny = -np.sin(pts[:, 2]), np.cos(pts[:, 2])

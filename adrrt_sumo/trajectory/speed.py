@@ -101,8 +101,16 @@ class LongitudinalController:
     def leaders(self, path: LanePath, s_m: float, vehicles) -> list[Leader]:
         """Vehicles in the ego's corridor ahead of arc length ``s_m`` on ``path``."""
         out = []
+        if not vehicles:
+            return out
         cx, cy, ch = path.pose_at(s_m)
-        for v in vehicles:
+        p = self.p
+        # a vehicle farther from every segment its search window can hold than a leader may be is none
+        near = path.distances_to(np.array([(v.x_m, v.y_m) for v in vehicles]), s_m - p.leader_behind_m -
+                                 p.leader_search_m, s_m + p.leader_ahead_m + p.leader_search_m)
+        for v, dist in zip(vehicles, near):
+            if dist > 0.5 * (self.width_m + v.width_m) + p.leader_lateral_margin_m + 1e-6:
+                continue
             rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
             if rel < -self.p.leader_behind_m or rel > self.p.leader_ahead_m:
                 continue
@@ -137,7 +145,10 @@ class LongitudinalController:
             bound = v.predicted_reach_m(horizon, self.lane_graph, accel_mps2=accel) + self.width_m / 2
             if line.distance(shapely.Point(v.x_m, v.y_m)) > bound + 1e-6:
                 continue
-            region = shapely.buffer(v.predicted(horizon, self.lane_graph, accel_mps2=accel), self.width_m / 2)
+            predicted = v.predicted(horizon, self.lane_graph, accel_mps2=accel)
+            if line.distance(predicted) > self.width_m / 2 + 1e-9:  # the buffer below lies within that distance
+                continue
+            region = shapely.buffer(predicted, self.width_m / 2)
             hit = line.intersection(region)
             if hit.is_empty:
                 continue
