@@ -61,7 +61,13 @@ def build_local_problem(start_pose: tuple[float, float, float], guide: np.ndarra
     xmax, ymax = span.max(axis=0) + params.margin_m
     area = obstacles.drivable.around(xmin, ymin, xmax, ymax)
     radius = ego_width_m / 2 + params.clearance_m
+    region = max(getattr(area, "geoms", [area]), key=lambda g: g.area if g.contains(shapely.Point(sx, sy)) else -1.0)
+    if region.is_empty or not isinstance(region, shapely.Polygon):
+        raise NoLocalProblem("no_free_region")
+    outline = shapely.simplify(shapely.Polygon(region.exterior), params.simplify_m)
+    drivable = list(outline.exterior.coords)[:-1]
     vm = params.vehicle_margin_m
+    horizon, grow, accel = params.prediction_horizon_s, ego_length_m, params.predicted_accel_mps2
     polygons = []
     for v in obstacles.vehicles:
         if not (xmin - vm <= v.x_m <= xmax + vm and ymin - vm <= v.y_m <= ymax + vm):
@@ -70,15 +76,15 @@ def build_local_problem(start_pose: tuple[float, float, float], guide: np.ndarra
         lat = abs(-(v.x_m - sx) * math.sin(sh) + (v.y_m - sy) * math.cos(sh))
         if rel < -ego_length_m and lat < params.follower_lateral_m:
             continue
-        poly = v.predicted(params.prediction_horizon_s, lane_graph, grow_length_m=ego_length_m,
-                           accel_mps2=params.predicted_accel_mps2)
+        # grown by the radius with mitred corners (at most twice the radius), a vehicle that stays this
+        # far from the drivable outline never touches the space the ego may use: it changes no answer
+        reach = v.predicted_reach_m(horizon, lane_graph, grow_length_m=grow, accel_mps2=accel) + 2 * radius
+        if outline.distance(shapely.Point(v.x_m, v.y_m)) > reach + 1e-6:
+            continue
+        poly = v.predicted(horizon, lane_graph, grow_length_m=grow, accel_mps2=accel)
         polygons.append(list(poly.exterior.coords)[:-1])
-    region = max(getattr(area, "geoms", [area]), key=lambda g: g.area if g.contains(shapely.Point(sx, sy)) else -1.0)
-    if region.is_empty or not isinstance(region, shapely.Polygon):
-        raise NoLocalProblem("no_free_region")
     for hole in region.interiors:
         polygons.append(list(hole.coords)[:-1])
-    drivable = list(shapely.simplify(shapely.Polygon(region.exterior), params.simplify_m).exterior.coords)[:-1]
     bounds = (xmin, ymin, xmax, ymax)
 
     try:
