@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 from collections.abc import Sequence
@@ -12,6 +13,28 @@ from adrrt_sumo.errors import EXIT_BAD_INPUT, AdrrtError, run_guarded
 from adrrt_sumo.sim.command import RUN_DESCRIPTION, add_run_arguments, run_command
 
 __all__ = ["main"]
+
+PLOT_FORMATS = {".png", ".pdf", ".svg", ".jpg", ".jpeg"}
+PLACE_OPTIONS = ("--from", "--to")  # their values are often OpenStreetMap edge ids such as -7782975#3
+
+
+def _join_negative_places(argv: list[str]) -> list[str]:
+    """``--from -123#0`` as ``--from=-123#0`` (argparse would take the id for an option).
+
+    >>> _join_negative_places(["route", "--from", "-7782975#3", "--to", "B"])
+    ['route', '--from=-7782975#3', '--to', 'B']
+    """
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        if argv[i] in PLACE_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-") and \
+                not argv[i + 1].startswith("--"):
+            out.append(f"{argv[i]}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(argv[i])
+        i += 1
+    return out
 
 
 def _cmd_nets(args: argparse.Namespace) -> int:
@@ -30,8 +53,9 @@ def _cmd_route(args: argparse.Namespace) -> int:
     from adrrt_sumo.route.route import plan_route
     from adrrt_sumo.route.snapping import parse_place
 
-    if args.lane_change_penalty < 0:
-        raise AdrrtError(f"--lane-change-penalty must be >= 0, got {args.lane_change_penalty:g}")
+    if not (math.isfinite(args.lane_change_penalty) and args.lane_change_penalty >= 0):
+        raise AdrrtError(f"--lane-change-penalty must be a finite number >= 0, got {args.lane_change_penalty:g}")
+    _check_plot_path(args.plot)
     lane_graph = load_lane_graph(args.net, vclass=args.vclass, lane_change_penalty_m=args.lane_change_penalty)
     route = plan_route(
         lane_graph, parse_place(args.origin), parse_place(args.destination), cost=args.cost,
@@ -69,12 +93,28 @@ def _cmd_route(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_plot_path(path: str | None) -> None:
+    """Refuse a plot file that could not be written, before any work is done."""
+    if path is None:
+        return
+    from pathlib import Path
+
+    p = Path(path)
+    if p.suffix.lower() not in PLOT_FORMATS:
+        raise AdrrtError(f"--plot {path}: unknown picture format {p.suffix or '(none)'!r}; use one of "
+                         f"{', '.join(sorted(PLOT_FORMATS))}")
+    if not p.parent.is_dir():
+        raise AdrrtError(f"--plot {path}: folder {p.parent} does not exist")
+    if p.is_dir():
+        raise AdrrtError(f"--plot {path} is a folder")
+
+
 def _cmd_plan(args: argparse.Namespace) -> int:
-    import math
 
     from adrrt_sumo.planner.api import plan
     from adrrt_sumo.planner.problem import load_problem
 
+    _check_plot_path(args.plot)
     problem = load_problem(args.problem)
     result = plan(problem, args.planner, time_budget_s=args.time_budget, max_nodes=args.max_nodes,
                   seed=args.seed, smooth=args.smooth)
@@ -115,11 +155,13 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     args.planner = None
     args.seed = None
     args.baseline = True
+    args.force = True  # the demo's folder is its own: a second demo replaces the first one's outputs
     return run_command(args)
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
-    from adrrt_sumo.sweep.executors import make_executor
+    from adrrt_sumo.files import prepare_out_dir
+    from adrrt_sumo.sweep.executors import check_scheduler_address, make_executor
     from adrrt_sumo.sweep.runner import run_sweep
     from adrrt_sumo.sweep.spec import load_sweep
 
@@ -134,6 +176,13 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         return 0
     if args.workers is not None and args.workers < 1:
         raise AdrrtError(f"--workers must be >= 1, got {args.workers}")
+    if args.dask_local is not None and args.dask_local < 1:
+        raise AdrrtError(f"--dask-local must be >= 1 worker, got {args.dask_local}")
+    if sum(x is not None for x in (args.workers, args.scheduler, args.dask_local)) > 1:
+        raise AdrrtError("choose one of --workers, --dask-local and --scheduler")
+    if args.scheduler is not None:
+        check_scheduler_address(args.scheduler)
+    prepare_out_dir(args.out)
     executor = make_executor(args.workers, args.scheduler, args.dask_local)
     try:
         outcome = run_sweep(spec, args.out, executor, retry_failed=args.retry_failed, force=args.force)
@@ -217,6 +266,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    argv = _join_negative_places(list(sys.argv[1:] if argv is None else argv))
     args = build_parser().parse_args(argv)
     return run_guarded(args.func, args)
 

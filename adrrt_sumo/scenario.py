@@ -62,6 +62,28 @@ from adrrt_sumo.planner.names import PLANNER_NAMES
 __all__ = ["EgoSpec", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "Scenario", "load_scenario", "parse_override"]
 
 
+SEED_MAX = 2 ** 31 - 1  # SUMO's --seed is a 32-bit integer
+STEP_LENGTH_RANGE_S = (0.001, 1.0)
+DURATION_MAX_S = 1.0e6
+RESERVED_IDS = ("ego",)  # the loop's own vehicle
+
+
+def _positive(obj, *names: str) -> None:
+    for n in names:
+        v = getattr(obj, n)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+            raise ScenarioError(f"{n} must be a positive finite number, got {v!r}")
+
+
+def _non_negative(obj, *names: str) -> None:
+    for n in names:
+        v = getattr(obj, n)
+        if v is None:
+            continue
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+            raise ScenarioError(f"{n} must be a finite number >= 0, got {v!r}")
+
+
 @dataclass(frozen=True)
 class EgoSpec:
     origin: str
@@ -76,11 +98,23 @@ class EgoSpec:
     max_lat_accel_mps2: float = 2.5
     min_turn_radius_m: float = 5.0
 
+    def __post_init__(self) -> None:
+        _positive(self, "length_m", "width_m", "max_speed_mps", "max_accel_mps2", "comfort_decel_mps2",
+                  "max_lat_accel_mps2", "min_turn_radius_m")
+        _non_negative(self, "depart_s", "depart_speed_mps")
+        if self.depart_speed_mps > self.max_speed_mps:
+            raise ScenarioError(f"depart_speed_mps {self.depart_speed_mps:g} is above max_speed_mps "
+                                f"{self.max_speed_mps:g}")
+
 
 @dataclass(frozen=True)
 class TrafficSpec:
     density_veh_per_h_per_km: float = 0.0
     end_s: float = 150.0
+
+    def __post_init__(self) -> None:
+        _non_negative(self, "density_veh_per_h_per_km")
+        _positive(self, "end_s")
 
 
 @dataclass(frozen=True)
@@ -95,6 +129,20 @@ class ScriptedVehicle:
     stop_pos_m: float | None = None
     stop_duration_s: float = 1000.0
 
+    def __post_init__(self) -> None:
+        if not isinstance(self.id, str) or not self.id:
+            raise ScenarioError(f"id must be a non-empty string, got {self.id!r}")
+        if self.id in RESERVED_IDS:
+            raise ScenarioError(f"id {self.id!r} is the ego's own; give the vehicle another id")
+        if not self.route or not all(isinstance(e, str) and e for e in self.route):
+            raise ScenarioError(f"route must be a non-empty list of edge ids, got {self.route!r}")
+        _non_negative(self, "depart_s", "depart_pos_m", "stop_pos_m", "stop_duration_s")
+        _positive(self, "max_speed_mps")
+        for n in ("depart_lane", "stop_lane"):
+            v = getattr(self, n)
+            if v is not None and (isinstance(v, bool) or not isinstance(v, int) or v < 0):
+                raise ScenarioError(f"{n} must be a lane index >= 0, got {v!r}")
+
 
 @dataclass(frozen=True)
 class PlannerSpec:
@@ -105,6 +153,16 @@ class PlannerSpec:
     lookahead_m: float = 35.0
     perception_radius_m: float = 80.0
     prediction_horizon_s: float = 1.0
+
+    def __post_init__(self) -> None:
+        if self.name not in PLANNER_NAMES:
+            raise ScenarioError(f"name {self.name!r} is not one of {', '.join(PLANNER_NAMES)}")
+        _positive(self, "replan_hz", "time_budget_s", "lookahead_m", "perception_radius_m")
+        _non_negative(self, "prediction_horizon_s")
+        if self.replan_hz < 5.0:
+            raise ScenarioError(f"replan_hz must be at least 5, got {self.replan_hz:g}")
+        if isinstance(self.max_samples, bool) or not isinstance(self.max_samples, int) or self.max_samples < 1:
+            raise ScenarioError(f"max_samples must be an integer >= 1, got {self.max_samples!r}")
 
 
 @dataclass(frozen=True)
@@ -121,11 +179,34 @@ class Scenario:
     planner: PlannerSpec = field(default_factory=PlannerSpec)
     source: str = ""
 
+    def __post_init__(self) -> None:
+        where = self.source or self.name
+        try:
+            _positive(self, "duration_s", "step_length_s")
+            lo, hi = STEP_LENGTH_RANGE_S
+            if not lo <= self.step_length_s <= hi:
+                raise ScenarioError(f"step_length_s must lie in [{lo:g}, {hi:g}] s, got {self.step_length_s:g}")
+            if self.duration_s > DURATION_MAX_S:
+                raise ScenarioError(f"duration_s must be at most {DURATION_MAX_S:g} s, got {self.duration_s:g}")
+            if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed <= SEED_MAX:
+                raise ScenarioError(f"seed must be an integer in [0, {SEED_MAX}] (SUMO's range), got {self.seed!r}")
+            if self.ego.depart_s >= self.duration_s:
+                raise ScenarioError(f"ego.depart_s {self.ego.depart_s:g} is not before duration_s "
+                                    f"{self.duration_s:g}")
+            ids = [v.id for v in self.vehicles]
+            dup = sorted({i for i in ids if ids.count(i) > 1})
+            if dup:
+                raise ScenarioError(f"vehicle id {dup[0]!r} is used twice")
+        except ScenarioError as exc:
+            raise ScenarioError(f"{where}: {exc.message}") from None
+
 
 _NUMBER = (int, float)
 
 
 def _take(table: dict, cls, where: str, renames: dict[str, str] | None = None, required=()) -> Any:
+    if not isinstance(table, dict):
+        raise ScenarioError(f"{where} must be a table, got {table!r:.60}")
     renames = renames or {}
     known = {renames.get(f.name, f.name): f for f in fields(cls)}
     unknown = sorted(set(table) - set(known))
@@ -138,7 +219,10 @@ def _take(table: dict, cls, where: str, renames: dict[str, str] | None = None, r
     for key, value in table.items():
         f = known[key]
         kwargs[f.name] = _check(value, f, f"{where}.{key}")
-    return cls(**kwargs)
+    try:
+        return cls(**kwargs)
+    except ScenarioError as exc:
+        raise ScenarioError(f"{where}: {exc.message}") from None
 
 
 def _check(value: Any, f, where: str) -> Any:
@@ -206,6 +290,10 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
         raise ScenarioError(f"scenario file not found: {name}") from None
     except tomllib.TOMLDecodeError as exc:
         raise ScenarioError(f"{name} is not valid TOML: {exc}") from None
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{name} is not a UTF-8 text file") from None
+    except IsADirectoryError:
+        raise ScenarioError(f"{name} is a folder, not a scenario file") from None
     except OSError as exc:
         raise ScenarioError(f"{name}: {exc.strerror}") from None
     if overrides:
@@ -227,10 +315,6 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
     scripted = tuple(_take(v, ScriptedVehicle, f"{name}: vehicles[{i}]", required=("id", "route"))
                      for i, v in enumerate(vehicles))
     planner = _take(raw.get("planner", {}), PlannerSpec, f"{name}: planner")
-    if planner.name not in PLANNER_NAMES:
-        raise ScenarioError(f"{name}: planner.name {planner.name!r} is not one of {', '.join(PLANNER_NAMES)}")
-    if planner.replan_hz < 5.0:
-        raise ScenarioError(f"{name}: planner.replan_hz must be at least 5, got {planner.replan_hz:g}")
     net = raw["net"]
     if net.endswith((".net.xml", ".net.xml.gz")) and not os.path.isabs(net):
         net = str(Path(name).resolve().parent / net)
@@ -238,7 +322,8 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
     for key, kind in (("step_length_s", float), ("duration_s", float), ("seed", int)):
         if key in raw:
             v = raw[key]
-            if isinstance(v, bool) or not isinstance(v, (int, float) if kind is float else int) or v <= 0:
+            if isinstance(v, bool) or not isinstance(v, (int, float) if kind is float else int) or \
+                    (kind is float and not math.isfinite(v)) or v <= 0:
                 raise ScenarioError(f"{name}: {key} must be a positive {'number' if kind is float else 'integer'},"
                                     f" got {v!r}")
             scalars[key] = kind(v)

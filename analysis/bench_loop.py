@@ -76,7 +76,7 @@ def main() -> None:
 
     def loop() -> dict:
         subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "run", str(scenario), "--planner", args.planner,
-                        "--seed", str(args.seed), "--out", str(run_dir)], check=False, capture_output=True)
+                        "--seed", str(args.seed), "--out", str(run_dir), "--force"], check=False, capture_output=True)
         return json.loads((run_dir / "summary.json").read_text())
 
     def bare(t1: float) -> dict:

@@ -27,7 +27,8 @@ from analysis.machine import describe  # noqa: E402
 
 SCENARIOS = ["arterial_overtake", "arterial_left_turn", "grid_three_turns", "grid_dense", "drt_trip"]
 DRIVERS = ["ad-rrt-star", "rrt-star", "sumo"]
-TIMING = {"wall_time_s", "ego_wall_time_s", "planning_time_p50_ms", "planning_time_p95_ms", "planning_time_max_ms"}
+TIMING = {"wall_time_s", "ego_wall_time_s", "planning_time_p50_ms", "planning_time_p95_ms", "planning_time_max_ms",
+          "plans_time_capped"}
 REFERENCE = ROOT / "analysis" / "loop_regression" / "reference.json"
 
 
@@ -35,7 +36,7 @@ def one(scenario: str, driver: str, seed: int, out: Path) -> dict:
     run_dir = out / f"{scenario}-{driver}-seed{seed}"
     (run_dir / "summary.json").unlink(missing_ok=True)
     launch_run([str(ROOT / "scenarios" / f"{scenario}.toml"), "--planner", driver, "--seed", str(seed),
-                "--set", "planner.time_budget_s=10.0", "--out", str(run_dir)], run_dir, timeout_s=1800.0)
+                "--set", "planner.time_budget_s=10.0", "--out", str(run_dir), "--force"], run_dir, timeout_s=1800.0)
     try:
         summary = json.loads((run_dir / "summary.json").read_text())
     except (OSError, json.JSONDecodeError) as exc:
@@ -73,7 +74,8 @@ def main() -> int:
             print(f"{key}: not in the reference")
             differing += 1
             continue
-        diffs = {k: (ref.get(k), row.get(k)) for k in sorted(set(ref) | set(row)) if ref.get(k) != row.get(k)}
+        # fields added since the reference was recorded are not compared; removed ones are
+        diffs = {k: (ref.get(k), row.get(k)) for k in sorted(ref) if ref.get(k) != row.get(k)}
         if diffs:
             differing += 1
             print(f"{key}: " + "; ".join(f"{k} {a!r} -> {b!r}" for k, a, b in

@@ -28,7 +28,7 @@ def one(scenario: str, seed: int, planner: str, out: Path) -> dict:
     run_dir = out / f"{scenario}-{planner}-seed{seed}"
     (run_dir / "summary.json").unlink(missing_ok=True)
     launch_run([str(ROOT / "scenarios" / f"{scenario}.toml"), "--planner", planner, "--seed", str(seed),
-                "--out", str(run_dir)], run_dir, timeout_s=1800.0)
+                "--out", str(run_dir), "--force"], run_dir, timeout_s=1800.0)
     try:
         return json.loads((run_dir / "summary.json").read_text())
     except (OSError, json.JSONDecodeError) as exc:

@@ -81,7 +81,7 @@ def test_follower_brakes_for_the_ego(tmp_path):
         depart_pos_m = 0.0
     """))
     out = tmp_path / "out"
-    summary, traj = run(scenario, out)
+    summary, traj = run(scenario, out, "--fcd-radius", "100")
     assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0
     assert summary["outcome"] == "arrived", summary["reason"]
     # the ego waited behind the two stopped cars (no safe gap to pass) ...
@@ -155,8 +155,26 @@ def test_sumo_error_is_a_failed_summary_with_outputs(tmp_path):
         route = ["W_J1", "J2_E"]
     """))  # W_J1 and J2_E are not connected: SUMO refuses the scripted route
     out = tmp_path / "out"
+    # the CLI refuses this scenario before anything is written ...
     res = adrrt("run", str(scenario), "--out", str(out))
-    assert res.returncode == 1
+    assert res.returncode == 2 and "does not connect" in res.stderr and not out.exists()
+    # ... so skip that check from Python, and let SUMO fail mid-run
+    script = textwrap.dedent(f"""
+        from pathlib import Path
+        from adrrt_sumo.network.catalog import resolve_network
+        from adrrt_sumo.network.lane_graph import load_lane_graph
+        from adrrt_sumo.route.route import plan_route
+        from adrrt_sumo.route.snapping import parse_place
+        from adrrt_sumo.scenario import load_scenario
+        from adrrt_sumo.sim.closed_loop import PreparedRun, run_scenario
+        sc = load_scenario({str(scenario)!r})
+        g = load_lane_graph("arterial")
+        route = plan_route(g, parse_place("W_J1"), parse_place("J2_E"))
+        s = run_scenario(sc, Path({str(out)!r}), prepared=PreparedRun(sc, resolve_network("arterial"), g, route))
+        print(s.outcome)
+    """)
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
     summary = json.loads((out / "summary.json").read_text())
     assert summary["outcome"] == "error" and summary["reason"]
     assert (out / "trajectory.csv").exists()

@@ -49,3 +49,13 @@ def test_demo_runs_the_main_job_on_the_default_network(tmp_path):
     # every replan that kept the previous path is counted under exactly one reason
     reasons = ("replans_no_free_region", "replans_blocked_ends", "replans_no_solution", "replans_too_sharp")
     assert ours["replans_failed"] == sum(ours[k] for k in reasons) and ours["replans_failed"] < ours["replans"]
+
+
+def test_readme_python_examples_run(monkeypatch):
+    """Every ```python block of the README runs as written (from the checkout's root)."""
+    text = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.+?)\n```", text, flags=re.S)
+    assert blocks
+    monkeypatch.chdir(ROOT)
+    for code in blocks:
+        exec(compile(code, "README.md", "exec"), {})

@@ -14,6 +14,25 @@ from adrrt_sumo.metrics.summary import RunSummary
 __all__ = ["RunRecorder", "StageClock", "LANE_CHANGE_DWELL_S"]
 
 LANE_CHANGE_DWELL_S = 1.0  # a lane change counts once the ego has been this long in the new lane
+COLLISION_MERGE_S = 1.0  # events with the same vehicle closer in time than this are one crash
+
+
+def distinct_crashes(events: list[dict], merge_s: float = COLLISION_MERGE_S) -> list[dict]:
+    """One event per crash: events with the same other vehicle within ``merge_s`` of each other (SUMO's
+    report and our overlap check of one crash, or a contact that flickers) count once, in time order.
+
+    >>> len(distinct_crashes([{"time_s": 1.0, "other": "a"}, {"time_s": 1.1, "other": "a", "check": "own"},
+    ...                       {"time_s": 5.0, "other": "a"}, {"time_s": 1.0, "other": "b"}]))
+    3
+    """
+    out: list[dict] = []
+    last: dict[str, float] = {}
+    for e in sorted(events, key=lambda e: (e["time_s"], e["other"])):
+        t0 = last.get(e["other"])
+        if t0 is None or e["time_s"] - t0 > merge_s:
+            out.append(e)
+        last[e["other"]] = e["time_s"]
+    return out
 
 
 class StageClock:
@@ -115,9 +134,10 @@ class RunRecorder:
         name = f"replans_{reason}"
         setattr(self.summary, name, getattr(self.summary, name) + 1)
 
-    def planned(self, planning_time_s: float, nodes: int) -> None:
+    def planned(self, planning_time_s: float, nodes: int, time_capped: bool) -> None:
         self._plan_times_s.append(planning_time_s)
         self._plan_nodes.append(nodes)
+        self.summary.plans_time_capped += bool(time_capped)
 
     def solved(self, cost_m: float) -> None:
         self._plan_costs_m.append(cost_m)
@@ -136,8 +156,14 @@ class RunRecorder:
         s.collisions_sumo = len(log.sumo_events)
         s.collisions_own = len(log.own_events)
         s.collision_events = log.sumo_events + [dict(e, check="own") for e in log.own_events]
-        if (s.collisions_sumo or s.collisions_own) and s.outcome == "arrived":
-            s.reason = "arrived, with collisions"
+        crashes = distinct_crashes(s.collision_events)
+        s.collisions = len(crashes)
+        if crashes and s.outcome in ("arrived", "timeout", "blocked"):
+            first = crashes[0]
+            then = {"arrived": ", then arrived", "timeout": ", then timed out", "blocked": ", then stood still"}
+            s.reason = (f"{len(crashes)} collision(s), the first with {first['other']} at t={first['time_s']:g} s"
+                        f"{then[s.outcome]}{' (' + s.reason + ')' if s.reason else ''}")
+            s.outcome = "collision"
         s.min_gap_m = None if math.isinf(self._min_gap_m) else round(self._min_gap_m, 3)
         s.min_ttc_s = None if math.isinf(self._min_ttc_s) else round(self._min_ttc_s, 3)
         if self._plan_times_s:

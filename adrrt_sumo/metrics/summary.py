@@ -26,6 +26,7 @@ class RunSummary:
     lane_changes: int = 0
     turns_made: int = 0
     turns_on_route: int = 0
+    collisions: int = 0  # distinct crashes: one seen by both checks counts once
     collisions_sumo: int = 0
     collisions_own: int = 0
     min_gap_m: float | None = None
@@ -36,6 +37,7 @@ class RunSummary:
     replans_blocked_ends: int = 0  # no free start and goal (a vehicle right there)
     replans_no_solution: int = 0  # the planner found no path within its budget
     replans_too_sharp: int = 0  # the smoothed plan bends tighter than the ego's minimum turning radius
+    plans_time_capped: int = 0  # plans ended by their time ceiling, not their sample cap: these depend on load
     planning_time_p50_ms: float | None = None
     planning_time_p95_ms: float | None = None
     planning_time_max_ms: float | None = None

@@ -49,6 +49,8 @@ def plan(
 
     Raises ``InvalidRequest`` for an unknown planner or a bad budget.
     """
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise InvalidRequest(f"seed must be an integer >= 0, got {seed!r}")
     warm_up()
     algo = make_planner(planner) if isinstance(planner, str) else planner
     term = termination or Termination(time_budget_s=time_budget_s, max_nodes=max_nodes)
@@ -60,7 +62,7 @@ def plan(
     result = algo.solve(problem, checker, term, seed=seed)
     if smooth and result.solved:
         short = shortcut(result.path, checker)
-        result.extras.update(smoothed_path=short.round(4).tolist(), smoothed_cost_m=path_length(short),
+        result.extras.update(smoothed_path=short.tolist(), smoothed_cost_m=path_length(short),
                              max_curvature_per_m=max_curvature(result.path),
                              smoothed_max_curvature_per_m=max_curvature(short))
     return result

@@ -87,14 +87,21 @@ class SamplingPlanner(ABC):
         samples_at_first = None
         batch = 32
         accepted = np.zeros(1024, dtype=np.int64)
+        stopped_by = "first"
         while True:
             elapsed = time.perf_counter() - t0
-            if elapsed >= term.time_budget_s or tree.n_alive >= term.max_nodes:
+            if elapsed >= term.time_budget_s:
+                stopped_by = "time"
+                break
+            if tree.n_alive >= term.max_nodes:
+                stopped_by = "nodes"
                 break
             if term.max_samples is not None and samples_done >= term.max_samples:
+                stopped_by = "samples"
                 break
             if samples_at_first is not None and term.samples_after_first is not None and \
                     samples_done - samples_at_first >= term.samples_after_first:
+                stopped_by = "samples_after_first"
                 break
             k = batch
             if term.max_samples is not None:
@@ -139,5 +146,5 @@ class SamplingPlanner(ABC):
         return PlanResult(
             planner=self.name, status=status, path=path, cost_m=best_cost, nodes=tree.n_alive,
             samples=samples_done, time_to_first_s=time_first, elapsed_s=elapsed, cost_trace=tuple(trace),
-            seed=seed, tree=tree.snapshot(), extras=self._extras(),
+            seed=seed, tree=tree.snapshot(), extras=self._extras(), stopped_by=stopped_by,
         )

@@ -10,6 +10,7 @@ never by sampling points along it. Motion checks assume both endpoints are valid
 
 from __future__ import annotations
 
+import math
 from functools import cached_property
 from typing import Protocol, runtime_checkable
 
@@ -17,9 +18,12 @@ import numpy as np
 import shapely
 
 from adrrt_sumo.planner.kernels import collision as _k
-from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.errors import InvalidProblem
+from adrrt_sumo.planner.problem import PlanningProblem, check_extent
 
-__all__ = ["CollisionChecker", "PolygonCollisionChecker"]
+__all__ = ["CollisionChecker", "PolygonCollisionChecker", "MAX_CELLS_PER_SIDE"]
+
+MAX_CELLS_PER_SIDE = 2000
 
 
 @runtime_checkable
@@ -111,8 +115,13 @@ class PolygonCollisionChecker:
 
     def _build(self, cell_m, a, b, poly_edge_ptr, space_lo, space_hi) -> None:
         xmin, ymin, xmax, ymax = self.bounds
+        if not all(math.isfinite(v) for v in self.bounds) or not (xmin < xmax and ymin < ymax):
+            raise InvalidProblem(f"collision checker bounds {list(self.bounds)} must be finite and non-empty")
+        check_extent(self.bounds)
         area = (xmax - xmin) * (ymax - ymin)
         h = float(cell_m or max(0.5, np.sqrt(area / 6000.0)))
+        # at most MAX_CELLS_PER_SIDE cells a side, however long and thin the box
+        h = max(h, (xmax - xmin) / MAX_CELLS_PER_SIDE, (ymax - ymin) / MAX_CELLS_PER_SIDE)
         ncx, ncy = max(1, int(np.ceil((xmax - xmin) / h))), max(1, int(np.ceil((ymax - ymin) / h)))
         ix, iy = np.meshgrid(np.arange(ncx), np.arange(ncy), indexing="ij")
         boxes = shapely.box(xmin + ix * h, ymin + iy * h, xmin + (ix + 1) * h, ymin + (iy + 1) * h).ravel()

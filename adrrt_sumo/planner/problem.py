@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import json
 import math
+import numbers
 import os
 from dataclasses import dataclass, field, replace
 from functools import cached_property
@@ -34,7 +35,7 @@ import numpy as np
 import shapely
 from shapely.validation import explain_validity
 
-from adrrt_sumo.atomic import write_text_atomic
+from adrrt_sumo.files import write_text_atomic
 from adrrt_sumo.errors import InvalidProblem, ProblemFileError
 
 __all__ = ["PlanningProblem", "load_problem", "save_problem", "problem_from_dict", "problem_to_dict"]
@@ -44,18 +45,42 @@ DEFAULT_GOAL_TOLERANCE_M = 2.0
 
 def _point(value: Any, what: str) -> tuple[float, float]:
     try:
-        x, y = (float(v) for v in value)
+        x, y = (_number(v, what) for v in value)
     except (TypeError, ValueError):
-        raise InvalidProblem(f"{what} must be [x, y], got {value!r}") from None
+        raise InvalidProblem(f"{what} must be [x, y], got {value!r:.80}") from None
     if not (math.isfinite(x) and math.isfinite(y)):
         raise InvalidProblem(f"{what} has a non-finite coordinate: {value!r}")
     return (x, y)
+
+
+def _number(value: Any, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise InvalidProblem(f"{what} must be a number, got {value!r:.60}")
+    try:
+        return float(value)
+    except OverflowError:
+        raise InvalidProblem(f"{what} is too large: {str(value)[:20]}...") from None
 
 
 def _ring(value: Any, what: str, min_points: int) -> tuple[tuple[float, float], ...]:
     if not isinstance(value, (list, tuple)) or len(value) < min_points:
         raise InvalidProblem(f"{what} needs at least {min_points} [x, y] points, got {value!r:.80}")
     return tuple(_point(p, f"{what} point {i}") for i, p in enumerate(value))
+
+
+MAX_EXTENT_M = 1.0e6  # the collision checker's limit: a side of the map (1,000 km)
+MAX_COORDINATE_M = 1.0e9  # beyond this, metre-scale geometry loses its precision in doubles
+
+
+def check_extent(bounds) -> None:
+    """Raise ``InvalidProblem`` for bounds the collision checker cannot represent exactly."""
+    xmin, ymin, xmax, ymax = bounds
+    if max(abs(v) for v in bounds) > MAX_COORDINATE_M:
+        raise InvalidProblem(f"bounds {list(bounds)} lie too far from the origin: the collision checker takes "
+                             f"coordinates up to {MAX_COORDINATE_M:g} m")
+    if xmax - xmin > MAX_EXTENT_M or ymax - ymin > MAX_EXTENT_M:
+        raise InvalidProblem(f"bounds {list(bounds)} span {max(xmax - xmin, ymax - ymin):g} m: the collision "
+                             f"checker takes at most {MAX_EXTENT_M:g} m a side")
 
 
 @dataclass(frozen=True, eq=False)
@@ -97,14 +122,15 @@ class PlanningProblem:
         start and goal may lie outside the free space (see ``ends_free`` and ``with_goal``)."""
         try:
             b = tuple(float(v) for v in bounds)
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):
             raise InvalidProblem(f"bounds must be [xmin, ymin, xmax, ymax], got {bounds!r}") from None
         if len(b) != 4 or not all(math.isfinite(v) for v in b):
             raise InvalidProblem(f"bounds must be 4 finite numbers [xmin, ymin, xmax, ymax], got {bounds!r}")
         if not (b[0] < b[2] and b[1] < b[3]):
             raise InvalidProblem(f"bounds {list(b)} are empty: need xmin < xmax and ymin < ymax")
-        radius = float(robot_radius_m)
-        tol = float(goal_tolerance_m)
+        check_extent(b)
+        radius = _number(robot_radius_m, "robot_radius_m")
+        tol = _number(goal_tolerance_m, "goal_tolerance_m")
         if not (math.isfinite(radius) and radius >= 0):
             raise InvalidProblem(f"robot_radius_m must be finite and >= 0, got {robot_radius_m!r}")
         if not (math.isfinite(tol) and tol >= 0):
@@ -246,6 +272,12 @@ def load_problem(path: str | os.PathLike[str]) -> PlanningProblem:
         raise ProblemFileError(f"problem file not found: {name}") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise ProblemFileError(f"{name} is not valid JSON: {exc}") from None
+    except RecursionError:
+        raise ProblemFileError(f"{name}: JSON nested too deeply") from None
+    except ValueError as exc:  # e.g. an integer of more digits than Python converts
+        raise ProblemFileError(f"{name}: {str(exc).splitlines()[0][:120]}") from None
+    except IsADirectoryError:
+        raise ProblemFileError(f"{name} is a folder, not a problem file") from None
     except OSError as exc:
         raise ProblemFileError(f"{name}: {exc.strerror}") from None
     return problem_from_dict(data, name)

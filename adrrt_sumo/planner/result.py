@@ -14,6 +14,25 @@ from adrrt_sumo.errors import InvalidRequest
 __all__ = ["PlanStatus", "Termination", "TreeSnapshot", "PlanResult"]
 
 
+def _plain(value: Any) -> Any:
+    """``value`` as JSON-ready data: arrays to lists, dataclasses to dicts, other objects to text."""
+    import dataclasses
+
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {f.name: _plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if value is None or isinstance(value, (bool, int, float, str)):
+        return value if not (isinstance(value, float) and not math.isfinite(value)) else None
+    return str(value)
+
+
 class PlanStatus(enum.Enum):
     SOLVED = "solved"
     NO_SOLUTION = "no solution within budget"
@@ -61,7 +80,9 @@ class TreeSnapshot:
 class PlanResult:
     """Outcome of one run. ``path`` is (n, 2) from start to the exact goal point (empty when unsolved),
     ``cost_m`` its length (inf when unsolved); ``cost_trace`` holds (elapsed s, best cost m) at each
-    improvement; ``time_to_first_s`` is None when no path was found."""
+    improvement; ``time_to_first_s`` is None when no path was found. ``stopped_by`` says which limit of
+    the ``Termination`` ended the run: "time" (the only one that depends on the machine's speed),
+    "nodes", "samples", "samples_after_first" or "first"."""
 
     planner: str
     status: PlanStatus
@@ -76,6 +97,7 @@ class PlanResult:
     tree: TreeSnapshot | None = None
     message: str = ""
     extras: dict[str, Any] = field(default_factory=dict)
+    stopped_by: str = ""
 
     @property
     def solved(self) -> bool:
@@ -93,7 +115,7 @@ class PlanResult:
         return {
             "planner": self.planner,
             "status": self.status.value,
-            "path": np.round(self.path, 4).tolist(),
+            "path": self.path.tolist(),  # unrounded: a printed path passes the same exact check
             "cost_m": self.cost_m if math.isfinite(self.cost_m) else None,
             "nodes": self.nodes,
             "samples": self.samples,
@@ -101,6 +123,7 @@ class PlanResult:
             "elapsed_s": self.elapsed_s,
             "cost_trace": [[round(t, 6), c] for t, c in self.cost_trace],
             "seed": self.seed,
+            "stopped_by": self.stopped_by,
             "message": self.message,
-            **{k: v for k, v in self.extras.items() if isinstance(v, (int, float, str, bool, list, type(None)))},
+            **{k: _plain(v) for k, v in self.extras.items()},
         }

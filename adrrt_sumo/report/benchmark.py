@@ -18,6 +18,7 @@ import numpy as np
 import pandas as pd
 
 from adrrt_sumo.errors import AdrrtError
+from adrrt_sumo.files import prepare_out_dir
 from adrrt_sumo.report.stats import ci95
 
 __all__ = ["is_benchmark", "load_benchmark", "benchmark_table", "write_benchmark_report"]
@@ -123,8 +124,7 @@ def write_benchmark_report(folder: str | os.PathLike[str], out_dir: str | os.Pat
     folder = Path(folder)
     meta = _meta(folder)
     df = load_benchmark(folder)
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = prepare_out_dir(out_dir)
     table = benchmark_table(df)
     table.to_csv(out / "summary.csv", index=False)
     df.to_csv(out / "runs.csv", index=False)

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from adrrt_sumo.files import prepare_out_dir, safe_name
 from adrrt_sumo.report.stats import ci95
 from adrrt_sumo.report.tables import markdown_table
 from adrrt_sumo.sweep.runner import load_results
@@ -86,7 +87,7 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
         axes[0].legend(fontsize=8)
         fig.suptitle(scenario)
         fig.tight_layout()
-        path = out / f"{scenario}.png"
+        path = out / f"{safe_name(scenario)}.png"
         fig.savefig(path, dpi=90)
         plt.close(fig)
         paths.append(path)
@@ -96,8 +97,7 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
 def write_report(results_dir: str | os.PathLike[str], out_dir: str | os.PathLike[str]) -> Path:
     """Tables (CSV and markdown) and plots for a sweep folder; returns the markdown report's path."""
     df = load_results(results_dir)
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = prepare_out_dir(out_dir)
     table = summary_table(df)
     table.to_csv(out / "summary.csv", index=False)
     df.to_csv(out / "runs.csv", index=False)

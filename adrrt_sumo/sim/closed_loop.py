@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import shapely
 
-from adrrt_sumo.atomic import write_text_atomic
+from adrrt_sumo.files import write_text_atomic
 from adrrt_sumo.errors import AdrrtError, ScenarioError, SimulationError
 from adrrt_sumo.geometry import box
 from adrrt_sumo.maneuver.corridor import RouteCorridor
@@ -54,7 +54,11 @@ from adrrt_sumo.trajectory.smooth import smooth_polyline
 from adrrt_sumo.trajectory.speed import LongitudinalController
 from adrrt_sumo.trajectory.stitch import stitch
 
-__all__ = ["RunSummary", "prepare_run", "run_scenario", "EGO_ID", "LoopParams"]
+__all__ = ["RunSummary", "prepare_run", "run_scenario", "EGO_ID", "LoopParams", "RUN_OUTPUTS"]
+
+# the files a run writes into its folder (an earlier run's are replaced only when asked)
+RUN_OUTPUTS = ("summary.json", "trajectory.csv", "fcd.xml", "path.png", "scripted.rou.xml", "background.rou.xml",
+               "background.trips.xml", "background.rou.alt.xml")
 
 
 @dataclass(frozen=True)
@@ -104,17 +108,40 @@ def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
     lane_graph = load_lane_graph(net_path)
     route = plan_route(lane_graph, parse_place(scenario.ego.origin), parse_place(scenario.ego.destination))
     for v in scenario.vehicles:
-        for e in v.route:
-            if e not in lane_graph.edge_lanes:
-                raise ScenarioError(f"{scenario.source}: vehicle {v.id!r} uses unknown edge {e!r}")
+        _check_scripted_vehicle(scenario, lane_graph, v)
     return PreparedRun(scenario, net_path, lane_graph, route)
 
 
+def _check_scripted_vehicle(scenario: Scenario, lane_graph: LaneGraph, v) -> None:
+    """What SUMO would reject about a scripted vehicle, said before anything is written."""
+    where = f"{scenario.source or scenario.name}: vehicle {v.id!r}"
+    for e in v.route:
+        if e not in lane_graph.edge_lanes:
+            raise ScenarioError(f"{where} uses unknown edge {e!r}")
+    graph = lane_graph.graph
+    for a, b in zip(v.route, v.route[1:]):
+        if not any(graph.nodes[w]["edge"] == b for lane in lane_graph.edge_lanes[a] for w, data in graph._succ[lane].items()
+                   if data["kind"] == "connection"):
+            raise ScenarioError(f"{where}: its route does not connect {a!r} to {b!r}")
+    first = v.route[0]
+    lanes = len(lane_graph.edge_lanes[first])
+    for name, index in (("depart_lane", v.depart_lane), ("stop_lane", v.stop_lane)):
+        if index is not None and index >= lanes:
+            raise ScenarioError(f"{where}: {name} {index} does not exist on {first!r} (lanes 0-{lanes - 1})")
+    length = graph.nodes[lane_graph.edge_lanes[first][0]]["length_m"]
+    for name, pos in (("depart_pos_m", v.depart_pos_m), ("stop_pos_m", v.stop_pos_m)):
+        if pos is not None and pos > length:
+            raise ScenarioError(f"{where}: {name} {pos:g} lies beyond the end of {first!r} ({length:g} m)")
+
+
 def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = None, seed: int | None = None,
-                 prepared: PreparedRun | None = None, write_outputs: bool = True) -> RunSummary:
+                 prepared: PreparedRun | None = None, write_outputs: bool = True,
+                 fcd_radius_m: float = 0.0) -> RunSummary:
     """Run one scenario into ``out_dir`` with ``planner`` (default: the scenario's; ``"sumo"`` lets SUMO's
     own driver models drive the ego as the baseline). Always writes ``summary.json``; a SUMO error mid-run
-    ends the run with outcome ``error`` and its reason, with the outputs so far flushed."""
+    ends the run with outcome ``error`` and its reason, with the outputs so far flushed. ``fcd.xml`` holds
+    the ego, and the vehicles within ``fcd_radius_m`` of it when that is > 0 (SUMO's radius search costs
+    up to ~3 ms a step at 1,000 vehicles)."""
     prepared = prepared or prepare_run(scenario, planner)
     driver = planner or scenario.planner.name
     seed = scenario.seed if seed is None else seed
@@ -136,7 +163,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
             routes.append(bg)
         with SumoSession(prepared.net_path, route_files=routes, step_length_s=scenario.step_length_s, seed=seed,
                          fcd_path=out_dir / "fcd.xml" if write_outputs else None, fcd_vehicles=(EGO_ID,),
-                         fcd_radius_m=scenario.planner.perception_radius_m,
+                         fcd_radius_m=fcd_radius_m,
                          end_s=scenario.duration_s + 1) as session:
             ClosedLoop(session, prepared, driver, seed, recorder).run()
     except (AdrrtError, OSError) as exc:
@@ -356,7 +383,7 @@ class ClosedLoop:
         result = plan(problem, self.driver, checker=checker, seed=self.seed * p.seed_stride + replan_no,
                       termination=Termination(time_budget_s=ps.time_budget_s, max_samples=ps.max_samples,
                                               samples_after_first=p.samples_after_first))
-        rec.planned(time.perf_counter() - t0, result.nodes)
+        rec.planned(time.perf_counter() - t0, result.nodes, result.stopped_by == "time")
         if not result.solved:
             rec.replan_failed("no_solution")
             return

@@ -4,6 +4,7 @@ processes start here: ``python -m adrrt_sumo.sim.command SCENARIO.toml ...`` is 
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 from collections.abc import Sequence
@@ -21,8 +22,20 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int)
     p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME-PLANNER-seedK)")
     p.add_argument("--baseline", action="store_true", help="also drive the trip with SUMO's own driver")
+    p.add_argument("--force", action="store_true", help="replace an earlier run's outputs in --out")
+    p.add_argument("--fcd-radius", type=float, default=0.0, metavar="M",
+                   help="fcd.xml also holds the vehicles within M metres of the ego (default 0: the ego only)")
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a scenario key (dotted, value as TOML), e.g. --set planner.lookahead_m=30")
+
+
+def _count(n: int, noun: str) -> str:
+    """``n`` and the noun, plural unless ``n`` is 1.
+
+    >>> _count(1, "lane change"), _count(2, "lane change")
+    ('1 lane change', '2 lane changes')
+    """
+    return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
 def _print_summary(summary, out_dir) -> None:
@@ -30,16 +43,24 @@ def _print_summary(summary, out_dir) -> None:
     print(f"{s.scenario} [{s.driver}, seed {s.seed}]: {s.outcome}{' (' + s.reason + ')' if s.reason else ''}")
     if s.travel_time_s is not None:
         print(f"travel time {s.travel_time_s:.1f} s, distance {s.distance_m:.1f} m of {s.route_length_m:.1f} m")
-    print(f"lane changes {s.lane_changes}, turns {s.turns_made}/{s.turns_on_route}, collisions sumo {s.collisions_sumo}"
-          f" own {s.collisions_own}, min gap {s.min_gap_m if s.min_gap_m is not None else '-'} m, "
-          f"min TTC {s.min_ttc_s if s.min_ttc_s is not None else '-'} s")
+    gap = "-" if s.min_gap_m is None else f"{s.min_gap_m:g} m"
+    ttc = "-" if s.min_ttc_s is None else f"{s.min_ttc_s:g} s"
+    print(f"{_count(s.lane_changes, 'lane change')}, turns {s.turns_made}/{s.turns_on_route}, "
+          f"{_count(s.collisions, 'collision')} (SUMO saw {s.collisions_sumo}, our overlap check {s.collisions_own}), "
+          f"min gap {gap}, min TTC {ttc}")
     if s.replans:
         kept = ", ".join(f"{getattr(s, 'replans_' + key)} {label}" for key, label in (
             ("too_sharp", "too sharp to drive"), ("no_solution", "unsolved"), ("blocked_ends", "start/goal blocked"),
             ("no_free_region", "no free region")) if getattr(s, "replans_" + key))
-        print(f"replans {s.replans} ({s.replans_failed} kept the previous path{': ' + kept if kept else ''}), "
-              f"planning p50 {s.planning_time_p50_ms} ms "
-              f"p95 {s.planning_time_p95_ms} ms max {s.planning_time_max_ms} ms, nodes/plan {s.nodes_per_plan_mean}")
+        timing = ""
+        if s.planning_time_p50_ms is not None:
+            timing = (f", planning p50 {s.planning_time_p50_ms:g} ms p95 {s.planning_time_p95_ms:g} ms "
+                      f"max {s.planning_time_max_ms:g} ms, nodes/plan {s.nodes_per_plan_mean:g}")
+        print(f"{_count(s.replans, 'replan')} ({s.replans_failed} kept the previous path{': ' + kept if kept else ''})"
+              f"{timing}")
+    if s.plans_time_capped:
+        print(f"{s.plans_time_capped} plan(s) ended at their time ceiling, not their sample cap: this run depends "
+              f"on the machine's speed")
     print(f"{s.sim_time_s:.1f} s simulated in {s.wall_time_s:.1f} s; outputs in {out_dir}")
 
 
@@ -47,7 +68,10 @@ def run_command(args: argparse.Namespace) -> int:
     """``adrrt run``: one closed-loop run (and with ``--baseline`` SUMO's driver on the same trip)."""
     from pathlib import Path
 
-    from adrrt_sumo.scenario import load_scenario, parse_override
+    from adrrt_sumo.files import prepare_out_dir, safe_name
+    from adrrt_sumo.sim.closed_loop import RUN_OUTPUTS
+    from adrrt_sumo.errors import ScenarioError
+    from adrrt_sumo.scenario import SEED_MAX, load_scenario, parse_override
     from adrrt_sumo.sim.closed_loop import prepare_run, run_scenario
 
     overrides = dict(parse_override(o) for o in (getattr(args, "set", None) or []))
@@ -55,8 +79,16 @@ def run_command(args: argparse.Namespace) -> int:
     planner = args.planner or scenario.planner.name
     prepared = prepare_run(scenario, planner)  # bad input fails here, before anything is written
     seed = scenario.seed if args.seed is None else args.seed
-    out = Path(args.out) if args.out else Path("results") / f"{scenario.name}-{planner}-seed{seed}"
-    summary = run_scenario(scenario, out, planner=planner, seed=seed, prepared=prepared)
+    if not 0 <= seed <= SEED_MAX:
+        raise ScenarioError(f"--seed must lie in [0, {SEED_MAX}] (SUMO's range), got {seed}")
+    fcd_radius = getattr(args, "fcd_radius", 0.0)
+    if not (math.isfinite(fcd_radius) and fcd_radius >= 0):
+        raise ScenarioError(f"--fcd-radius must be a finite number of metres >= 0, got {fcd_radius:g}")
+    out = Path(args.out) if args.out else Path("results") / safe_name(f"{scenario.name}-{planner}-seed{seed}")
+    # an earlier run's outputs in a folder the user named are kept unless --force; our default folder's
+    # are replaced
+    prepare_out_dir(out, owned=RUN_OUTPUTS, force=getattr(args, "force", False) or not args.out)
+    summary = run_scenario(scenario, out, planner=planner, seed=seed, prepared=prepared, fcd_radius_m=fcd_radius)
     _print_summary(summary, out)
     if args.baseline and planner != "sumo":
         # libsumo runs one simulation per process (a second start in the same process can crash), so the
@@ -66,7 +98,7 @@ def run_command(args: argparse.Namespace) -> int:
         base_out = out / "baseline-sumo"
         sets = [x for o in (getattr(args, "set", None) or []) for x in ("--set", o)]
         subprocess.run([sys.executable, "-m", "adrrt_sumo.sim.command", str(args.scenario), "--planner", "sumo",
-                        "--seed", str(seed), "--out", str(base_out), *sets], check=False)
+                        "--seed", str(seed), "--out", str(base_out), "--force", *sets], check=False)
     return 0 if summary.outcome == "arrived" and not (summary.collisions_sumo or summary.collisions_own) else 1
 
 

@@ -35,9 +35,10 @@ class SumoSession:
             self.args += ["-r", ",".join(str(p) for p in route_files)]
         if fcd_path is not None:
             self.args += ["--fcd-output", str(fcd_path)]
-            if fcd_vehicles:  # only these vehicles and the ones within fcd_radius_m of them
-                self.args += ["--device.fcd.explicit", ",".join(fcd_vehicles), "--device.fcd.radius",
-                              f"{fcd_radius_m:g}"]
+            if fcd_vehicles:  # only these vehicles (and, with a radius, the ones around them)
+                self.args += ["--device.fcd.explicit", ",".join(fcd_vehicles)]
+                if fcd_radius_m > 0:
+                    self.args += ["--device.fcd.radius", f"{fcd_radius_m:g}"]
         if end_s is not None:
             self.args += ["--end", f"{end_s:g}"]
         self._open = False

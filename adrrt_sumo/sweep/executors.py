@@ -8,10 +8,12 @@ Every run gets its own ``adrrt run`` process (libsumo allows one simulation per 
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from typing import Any, Protocol
 
+from adrrt_sumo.errors import AdrrtError
 from adrrt_sumo.sweep.launch import start_warm_server
 
 __all__ = ["Executor", "LocalExecutor", "DaskExecutor", "make_executor"]
@@ -59,12 +61,15 @@ class DaskExecutor:
         try:
             from distributed import Client, LocalCluster
         except ImportError:
-            from adrrt_sumo.errors import AdrrtError
-
             raise AdrrtError("Dask is not installed: pip install 'adrrt-sumo[dask]'") from None
         self._cluster = None
         if address:
-            self._client = Client(address, timeout="20s")
+            check_scheduler_address(address)
+            try:
+                self._client = Client(address, timeout="20s")
+            except (OSError, TimeoutError, ValueError) as exc:
+                raise AdrrtError(f"cannot reach the Dask scheduler at {address}: {str(exc).splitlines()[0][:160]}") \
+                    from None
             self.description = f"Dask cluster at {address}"
         else:
             import dask
@@ -103,7 +108,17 @@ class DaskExecutor:
             self._cluster.close()
 
 
+SCHEDULER_ADDRESS = re.compile(r"^(?:(?:tcp|tls|ws|wss|ucx)://)?[A-Za-z0-9.\-\[\]:]+:\d{1,5}$")
+
+
+def check_scheduler_address(address: str) -> None:
+    """Refuse what cannot be a Dask scheduler's address (``tcp://host:port``, ``tls://host:port``)."""
+    if not SCHEDULER_ADDRESS.match(address):
+        raise AdrrtError(f"--scheduler {address!r} is not a Dask scheduler address such as tcp://host:8786 "
+                         f"or tls://host:8786")
+
+
 def make_executor(workers: int | None = None, scheduler: str | None = None, dask_local: int | None = None) -> Executor:
-    if scheduler or dask_local:
+    if scheduler is not None or dask_local is not None:
         return DaskExecutor(scheduler, dask_local)
     return LocalExecutor(workers)

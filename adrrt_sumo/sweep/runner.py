@@ -25,15 +25,19 @@ from typing import Any
 
 import pandas as pd
 
-from adrrt_sumo.atomic import write_atomic, write_text_atomic
+from adrrt_sumo.files import prepare_out_dir, write_atomic, write_text_atomic
 from adrrt_sumo.sweep.executors import Executor
 from adrrt_sumo.sweep.launch import launch_run
 from adrrt_sumo.sweep.spec import RunSpec, SweepError, SweepSpec
 
 __all__ = ["execute_run", "run_sweep", "load_results", "SweepOutcome", "TIMING_COLUMNS"]
 
+# columns that depend on the machine and its load, not on the run's inputs (plans_time_capped counts the
+# plans that hit their time ceiling: nonzero means the run itself depended on the load)
 TIMING_COLUMNS = ("wall_time_s", "ego_wall_time_s", "planning_time_p50_ms", "planning_time_p95_ms",
-                  "planning_time_max_ms", "run_wall_s", "host", "finished_at")
+                  "planning_time_max_ms", "run_wall_s", "host", "finished_at", "plans_time_capped", "wall_sumo_step_s",
+                  "wall_perception_s", "wall_planning_s", "wall_collision_check_s", "wall_speed_control_s",
+                  "wall_write_back_s", "wall_other_s")
 
 
 def _versions() -> str:
@@ -51,7 +55,7 @@ def execute_run(job: tuple[RunSpec, str, float]) -> dict[str, Any]:
     own process (``launch.launch_run``) and return its row (never raises for a failed run)."""
     run, out_dir, timeout = job
     run_dir = Path(out_dir) / "runs" / run.run_id
-    argv = [run.scenario, "--planner", run.planner, "--seed", str(run.seed), "--out", str(run_dir),
+    argv = [run.scenario, "--planner", run.planner, "--seed", str(run.seed), "--out", str(run_dir), "--force",
             "--set", f"traffic.density_veh_per_h_per_km={run.density_veh_per_h_per_km!r}"]
     for key, value in run.overrides:
         argv += ["--set", f"{key}={json.dumps(value)}"]
@@ -126,7 +130,15 @@ def load_results(out_dir: str | os.PathLike[str]) -> pd.DataFrame:
     if not files:
         raise SweepError(f"no results in {results} (neither a sweep folder nor a planner benchmark with "
                          f"benchmark.json)")
-    return pd.concat([pd.read_parquet(f) for f in files], ignore_index=True)
+    frames = []
+    for f in files:
+        try:
+            frames.append(pd.read_parquet(f))
+        except Exception as exc:  # noqa: BLE001 - pyarrow raises several types for a damaged file
+            raise SweepError(f"{f} is not a readable results row ({type(exc).__name__}: "
+                             f"{str(exc).splitlines()[0][:100] if str(exc) else 'empty'}); delete it and run the "
+                             f"sweep again to redo that run") from None
+    return pd.concat(frames, ignore_index=True)
 
 
 @dataclass
@@ -156,7 +168,7 @@ def _check_manifest(spec: SweepSpec, out: Path, runs: list[RunSpec], force: bool
 def run_sweep(spec: SweepSpec, out_dir: str | os.PathLike[str], executor: Executor, *, retry_failed: bool = False,
               force: bool = False, progress: bool | None = None) -> SweepOutcome:
     """Run the missing runs of ``spec`` into ``out_dir`` (failed ones too with ``retry_failed``)."""
-    out = Path(out_dir)
+    out = prepare_out_dir(out_dir)
     results = out / "results"
     results.mkdir(parents=True, exist_ok=True)
     runs = spec.runs()

@@ -29,9 +29,12 @@ from pathlib import Path
 from typing import Any
 
 from adrrt_sumo.errors import ScenarioError
+from adrrt_sumo.files import safe_name
 from adrrt_sumo.planner.names import DRIVERS
 
-__all__ = ["SweepSpec", "RunSpec", "load_sweep", "SweepError"]
+__all__ = ["SweepSpec", "RunSpec", "load_sweep", "SweepError", "SEED_MAX"]
+
+SEED_MAX = 2 ** 31 - 1
 
 
 
@@ -76,16 +79,31 @@ class SweepSpec:
         out = []
         for path in self.scenarios:
             name = load_scenario(path).name
+            content = _file_digest(path)
             for density in self.densities_veh_per_h_per_km:
                 for seed in self.seeds:
                     for planner in self.planners:
-                        params = {"scenario": name, "scenario_file": os.path.basename(path),
-                                  "density": density, "seed": seed, "planner": planner,
-                                  "overrides": [list(kv) for kv in self.overrides]}
+                        # the scenario file's content, not its name or path: an edited file gets new ids
+                        params = {"scenario": name, "scenario_sha256": content, "density": density, "seed": seed,
+                                  "planner": planner, "overrides": [list(kv) for kv in self.overrides]}
                         digest = hashlib.sha256(json.dumps(params, sort_keys=True).encode()).hexdigest()[:12]
-                        run_id = f"{name}-d{density:g}-s{seed}-{planner}-{digest}"
+                        run_id = safe_name(f"{name}-d{density:g}-s{seed}-{planner}-{digest}")
                         out.append(RunSpec(run_id, path, name, density, seed, planner, self.overrides))
         return out
+
+
+def _file_digest(path: str | os.PathLike[str]) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def _no_repeats(source: str, key: str, values: list, shown: list | None = None) -> None:
+    seen: dict = {}
+    for i, v in enumerate(values):
+        if v in seen:
+            a, b = (shown or values)[seen[v]], (shown or values)[i]
+            same = f"{a!r} twice" if a == b else f"{a!r} and {b!r} (the same file content)"
+            raise SweepError(f"{source}: {key} lists {same}; every run must be distinct")
+        seen[v] = i
 
 
 def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
@@ -115,6 +133,7 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
             raise SweepError(f"{name}: unknown scenario {s!r} (no file {p})")
         load_scenario(p)  # validates it now
         paths.append(str(p))
+    _no_repeats(name, "scenarios", [_file_digest(p) for p in paths], scen)
     dens = raw.get("densities_veh_per_h_per_km")
     if not isinstance(dens, list) or not dens:
         raise SweepError(f"{name}: densities_veh_per_h_per_km must be a non-empty list of numbers")
@@ -126,9 +145,14 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
         seeds = list(range(1, seeds + 1))
     elif not (isinstance(seeds, list) and seeds and all(isinstance(x, int) and x >= 0 for x in seeds)):
         raise SweepError(f"{name}: seeds must be a count >= 1 or a list of seeds, got {seeds!r}")
+    _no_repeats(name, "densities_veh_per_h_per_km", [float(d) for d in dens])
+    _no_repeats(name, "seeds", seeds)
+    if any(x > SEED_MAX for x in seeds):
+        raise SweepError(f"{name}: seeds must be at most {SEED_MAX} (SUMO's seed is a 32-bit integer), got {max(seeds)}")
     planners = raw.get("planners", ["ad-rrt-star"])
     if not isinstance(planners, list) or not planners:
         raise SweepError(f"{name}: planners must be a non-empty list")
+    _no_repeats(name, "planners", planners)
     for p in planners:
         if p not in DRIVERS:
             raise SweepError(f"{name}: unknown planner {p!r}; choose from {', '.join(DRIVERS)}")
@@ -136,7 +160,8 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
     if not isinstance(overrides, dict):
         raise SweepError(f"{name}: overrides must be a table")
     timeout = raw.get("timeout_s", 600.0)
-    if not isinstance(timeout, (int, float)) or isinstance(timeout, bool) or timeout <= 0:
-        raise SweepError(f"{name}: timeout_s must be a positive number, got {timeout!r}")
+    if not isinstance(timeout, (int, float)) or isinstance(timeout, bool) or not math.isfinite(timeout) \
+            or timeout <= 0:
+        raise SweepError(f"{name}: timeout_s must be a positive finite number of seconds, got {timeout!r}")
     return SweepSpec(str(raw.get("name", Path(name).stem)), tuple(paths), tuple(float(d) for d in dens),
                      tuple(seeds), tuple(planners), tuple(sorted(overrides.items())), float(timeout), name, raw)
