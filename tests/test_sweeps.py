@@ -222,6 +222,10 @@ def test_a_failing_run_is_a_failed_row_and_the_rest_complete(tmp_path):
     df = load_results(out).set_index("scenario")
     assert df.loc["short", "status"] == "ok"
     assert df.loc["broken", "status"] == "failed" and df.loc["broken", "failure"]
+    rows = load_results(out)  # a failed row's nulls keep the flags boolean and the times timestamps
+    assert str(rows.arrived.dtype) == "boolean" and list(rows[rows.arrived.fillna(False)].scenario) == ["short"]
+    assert len(rows[rows.arrived == True]) == 1  # noqa: E712 - the nullable comparison users write
+    assert str(rows.finished_at.dtype).startswith("datetime64")
     retry = adrrt("sweep", str(sweep), "--out", str(out), "--retry-failed")
     assert retry.returncode == 1 and "1 already done, 1 run now (1 failed)" in retry.stdout
 

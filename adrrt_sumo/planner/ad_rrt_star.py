@@ -1,8 +1,9 @@
 """AD-RRT* (Angle-based Directed RRT*): RRT* with samples bounded to a connectivity region that follows
 the global path. Our reading of the paper's Algorithm 1 (step numbers in brackets):
 
-- [4] ``A_length`` is ``visibility_m`` when the layer before gives one (the closed loop passes its
-  perception range), else ``D_scale = E / m`` with E the map's larger side and m ``expansion_factor``.
+- [4] ``A_length`` is ``visibility_m`` when the layer before gives one, else ``D_scale = E / m`` with E
+  the map's larger side and m ``expansion_factor``. (The closed loop does not pass its perception range
+  yet: its local problems use ``D_scale``.)
 - [3, 5] The region is a circular sector with its apex at the start, its axis pointing at the guide path
   ``A_length`` ahead of the apex, radius ``A_length``, half-angle ``initial_angle_deg`` (0: a ray, made
   usable by a lateral band of ``band_m``).
@@ -17,10 +18,12 @@ the global path. Our reading of the paper's Algorithm 1 (step numbers in bracket
   (the apex may have moved into a pocket the disc cannot leave).
 - Section 3: when a tree node gets ``advance_fraction * A_length`` further along the guide, the apex
   moves to it and the angle drops back to its initial value.
-- [12-13] Once a path exists the region becomes the one between init and destination: the informed
-  ellipse of points that can still shorten the path (with ``path_bias`` of the samples drawn near the
-  current best path, in the manner of RRT*-Smart), and [19] Prune Path drops every node whose
-  cost-to-come plus straight line to the goal exceeds the best cost.
+- Ours, not Algorithm 1's: once a path exists the region becomes the one between init and destination,
+  the informed ellipse of points that can still shorten the path (with ``path_bias`` of the samples drawn
+  near the current best path, in the manner of RRT*-Smart); and Prune Path [21], which drops every node
+  whose cost-to-come plus straight line to the goal exceeds the best cost, runs after every improvement,
+  where Algorithm 1 has it in the no-path branch just before Return. (Steps [12-13] are ChooseParent and
+  InsertNode, shared with RRT* in the compiled core.)
 - [2, guide] Without a guide in the problem, A* over an occupancy grid (cells of ``guide_cell_m``,
   optionally weighted A* with ``guide_weight`` > 1: faster, but on the 100-box benchmark worlds 1.5 lost
   one world at 0.1 s, so the default stays exact) provides it; its time counts in the planner's time.

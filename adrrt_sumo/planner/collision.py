@@ -31,8 +31,8 @@ class CollisionChecker(Protocol):
     """What a planner may ask about the world. Points are (x, y) in metres.
 
     The compiled planners (``adrrt_sumo.planner.base``) run their inner loop on ``kernel_data()``, the
-    arrays ``kernels.collision.CollisionData`` documents, and size their near radius by ``free_area_m2``; the other methods
-    serve the Python side (validity of start and goal, shortcutting, smoothing, tests).
+    arrays ``kernels.collision.CollisionData`` documents, and size their near radius by ``free_area_m2``;
+    the other methods serve the Python side (validity of start and goal, shortcutting, smoothing, tests).
     """
 
     @property

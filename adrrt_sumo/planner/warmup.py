@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
+
 import numpy as np
 import shapely
 
@@ -26,6 +29,9 @@ def warm_up() -> None:
     if _WARM[0]:
         return
     _WARM[0] = True
+    cache = Path(kg.__file__).parent / "__pycache__"
+    if not any(cache.glob("*.nbi")) and sys.stderr.isatty():
+        print("adrrt: compiling the planner core (numba, once, about half a minute)...", file=sys.stderr, flush=True)
     space = shapely.Polygon([(0, 0), (10, 0), (10, 10), (0, 10)]).buffer(-0.1)
     checker = PolygonCollisionChecker((0, 0, 10, 10), [shapely.box(4, 4, 6, 6)], space=space)
     cd = checker.kernel_data()

@@ -22,7 +22,7 @@ def pyplot():
     try:
         import matplotlib
     except ImportError:
-        raise AdrrtError("plotting needs matplotlib: pip install 'adrrt-sumo[plot]'") from None
+        raise AdrrtError("plotting needs matplotlib, which adrrt-sumo depends on: pip install matplotlib") from None
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 

@@ -8,15 +8,31 @@ import pandas as pd
 
 __all__ = ["ci95", "t95"]
 
-# two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom (beyond: within 2 % of 1.96)
+# two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom (tables, 3 decimals)
 _T95 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
         2.045, 2.042)
+_Z975 = 1.959963984540054
 
 
 def t95(dof: int) -> float:
-    """The factor of the standard error for a two-sided 95 % interval with ``dof`` degrees of freedom."""
-    return _T95[dof - 1] if dof <= len(_T95) else 1.96
+    """The factor of the standard error for a two-sided 95 % interval with ``dof`` degrees of freedom:
+    the table up to 30, beyond it the Cornish-Fisher expansion of t in 1/dof around the normal quantile
+    (four terms: within 1e-5 of the exact quantile from 30 degrees of freedom on).
+
+    >>> t95(5), round(t95(30), 3), round(t95(60), 3), round(t95(120), 3), round(t95(10 ** 6), 3)
+    (2.571, 2.042, 2.0, 1.98, 1.96)
+    """
+    if dof < 1:
+        raise ValueError(f"degrees of freedom must be >= 1, got {dof}")
+    if dof <= len(_T95):
+        return _T95[dof - 1]
+    z, v = _Z975, float(dof)
+    g1 = (z ** 3 + z) / 4
+    g2 = (5 * z ** 5 + 16 * z ** 3 + 3 * z) / 96
+    g3 = (3 * z ** 7 + 19 * z ** 5 + 17 * z ** 3 - 15 * z) / 384
+    g4 = (79 * z ** 9 + 776 * z ** 7 + 1482 * z ** 5 - 1920 * z ** 3 - 945 * z) / 92160
+    return z + g1 / v + g2 / v ** 2 + g3 / v ** 3 + g4 / v ** 4
 
 
 def ci95(values) -> tuple[float, float, float]:

@@ -120,8 +120,9 @@ def _check_scripted_vehicle(scenario: Scenario, lane_graph: LaneGraph, v) -> Non
             raise ScenarioError(f"{where} uses unknown edge {e!r}")
     graph = lane_graph.graph
     for a, b in zip(v.route, v.route[1:]):
-        if not any(graph.nodes[w]["edge"] == b for lane in lane_graph.edge_lanes[a] for w, data in graph._succ[lane].items()
-                   if data["kind"] == "connection"):
+        successors = (w for lane in lane_graph.edge_lanes[a] for w, data in graph.succ[lane].items()
+                      if data["kind"] == "connection")
+        if not any(graph.nodes[w]["edge"] == b for w in successors):
             raise ScenarioError(f"{where}: its route does not connect {a!r} to {b!r}")
     first = v.route[0]
     lanes = len(lane_graph.edge_lanes[first])

@@ -19,6 +19,7 @@ import socket
 import sys
 import time
 from dataclasses import dataclass
+from datetime import datetime, timezone
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -79,7 +80,8 @@ def execute_run(job: tuple[RunSpec, str, float]) -> dict[str, Any]:
         row["status"] = "failed" if summary.get("outcome") == "error" else "ok"
         row["failure"] = summary.get("reason", "") if row["status"] == "failed" else ""
     row.update(run_wall_s=round(time.perf_counter() - t0, 3), host=socket.gethostname(), versions=_versions(),
-               python=platform.python_version(), finished_at=time.strftime("%Y-%m-%dT%H:%M:%S"))
+               python=platform.python_version(),
+               finished_at=datetime.now(timezone.utc).isoformat(timespec="seconds"))
     return row
 
 
@@ -138,7 +140,14 @@ def load_results(out_dir: str | os.PathLike[str]) -> pd.DataFrame:
             raise SweepError(f"{f} is not a readable results row ({type(exc).__name__}: "
                              f"{str(exc).splitlines()[0][:100] if str(exc) else 'empty'}); delete it and run the "
                              f"sweep again to redo that run") from None
-    return pd.concat(frames, ignore_index=True)
+    df = pd.concat(frames, ignore_index=True)
+    # one failed run's null must not turn a column of flags into objects: df[df.arrived] keeps working
+    for name, kind in _column_types().items():
+        if kind == "bool_" and name in df:
+            df[name] = df[name].astype("boolean")
+    if "finished_at" in df:
+        df["finished_at"] = pd.to_datetime(df["finished_at"], errors="coerce", utc=True)
+    return df
 
 
 @dataclass
