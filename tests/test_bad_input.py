@@ -25,7 +25,7 @@ from adrrt_sumo.sweep.spec import SweepError, load_sweep
 from helpers import adrrt
 
 ROOT = Path(__file__).resolve().parents[1]
-REPRO = ROOT.parent / "shared" / "repro"
+REPRO = ROOT / "tests" / "data"  # rand169.json: a copy of shared/repro's
 BOX = [[40, 40], [60, 40], [60, 60], [40, 60]]
 
 
@@ -71,7 +71,6 @@ def test_a_huge_map_no_longer_turns_collision_checking_off():
     assert not result.solved or exact_check(problem, result.path)
 
 
-@pytest.mark.skipif(not (REPRO / "rand169.json").exists(), reason="shared/repro not beside the checkout")
 def test_printed_paths_pass_the_same_exact_check():
     problem = load_problem(REPRO / "rand169.json")
     result = plan(problem, "ad-rrt-star", seed=169, smooth=True,
