@@ -6,7 +6,23 @@ import math
 
 import pandas as pd
 
-__all__ = ["ci95", "t95"]
+__all__ = ["ci95", "t95", "wilson95"]
+
+
+def wilson95(successes: int, n: int) -> tuple[float, float, float]:
+    """Share and Wilson's 95 % score interval of ``successes`` out of ``n`` (stays inside [0, 1], and is
+    not zero-width at 0 or n, unlike the normal approximation); NaNs for n = 0.
+
+    >>> [round(x, 4) for x in wilson95(5, 5)]
+    [1.0, 0.5655, 1.0]
+    """
+    if n <= 0:
+        return math.nan, math.nan, math.nan
+    z = 1.959963984540054
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return p, max(0.0, centre - half), min(1.0, centre + half)
 
 # two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom (tables, 3 decimals)
 _T95 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,

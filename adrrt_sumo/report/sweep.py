@@ -12,13 +12,13 @@ import numpy as np
 import pandas as pd
 
 from adrrt_sumo.files import prepare_out_dir, safe_name
-from adrrt_sumo.report.stats import ci95
+from adrrt_sumo.report.stats import ci95, wilson95
 from adrrt_sumo.report.tables import markdown_table
 from adrrt_sumo.sweep.runner import load_results
 
 __all__ = ["summary_table", "write_report", "METRICS"]
 
-# metric column -> (label, unit)
+# metric column -> (label, unit); every one is >= 0, so intervals are clipped at 0
 METRICS = {
     "travel_time_s": ("travel time", "s"),
     "planning_time_p95_ms": ("planning time p95", "ms"),
@@ -28,67 +28,99 @@ METRICS = {
 }
 
 
+def _succeeded(g: pd.DataFrame) -> pd.Series:
+    """Runs that arrived without a collision (a failed run did not)."""
+    arrived = g["arrived"].astype("boolean").fillna(False) if "arrived" in g else pd.Series(False, index=g.index)
+    if "collisions" in g:
+        crashed = g["collisions"].fillna(0) > 0
+    else:  # rows written before the distinct count existed
+        crashed = (g.get("collisions_sumo", 0) + g.get("collisions_own", 0)) > 0
+    return (g.status == "ok") & arrived.astype(bool) & ~crashed
+
+
+def _mean_ci(values) -> tuple[float, float, float]:
+    """Mean and 95 % interval over the seeds, clipped at 0; no interval from fewer than two values."""
+    m, lo, hi = ci95(values)
+    if pd.Series(values, dtype=float).notna().sum() < 2:
+        return m, math.nan, math.nan
+    return m, max(lo, 0.0), max(hi, 0.0)
+
+
 def summary_table(df: pd.DataFrame) -> pd.DataFrame:
-    """One row per (scenario, planner, density): success rate, collisions, travel time mean and 95 %
-    interval over seeds, planning time p50/p95, nodes per plan, path cost, minimum gap and TTC, lane
-    changes."""
+    """One row per (scenario, planner, density): runs, success rate (arrived without collision) with its
+    Wilson 95 % interval, collisions (distinct crashes), and for each metric the mean over seeds with its
+    95 % interval (Student's t, clipped at 0; none from one seed), the same aggregation the plots show;
+    also the worst minimum gap and TTC over the seeds."""
     rows = []
     for (scenario, planner, density), g in df.groupby(["scenario", "planner", "density_veh_per_h_per_km"]):
         ok = g[g.status == "ok"]
-        arrived = ok[ok.get("arrived", pd.Series(dtype=bool)).fillna(False).astype(bool)] if "arrived" in ok else ok
-        tt, lo, hi = ci95(arrived["travel_time_s"]) if "travel_time_s" in arrived else (math.nan,) * 3
-        coll = int(ok.get("collisions_sumo", pd.Series(dtype=float)).fillna(0).sum() +
-                   ok.get("collisions_own", pd.Series(dtype=float)).fillna(0).sum())
-        rows.append({
-            "scenario": scenario, "planner": planner, "density_veh_per_h_per_km": density, "runs": len(g),
-            "failed_runs": int((g.status != "ok").sum()),
-            "success_rate": round(len(arrived) / len(g), 3) if len(g) else math.nan,
-            "collisions": coll,
-            "travel_time_mean_s": round(tt, 2), "travel_time_ci95_low_s": round(lo, 2),
-            "travel_time_ci95_high_s": round(hi, 2),
-            "planning_p50_ms": round(float(ok["planning_time_p50_ms"].median()), 3) if "planning_time_p50_ms" in ok and ok["planning_time_p50_ms"].notna().any() else math.nan,
-            "planning_p95_ms": round(float(ok["planning_time_p95_ms"].median()), 3) if "planning_time_p95_ms" in ok and ok["planning_time_p95_ms"].notna().any() else math.nan,
-            "nodes_per_plan": round(float(ok["nodes_per_plan_mean"].mean()), 1) if "nodes_per_plan_mean" in ok and ok["nodes_per_plan_mean"].notna().any() else math.nan,
-            "path_cost_m": round(float(ok["path_cost_mean_m"].mean()), 2) if "path_cost_mean_m" in ok and ok["path_cost_mean_m"].notna().any() else math.nan,
-            "min_gap_m": round(float(ok["min_gap_m"].min()), 2) if "min_gap_m" in ok and ok["min_gap_m"].notna().any() else math.nan,
-            "min_ttc_s": round(float(ok["min_ttc_s"].min()), 2) if "min_ttc_s" in ok and ok["min_ttc_s"].notna().any() else math.nan,
-            "lane_changes_mean": round(float(ok["lane_changes"].mean()), 2) if "lane_changes" in ok and len(ok) else math.nan,
-        })
+        won = _succeeded(g)
+        rate, rate_lo, rate_hi = wilson95(int(won.sum()), len(g))
+        coll = ok["collisions"].fillna(0).sum() if "collisions" in ok else \
+            ok.get("collisions_sumo", pd.Series(dtype=float)).fillna(0).sum()
+        row = {"scenario": scenario, "planner": planner, "density_veh_per_h_per_km": density, "runs": len(g),
+               "failed_runs": int((g.status != "ok").sum()), "success_rate": round(rate, 3),
+               "success_ci95_low": round(rate_lo, 3), "success_ci95_high": round(rate_hi, 3),
+               "collisions": int(coll)}
+        arrived = ok[ok["arrived"].astype("boolean").fillna(False).astype(bool)] if "arrived" in ok else ok
+        for col, (_, unit) in METRICS.items():
+            source = arrived if col == "travel_time_s" else ok
+            m, lo, hi = _mean_ci(source[col]) if col in source else (math.nan,) * 3
+            base = (col.removesuffix(f"_{unit}") if unit else col).removesuffix("_mean")
+            suffix = f"_{unit}" if unit else ""
+            row.update({f"{base}_mean{suffix}": round(m, 3), f"{base}_ci95_low{suffix}": round(lo, 3),
+                        f"{base}_ci95_high{suffix}": round(hi, 3)})
+        for col in ("min_gap_m", "min_ttc_s"):
+            worst = ok[col].min() if col in ok and ok[col].notna().any() else math.nan
+            row[f"worst_{col}"] = round(float(worst), 3)
+        if "path_cost_mean_m" in ok:
+            row["path_cost_mean_m"] = round(float(ok["path_cost_mean_m"].mean()), 2)
+        rows.append(row)
     return pd.DataFrame(rows).sort_values(["scenario", "planner", "density_veh_per_h_per_km"]).reset_index(drop=True)
 
 
 def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
+    """Per scenario, a 2 x 3 grid: success rate (Wilson interval) and each metric (mean and 95 % interval
+    over seeds, the table's numbers) against density, one line per planner; written as PDF and 300 dpi PNG.
+    Returns the PNGs."""
     from adrrt_sumo.report.plots import pyplot
 
     plt = pyplot()
     paths = []
-    ok = df[df.status == "ok"]
-    for scenario, g in ok.groupby("scenario"):
-        fig, axes = plt.subplots(1, len(METRICS) + 1, figsize=(4 * (len(METRICS) + 1), 3.6))
-        for ax, (col, (label, unit)) in zip(axes, METRICS.items()):
-            for planner, gp in g.groupby("planner"):
-                if col not in gp or gp[col].isna().all():
-                    continue
-                stats = [(d, *ci95(gd[col])) for d, gd in gp.groupby("density_veh_per_h_per_km")]
-                d, m, lo, hi = (np.array(x, dtype=float) for x in zip(*stats))
-                ax.plot(d, m, marker="o", label=planner)
-                ax.fill_between(d, lo, hi, alpha=0.2)
-            ax.set_xlabel("density [veh/h/km]")
-            ax.set_ylabel(f"{label} [{unit}]" if unit else label)
-            ax.set_title(label, fontsize=9)
-        ax = axes[-1]
-        for planner, gp in df[df.scenario == scenario].groupby("planner"):
-            rate = gp.groupby("density_veh_per_h_per_km").apply(
-                lambda x: float((x.status == "ok").mul(x.get("arrived", True)).astype(bool).mean()), include_groups=False)
-            ax.plot(rate.index, rate.values, marker="o", label=planner)
+    for scenario, g_all in df.groupby("scenario"):
+        g = g_all[g_all.status == "ok"]
+        fig, axes = plt.subplots(2, 3, figsize=(12, 7))
+        axes = axes.ravel()
+        ax = axes[0]
+        for planner, gp in g_all.groupby("planner"):
+            pts = [(d, *wilson95(int(_succeeded(gd).sum()), len(gd))) for d, gd in gp.groupby("density_veh_per_h_per_km")]
+            d, m, lo, hi = (np.array(x, dtype=float) for x in zip(*pts))
+            ax.plot(d, m, marker="o", label=planner)
+            ax.fill_between(d, lo, hi, alpha=0.2)
         ax.set_ylim(-0.05, 1.05)
-        ax.set_xlabel("density [veh/h/km]")
-        ax.set_title("success rate", fontsize=9)
+        ax.set_ylabel("success rate (arrived, no collision)")
+        ax.set_title("success rate, Wilson 95 % interval", fontsize=9)
+        for ax, (col, (label, unit)) in zip(axes[1:], METRICS.items()):
+            for planner, gp in g.groupby("planner"):
+                source = gp[gp["arrived"].astype("boolean").fillna(False).astype(bool)] if col == "travel_time_s" else gp
+                if col not in source or source[col].isna().all():
+                    continue
+                pts = [(d, *_mean_ci(gd[col])) for d, gd in source.groupby("density_veh_per_h_per_km")]
+                d, m, lo, hi = (np.array(x, dtype=float) for x in zip(*pts))
+                ax.plot(d, m, marker="o", label=planner)
+                if np.isfinite(lo).any():
+                    ax.fill_between(d, lo, hi, alpha=0.2)
+            ax.set_ylabel(f"{label} [{unit}]" if unit else label)
+            ax.set_title(f"{label}: mean over seeds, 95 % interval", fontsize=9)
+        for ax in axes:
+            ax.set_xlabel("background traffic [veh/h/km]")
+            ax.grid(alpha=0.3)
         axes[0].legend(fontsize=8)
         fig.suptitle(scenario)
         fig.tight_layout()
         path = out / f"{safe_name(scenario)}.png"
-        fig.savefig(path, dpi=90)
+        fig.savefig(path, dpi=300)
+        fig.savefig(path.with_suffix(".pdf"))
         plt.close(fig)
         paths.append(path)
     return paths
