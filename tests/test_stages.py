@@ -303,3 +303,19 @@ def test_recorder_counts_a_lane_change_after_its_dwell_time():
     assert s.lane_changes == 1
     assert s.min_gap_m == 5.0 and s.min_ttc_s == 2.0
     assert s.distance_m == pytest.approx(19 + math.hypot(1, 3) + 4 + 1 + 9 + 1 + 19, abs=1e-3)
+
+
+def test_scripted_routes_are_xml_whatever_the_ids(tmp_path):
+    import xml.etree.ElementTree as ET
+
+    from adrrt_sumo.scenario import EgoSpec, Scenario, ScriptedVehicle
+    from adrrt_sumo.sim.routes_xml import write_scripted_routes
+
+    odd = ScriptedVehicle('a&b"<c>', ("E1", "E2"), stop_pos_m=10.0, stop_lane=1)
+    path = tmp_path / "r.rou.xml"
+    write_scripted_routes(Scenario("s", "grid", EgoSpec("A", "B"), vehicles=(odd,)), path)
+    root = ET.parse(path).getroot()
+    veh = root.find("vehicle")
+    assert veh.get("id") == 'a&b"<c>' and veh.get("type") == 'scripted_a&b"<c>'
+    assert veh.find("route").get("edges") == "E1 E2" and veh.find("stop").get("lane") == "E1_1"
+    assert [t.get("id") for t in root.findall("vType")] == ["ego_type", 'scripted_a&b"<c>']

@@ -16,7 +16,7 @@ from typing import Protocol
 
 import shapely
 
-from adrrt_sumo.geometry import box
+from adrrt_sumo.geometry import box, boxes
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.drivable import DrivableArea
 
@@ -47,21 +47,21 @@ class VehicleState:
         acceleration), following its lane's centre line when the lane is known (the hull of its boxes at
         0, H/2 and H)."""
         travel = self.travel_m(horizon_s, accel_mps2)
-        boxes = [self.footprint(grow_length_m)]
-        if travel > 0.05:
-            line, s0 = self._on_lane(lane_graph)
-            for frac in (0.5, 1.0):
-                if line is not None:
-                    if s0 + frac * travel <= line.length:
-                        p = line.interpolate(s0 + frac * travel)
-                        q = line.interpolate(min(line.length, s0 + frac * travel + 0.5))
-                        h = math.atan2(q.y - p.y, q.x - p.x) if q.distance(p) > 1e-6 else self.heading_rad
-                        boxes.append(box(p.x, p.y, h, self.length_m + grow_length_m, self.width_m))
-                        continue
-                boxes.append(box(self.x_m + frac * travel * math.cos(self.heading_rad),
-                                 self.y_m + frac * travel * math.sin(self.heading_rad), self.heading_rad,
-                                 self.length_m + grow_length_m, self.width_m))
-        return shapely.union_all(boxes).convex_hull if len(boxes) > 1 else boxes[0]
+        if travel <= 0.05:
+            return self.footprint(grow_length_m)
+        poses = [(self.x_m, self.y_m, self.heading_rad)]
+        line, s0 = self._on_lane(lane_graph)
+        for frac in (0.5, 1.0):
+            if line is not None:
+                if s0 + frac * travel <= line.length:
+                    p = line.interpolate(s0 + frac * travel)
+                    q = line.interpolate(min(line.length, s0 + frac * travel + 0.5))
+                    h = math.atan2(q.y - p.y, q.x - p.x) if q.distance(p) > 1e-6 else self.heading_rad
+                    poses.append((p.x, p.y, h))
+                    continue
+            poses.append((self.x_m + frac * travel * math.cos(self.heading_rad),
+                          self.y_m + frac * travel * math.sin(self.heading_rad), self.heading_rad))
+        return shapely.union_all(boxes(poses, self.length_m + grow_length_m, self.width_m)).convex_hull
 
     def travel_m(self, horizon_s: float, accel_mps2: float = 0.0) -> float:
         """How far it goes within ``horizon_s`` at its speed plus ``accel_mps2``."""
@@ -69,7 +69,15 @@ class VehicleState:
 
     def _on_lane(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float]:
         """Its lane's centre line and the arc length of its centre's projection on it (None, 0 when
-        the lane is unknown)."""
+        the lane is unknown); remembered for the last lane graph asked about."""
+        cached = self.__dict__.get("_lane_cache")
+        if cached is not None and cached[0] is lane_graph:
+            return cached[1], cached[2]
+        line, s0 = self._project_on_lane(lane_graph)
+        self.__dict__["_lane_cache"] = (lane_graph, line, s0)  # a value, not state: the same answer each time
+        return line, s0
+
+    def _project_on_lane(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float]:
         if lane_graph is None or not self.lane_id:
             return None, 0.0
         try:
