@@ -49,6 +49,18 @@ def test_demo_runs_the_main_job_on_the_default_network(tmp_path):
     # every replan that kept the previous path is counted under exactly one reason
     reasons = ("replans_no_free_region", "replans_blocked_ends", "replans_no_solution", "replans_too_sharp")
     assert ours["replans_failed"] == sum(ours[k] for k in reasons) and ours["replans_failed"] < ours["replans"]
+    # both drivers write the same outputs, with the same columns (centres, math headings, empty cells)
+    import pandas as pd
+
+    ours_traj = pd.read_csv(out / "trajectory.csv")
+    base_traj = pd.read_csv(out / "baseline-sumo" / "trajectory.csv")
+    assert list(ours_traj.columns) == list(base_traj.columns)
+    assert not (base_traj[["gap_m", "ttc_s"]].abs() == float("inf")).any().any()
+    # the route coordinate is measured the same way for both: both trips end at the end of the route
+    assert abs(base_traj.route_s_m.iloc[-1] - ours_traj.route_s_m.iloc[-1]) < 10.0
+    for folder in (out, out / "baseline-sumo"):
+        for name in ("summary.json", "trajectory.csv", "fcd.xml", "path.png"):
+            assert (folder / name).stat().st_size > 0, folder / name
 
 
 def test_readme_python_examples_run(monkeypatch):

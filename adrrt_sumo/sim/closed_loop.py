@@ -43,7 +43,7 @@ from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.route.route import Route, plan_route
 from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.scenario import Scenario
-from adrrt_sumo.sim.ego import EGO_ID, SumoEgo
+from adrrt_sumo.sim.ego import EGO_ID, SumoEgo, sumo_to_centre
 from adrrt_sumo.sim.routes_xml import write_scripted_routes
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.sim.traffic import generate_background_traffic
@@ -185,7 +185,10 @@ def _write_outputs(out_dir: Path, summary: RunSummary, rows: list[dict], prepare
     import pandas as pd
 
     write_text_atomic(out_dir / "summary.json", json.dumps(summary.to_dict(), indent=2) + "\n")
-    pd.DataFrame(rows).to_csv(out_dir / "trajectory.csv", index=False)
+    table = pd.DataFrame(rows)
+    if "lane_index" in table:  # empty inside junctions: integers with gaps, not floats
+        table["lane_index"] = table["lane_index"].astype("Int64")
+    table.to_csv(out_dir / "trajectory.csv", index=False)
     try:
         from adrrt_sumo.report.plots import plot_run
 
@@ -300,10 +303,17 @@ class ClosedLoop:
     def _baseline_step(self, t: float) -> bool:
         obs = self.ego.observe_sumo_driver()
         internal = obs.road_id.startswith(":")
-        self.rec.ego_step((obs.front_x_m, obs.front_y_m), None if internal else (obs.road_id, obs.lane_index),
-                          obs.gap_m, obs.ttc_s)
-        self.rec.row(time_s=round(t, 3), x_m=obs.front_x_m, y_m=obs.front_y_m, speed_mps=obs.speed_mps,
-                     edge=obs.road_id, gap_m=obs.gap_m, ttc_s=obs.ttc_s)
+        lane = None if internal else (obs.road_id, obs.lane_index)
+        self.rec.ego_step((obs.front_x_m, obs.front_y_m), lane, obs.gap_m, obs.ttc_s)
+        # the same columns as our ego's rows: the centre, math heading, empty cells where nothing is ahead
+        cx, cy, h = sumo_to_centre(obs.front_x_m, obs.front_y_m, obs.angle_deg, self.sc.ego.length_m)
+        self._s_route, _ = self.ref.local_coordinates(cx, cy, s_hint=self._s_route, window_m=self.p.route_search_m)
+        self.rec.row(time_s=round(t, 3), x_m=round(cx, 3), y_m=round(cy, 3), heading_rad=round(h, 4),
+                     speed_mps=round(obs.speed_mps, 3), accel_mps2=round(obs.accel_mps2, 3),
+                     route_s_m=round(self._s_route, 2), edge=obs.road_id,
+                     lane_index=None if internal else obs.lane_index,
+                     gap_m=round(obs.gap_m, 2) if math.isfinite(obs.gap_m) else None,
+                     ttc_s=round(obs.ttc_s, 2) if math.isfinite(obs.ttc_s) else None, replanned=False)
         self.rec.summary.turns_made = sum(1 for tt in self.route.turns if tt.kind != "straight"
                                           and tt.to_edge in self.route.edges[:obs.route_index + 1])
         return False

@@ -41,12 +41,15 @@ def centre_to_sumo(cx: float, cy: float, heading_rad: float, length_m: float) ->
 
 @dataclass(frozen=True)
 class BaselineObservation:
-    """One step of SUMO's own driver: front bumper position, speed, gap (bumper to bumper, SUMO's
-    leader query) and TTC to its leader (inf without one), the road and lane it is on, its route index."""
+    """One step of SUMO's own driver: front bumper position and navigation angle (degrees clockwise from
+    north), speed and acceleration, gap (SUMO's leader query: bumper to bumper less the leader's minGap)
+    and TTC to its leader (inf without one), the road and lane it is on, its route index."""
 
     front_x_m: float
     front_y_m: float
+    angle_deg: float
     speed_mps: float
+    accel_mps2: float
     gap_m: float
     ttc_s: float
     road_id: str
@@ -122,5 +125,5 @@ class SumoEgo:
             gap = leader[1]
             closing = speed - v.getSpeed(leader[0])
             ttc = gap / closing if closing > 1e-6 else math.inf
-        return BaselineObservation(fx, fy, speed, gap, ttc, v.getRoadID(self.id), v.getLaneIndex(self.id),
-                                   v.getRouteIndex(self.id))
+        return BaselineObservation(fx, fy, v.getAngle(self.id), speed, v.getAcceleration(self.id), gap, ttc,
+                                   v.getRoadID(self.id), v.getLaneIndex(self.id), v.getRouteIndex(self.id))
