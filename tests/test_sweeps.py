@@ -269,3 +269,8 @@ def test_results_folder_reads_as_one_parquet_dataset(tmp_path):
     assert len(direct) == 2 and list(direct.columns) == list(loaded.columns)
     assert direct.min_ttc_s.dtype.kind == "f" and direct.travel_time_s.dtype.kind == "f"
     assert sorted(direct.status) == ["failed", "ok"]
+    # the software that made each row, one column per package
+    import importlib.metadata as md
+
+    assert (direct.version_numba == md.version("numba")).all()
+    assert (direct.version_eclipse_sumo == md.version("eclipse-sumo")).all()

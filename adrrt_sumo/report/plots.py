@@ -161,17 +161,23 @@ def plot_run(lane_graph, route, rows, summary, out_path) -> None:
                    and r.get("edge") == a.get("edge") and r["lane_index"] != a["lane_index"]]
         if changes:
             ax.plot(*zip(*changes), "D", color="magenta", ms=6, label="lane change", zorder=4)
+        ax.plot(xs[0], ys[0], "o", color="black", ms=7, label="start", zorder=5)
+        ax.plot(xs[-1], ys[-1], "s", color="black", ms=7, label="end", zorder=5)
         pad = 40
         ax.set_xlim(min(xs) - pad, max(xs) + pad)
         ax.set_ylim(min(ys) - pad, max(ys) + pad)
-    for turn in route.turns:
-        if turn.kind != "straight":
-            x, y = rp.position_at(turn.at_m)
-            ax.annotate(turn.kind, (x, y), fontsize=8, color="tab:red")
+    for k, turn in enumerate(t for t in route.turns if t.kind != "straight"):
+        x, y = rp.position_at(turn.at_m)
+        ax.plot(x, y, "^", color=TURN_COLOURS.get(turn.kind, "tab:red"), ms=7, zorder=4,
+                label="turn (route)" if k == 0 else None)
+        ax.annotate(f"{turn.kind} at {turn.junction}", (x, y), xytext=(6, 6), textcoords="offset points",
+                    fontsize=8, color="0.15", bbox={"boxstyle": "round,pad=0.2", "fc": "white", "alpha": 0.8})
     ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
     ax.set_title(f"{summary.scenario} ({summary.driver}, seed {summary.seed}): {summary.outcome}"
                  f"{', ' + format(summary.travel_time_s, '.1f') + ' s' if summary.travel_time_s else ''}")
-    ax.legend(loc="best", fontsize=8)
+    ax.legend(loc="best", fontsize=8, framealpha=0.9)
     fig.tight_layout()
-    fig.savefig(out_path, dpi=100)
+    fig.savefig(out_path, dpi=150, bbox_inches="tight")
     plt.close(fig)

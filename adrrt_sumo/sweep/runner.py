@@ -41,14 +41,23 @@ TIMING_COLUMNS = ("wall_time_s", "ego_wall_time_s", "planning_time_p50_ms", "pla
                   "wall_write_back_s", "wall_other_s")
 
 
-def _versions() -> str:
-    out = []
-    for name in ("adrrt-sumo", "eclipse-sumo", "numba", "numpy"):
+VERSIONED = ("adrrt-sumo", "eclipse-sumo", "libsumo", "numba", "numpy", "shapely", "pandas")
+
+
+def _package_versions() -> dict[str, str | None]:
+    """``version_<package>`` columns (None where the package is missing)."""
+    out: dict[str, str | None] = {}
+    for name in VERSIONED:
         try:
-            out.append(f"{name} {metadata.version(name)}")
+            out[f"version_{name.replace('-', '_')}"] = metadata.version(name)
         except metadata.PackageNotFoundError:
-            pass
-    return ", ".join(out)
+            out[f"version_{name.replace('-', '_')}"] = None
+    return out
+
+
+def _versions() -> str:
+    """The same versions as one line, for the report."""
+    return ", ".join(f"{k[8:].replace('_', '-')} {v}" for k, v in _package_versions().items() if v)
 
 
 def execute_run(job: tuple[RunSpec, str, float]) -> dict[str, Any]:
@@ -79,7 +88,7 @@ def execute_run(job: tuple[RunSpec, str, float]) -> dict[str, Any]:
         row.update({k: v for k, v in summary.items() if k not in row})
         row["status"] = "failed" if summary.get("outcome") == "error" else "ok"
         row["failure"] = summary.get("reason", "") if row["status"] == "failed" else ""
-    row.update(run_wall_s=round(time.perf_counter() - t0, 3), host=socket.gethostname(), versions=_versions(),
+    row.update(run_wall_s=round(time.perf_counter() - t0, 3), host=socket.gethostname(), versions=_versions(), **_package_versions(),
                python=platform.python_version(),
                finished_at=datetime.now(timezone.utc).isoformat(timespec="seconds"))
     return row
@@ -102,6 +111,7 @@ def _column_types() -> dict[str, str]:
                 types[f.name] = kinds[kind]
             elif kind == "float":
                 types[f.name] = "float64"
+    types.update({f"version_{name.replace('-', '_')}": "string" for name in VERSIONED})
     types.update(status="string", failure="string", run_wall_s="float64", host="string", versions="string",
                  python="string", finished_at="string")
     return types
