@@ -1,1 +1,2 @@
-"""Safety and performance figures of a run."""
+"""Safety and performance figures of a run: collision checks, gap and TTC, the recorder that fills the
+run's summary, and the summary itself."""

@@ -1,1 +1,2 @@
-"""Obstacle sources: synthetic 2D worlds (this package) and, in the closed loop, live SUMO traffic."""
+"""What the ego perceives: the frozen ``ObstacleSet`` every obstacle source hands over (live SUMO traffic in
+``adrrt_sumo.sim.traffic_view``, scripted traffic here), the drivable area, and synthetic 2D worlds."""

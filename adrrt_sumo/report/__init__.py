@@ -1,1 +1,2 @@
-"""Reports and plots (matplotlib is imported only when a plot is asked for)."""
+"""Reports and plots: sweep and benchmark reports, their statistics and tables, run and route figures
+(matplotlib is imported only when a plot is asked for)."""

@@ -1,1 +1,2 @@
-"""From a planned polyline to what the ego drives: a smooth path with arc length and a speed profile."""
+"""From a planned polyline to what the ego drives: the one path type (``LanePath``, lane coordinates),
+smoothing, stitching onto the path being driven, the path follower and the longitudinal controller."""
