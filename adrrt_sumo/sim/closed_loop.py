@@ -37,6 +37,7 @@ from adrrt_sumo.network.lane_graph import LaneGraph, load_lane_graph
 from adrrt_sumo.obstacles.drivable import DrivableArea
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
 from adrrt_sumo.planner.api import DRIVERS, plan
+from adrrt_sumo.planner.names import SUMO_DRIVER
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.result import Termination
 from adrrt_sumo.planner.warmup import warm_up
@@ -221,7 +222,7 @@ class ClosedLoop:
                                             comfort_decel_mps2=sc.ego.comfort_decel_mps2,
                                             max_lat_accel_mps2=sc.ego.max_lat_accel_mps2, lane_graph=self.lg)
         self.problem_params = LocalProblemParams(prediction_horizon_s=sc.planner.prediction_horizon_s)
-        self.plans = driver != "sumo"
+        self.plans = driver != SUMO_DRIVER
         self.drivable = DrivableArea(self.lg, self.route.edges) if self.plans else None
         self._s_route = 0.0
         self._last_plan = -math.inf
@@ -264,7 +265,11 @@ class ClosedLoop:
                     rec.summary.outcome, rec.summary.reason = "blocked", f"standing still for {self.p.stall_s:g} s"
                     break
         finally:
-            rec.finish(self.session.time_s())
+            try:
+                now = self.session.time_s()
+            except Exception:  # noqa: BLE001 - SUMO died: the error that did it is the one to report
+                now = rec.summary.sim_time_s
+            rec.finish(now)
 
     def _depart(self) -> tuple[float, LiveTraffic, PathFollower | None]:
         """Step until the ego is in the network; then perception starts and, for our planners, control

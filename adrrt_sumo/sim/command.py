@@ -69,6 +69,7 @@ def run_command(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from adrrt_sumo.files import prepare_out_dir, safe_name
+    from adrrt_sumo.planner.names import SUMO_DRIVER
     from adrrt_sumo.sim.closed_loop import RUN_OUTPUTS
     from adrrt_sumo.errors import ScenarioError
     from adrrt_sumo.scenario import SEED_MAX, load_scenario, parse_override
@@ -90,16 +91,16 @@ def run_command(args: argparse.Namespace) -> int:
     prepare_out_dir(out, owned=RUN_OUTPUTS, force=getattr(args, "force", False) or not args.out)
     summary = run_scenario(scenario, out, planner=planner, seed=seed, prepared=prepared, fcd_radius_m=fcd_radius)
     _print_summary(summary, out)
-    if args.baseline and planner != "sumo":
+    if args.baseline and planner != SUMO_DRIVER:
         # libsumo runs one simulation per process (a second start in the same process can crash), so the
         # baseline runs in a child process
         import subprocess
 
         base_out = out / "baseline-sumo"
         sets = [x for o in (getattr(args, "set", None) or []) for x in ("--set", o)]
-        subprocess.run([sys.executable, "-m", "adrrt_sumo.sim.command", str(args.scenario), "--planner", "sumo",
+        subprocess.run([sys.executable, "-m", "adrrt_sumo.sim.command", str(args.scenario), "--planner", SUMO_DRIVER,
                         "--seed", str(seed), "--out", str(base_out), "--force", *sets], check=False)
-    return 0 if summary.outcome == "arrived" and not (summary.collisions_sumo or summary.collisions_own) else 1
+    return 0 if summary.outcome == "arrived" else 1  # a run with a collision has outcome "collision"
 
 
 def main(argv: Sequence[str] | None = None) -> int:

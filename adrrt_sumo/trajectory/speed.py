@@ -109,13 +109,14 @@ class LongitudinalController:
         near = path.distances_to(np.array([(v.x_m, v.y_m) for v in vehicles]), s_m - p.leader_behind_m -
                                  p.leader_search_m, s_m + p.leader_ahead_m + p.leader_search_m)
         for v, dist in zip(vehicles, near):
-            if dist > 0.5 * (self.width_m + v.width_m) + p.leader_lateral_margin_m + 1e-6:
+            lateral_max = 0.5 * (self.width_m + v.width_m) + p.leader_lateral_margin_m
+            if dist > lateral_max + 1e-6:
                 continue
             rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
-            if rel < -self.p.leader_behind_m or rel > self.p.leader_ahead_m:
+            if rel < -p.leader_behind_m or rel > p.leader_ahead_m:
                 continue
-            s, d = path.local_coordinates(v.x_m, v.y_m, s_hint=s_m + rel, window_m=self.p.leader_search_m)
-            if s <= s_m or abs(d) > 0.5 * (self.width_m + v.width_m) + self.p.leader_lateral_margin_m:
+            s, d = path.local_coordinates(v.x_m, v.y_m, s_hint=s_m + rel, window_m=p.leader_search_m)
+            if s <= s_m or abs(d) > lateral_max:
                 continue
             _, _, ph = path.pose_at(s)
             out.append(Leader(v.id, s, v.length_m, v.speed_mps * math.cos(v.heading_rad - ph)))
