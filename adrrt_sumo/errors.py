@@ -115,3 +115,9 @@ def run_guarded(command: Callable[..., int], *args) -> int:
     except KeyboardInterrupt:
         print("adrrt: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader went away (``adrrt ... | head``): stop quietly, as Unix tools do
+        import os
+
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # Python's own flush at exit must not fail again
+        return 141

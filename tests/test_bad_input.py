@@ -297,3 +297,16 @@ def test_plan_api_rejects_a_negative_seed():
     problem = problem_from_dict(json.loads(GOOD))
     with pytest.raises(InvalidRequest, match="seed"):
         plan(problem, "rrt-star", seed=-1)
+
+
+def test_output_into_a_closed_pipe_is_no_traceback(tmp_path):
+    import subprocess
+    import sys
+
+    sweep = _sweep(tmp_path, 'scenarios = ["a.toml"]\ndensities_veh_per_h_per_km = [0, 5, 10]\nseeds = 400\n')
+    proc = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", "sweep", str(sweep), "--dry-run"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, bufsize=0)
+    proc.stdout.read(10)
+    proc.stdout.close()  # like `| head -c 10`
+    _, err = proc.communicate(timeout=120)
+    assert b"Traceback" not in err and proc.returncode in (0, 141)
