@@ -82,9 +82,9 @@ def build_local_problem(start_pose: tuple[float, float, float], guide: np.ndarra
         if outline.distance(shapely.Point(v.x_m, v.y_m)) > reach + 1e-6:
             continue
         poly = v.predicted(horizon, lane_graph, grow_length_m=grow, accel_mps2=accel)
-        polygons.append(list(poly.exterior.coords)[:-1])
+        polygons.append(shapely.get_coordinates(poly.exterior)[:-1])
     for hole in region.interiors:
-        polygons.append(list(hole.coords)[:-1])
+        polygons.append(shapely.get_coordinates(hole)[:-1])
     bounds = (xmin, ymin, xmax, ymax)
 
     try:

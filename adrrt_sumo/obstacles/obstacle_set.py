@@ -16,7 +16,7 @@ from typing import Protocol
 
 import shapely
 
-from adrrt_sumo.geometry import box, boxes
+from adrrt_sumo.geometry import box, box_corners
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.drivable import DrivableArea
 
@@ -61,7 +61,9 @@ class VehicleState:
                     continue
             poses.append((self.x_m + frac * travel * math.cos(self.heading_rad),
                           self.y_m + frac * travel * math.sin(self.heading_rad), self.heading_rad))
-        return shapely.union_all(boxes(poses, self.length_m + grow_length_m, self.width_m)).convex_hull
+        corners = [c for cx, cy, h in poses for c in box_corners(cx, cy, self.length_m + grow_length_m,
+                                                                 self.width_m, h)]
+        return shapely.convex_hull(shapely.multipoints(corners))  # the hull of the boxes' union
 
     def travel_m(self, horizon_s: float, accel_mps2: float = 0.0) -> float:
         """How far it goes within ``horizon_s`` at its speed plus ``accel_mps2``."""
@@ -70,23 +72,29 @@ class VehicleState:
     def _on_lane(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float]:
         """Its lane's centre line and the arc length of its centre's projection on it (None, 0 when
         the lane is unknown); remembered for the last lane graph asked about."""
-        cached = self.__dict__.get("_lane_cache")
-        if cached is not None and cached[0] is lane_graph:
-            return cached[1], cached[2]
-        line, s0 = self._project_on_lane(lane_graph)
-        self.__dict__["_lane_cache"] = (lane_graph, line, s0)  # a value, not state: the same answer each time
+        line, s0, _ = self._lane_facts(lane_graph)
         return line, s0
 
-    def _project_on_lane(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float]:
+    def _lane_facts(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float, float]:
+        """(lane centre line, projection's arc length, centre's distance to the line), cached."""
+        cached = self.__dict__.get("_lane_cache")
+        if cached is not None and cached[0] is lane_graph:
+            return cached[1:]
+        facts = self._project_on_lane(lane_graph)
+        self.__dict__["_lane_cache"] = (lane_graph, *facts)  # a value, not state: the same answer each time
+        return facts
+
+    def _project_on_lane(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float, float]:
         if lane_graph is None or not self.lane_id:
-            return None, 0.0
+            return None, 0.0, 0.0
         try:
             line = lane_graph.line_of(self.lane_id)
         except (KeyError, IndexError, ValueError, shapely.errors.GEOSException):
-            return None, 0.0
+            return None, 0.0, 0.0
         if len(line.coords) < 2:
-            return None, 0.0
-        return line, line.project(shapely.Point(self.x_m, self.y_m))
+            return None, 0.0, 0.0
+        centre = shapely.Point(self.x_m, self.y_m)
+        return line, line.project(centre), line.distance(centre)
 
     def predicted_reach_m(self, horizon_s: float, lane_graph: LaneGraph | None, grow_length_m: float = 0.0,
                           accel_mps2: float = 0.0) -> float:
@@ -95,9 +103,7 @@ class VehicleState:
         travel = self.travel_m(horizon_s, accel_mps2)
         lateral = 0.0
         if travel > 0.05:
-            line, s0 = self._on_lane(lane_graph)
-            if line is not None:
-                lateral = line.distance(shapely.Point(self.x_m, self.y_m))
+            lateral = self._lane_facts(lane_graph)[2]
         return max(travel, 0.0) + lateral + 0.5 * math.hypot(self.length_m + grow_length_m, self.width_m)
 
 

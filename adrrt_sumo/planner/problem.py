@@ -63,6 +63,9 @@ def _number(value: Any, what: str) -> float:
 
 
 def _ring(value: Any, what: str, min_points: int) -> tuple[tuple[float, float], ...]:
+    if isinstance(value, np.ndarray) and value.dtype.kind == "f" and value.ndim == 2 and value.shape[1] == 2 \
+            and len(value) >= min_points and np.isfinite(value).all():
+        return tuple(map(tuple, value.tolist()))  # already numbers, finite: nothing to say about each point
     if not isinstance(value, (list, tuple)) or len(value) < min_points:
         raise InvalidProblem(f"{what} needs at least {min_points} [x, y] points, got {value!r:.80}")
     return tuple(_point(p, f"{what} point {i}") for i, p in enumerate(value))
@@ -142,9 +145,10 @@ class PlanningProblem:
         for i, ob in enumerate(obstacles):
             ring = _ring(ob, f"obstacle {i}", 3)
             poly = shapely.Polygon(ring)
-            pts = np.asarray(ring)
-            if np.linalg.matrix_rank(pts - pts.mean(axis=0), tol=1e-9) < 2:
-                raise InvalidProblem(f"obstacle {i} is degenerate (all its points on one line)")
+            if poly.area <= 1e-6:  # a polygon with more area than this has points off any one line
+                pts = np.asarray(ring)
+                if np.linalg.matrix_rank(pts - pts.mean(axis=0), tol=1e-9) < 2:
+                    raise InvalidProblem(f"obstacle {i} is degenerate (all its points on one line)")
             if not poly.is_valid:
                 raise InvalidProblem(f"obstacle {i} is not a simple polygon: {explain_validity(poly)}")
             if poly.area <= 1e-12:

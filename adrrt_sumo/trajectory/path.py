@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from adrrt_sumo.geometry import cumulative_length, menger_curvature, points_at
 
@@ -162,18 +163,10 @@ class LanePath:
         if s_hint is not None:
             lo = max(0, int(np.searchsorted(self.s_m, s_hint - window_m)) - 1)
             hi = min(len(pts) - 1, int(np.searchsorted(self.s_m, s_hint + window_m)) + 1)
-        a = pts[lo:hi]
-        b = pts[lo + 1:hi + 1]
-        if len(a) == 0:
+        if hi <= lo:
             return 0.0, float(math.hypot(x - pts[0, 0], y - pts[0, 1]))
-        d = b - a
-        L2 = np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-18)
-        t = np.minimum(np.maximum(((x - a[:, 0]) * d[:, 0] + (y - a[:, 1]) * d[:, 1]) / L2, 0.0), 1.0)
-        cx, cy = a[:, 0] + t * d[:, 0], a[:, 1] + t * d[:, 1]
-        dist = np.hypot(cx - x, cy - y)
-        k = int(np.argmin(dist))
-        side = d[k, 0] * (y - a[k, 1]) - d[k, 1] * (x - a[k, 0])
-        return float(self.s_m[lo + k] + t[k] * math.sqrt(L2[k])), float(math.copysign(dist[k], side))
+        k, t, seg_m, dist, side = _nearest_on_segments(pts, lo, hi, float(x), float(y))
+        return float(self.s_m[k] + t * seg_m), float(math.copysign(dist, side))
 
     def distances_to(self, points: np.ndarray, s0: float, s1: float) -> np.ndarray:
         """Each point's distance (m) to the path's segments that overlap arc lengths [s0, s1] (k,)."""
@@ -210,3 +203,21 @@ class LanePath:
         w = w * w * (3 - 2 * w)
         nx, ny = -np.sin(pts[:, 2]), np.cos(pts[:, 2])
         return np.column_stack([pts[:, 0] + w * offset_m * nx, pts[:, 1] + w * offset_m * ny])
+
+
+@njit(cache=True)
+def _nearest_on_segments(pts, lo, hi, x, y):
+    """The segment i in [lo, hi) of polyline ``pts`` closest to (x, y) (the first of equals): (i, fraction
+    along it, its length, the distance, the side's sign: > 0 left)."""
+    best_k, best_t, best_l2, best = lo, 0.0, 1e-18, np.inf
+    for i in range(lo, hi):
+        ax, ay = pts[i, 0], pts[i, 1]
+        dx, dy = pts[i + 1, 0] - ax, pts[i + 1, 1] - ay
+        l2 = max(dx * dx + dy * dy, 1e-18)
+        t = min(max(((x - ax) * dx + (y - ay) * dy) / l2, 0.0), 1.0)
+        dist = np.hypot(ax + t * dx - x, ay + t * dy - y)
+        if dist < best:
+            best_k, best_t, best_l2, best = i, t, l2, dist
+    ax, ay = pts[best_k, 0], pts[best_k, 1]
+    side = (pts[best_k + 1, 0] - ax) * (y - ay) - (pts[best_k + 1, 1] - ay) * (x - ax)
+    return best_k, best_t, math.sqrt(best_l2), best, side
