@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 import shapely
+import shapely.affinity
 
 from adrrt_sumo.obstacles.synthetic import corridor_world
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
@@ -39,6 +40,24 @@ def test_checker_matches_shapely_on_random_points_and_segments(with_space):
     centre = a[0]
     near = b[:64]
     assert (checker.motions_valid(centre, near) == np.array([checker.motion_valid(centre, q) for q in near])).all()
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_checker_matches_shapely_when_the_space_lies_inside_the_bounds(seed):
+    """As in the closed loop: a drivable strip that stays away from the bounds, vehicles on and off it.
+    (The grid once let points outside the space through in cells that an obstacle touched.)"""
+    rng = np.random.default_rng(seed)
+    bounds = (0.0, 0.0, 60.0, 30.0)
+    line = shapely.LineString(rng.uniform((5, 8), (55, 22), (4, 2)))
+    space = shapely.buffer(line, rng.uniform(2.0, 6.0))
+    obstacles = [shapely.Polygon(shapely.box(x, y, x + 4.5, y + 1.8)) for x, y in rng.uniform((-5, -5), (60, 30), (12, 2))]
+    obstacles = [shapely.affinity.rotate(o, rng.uniform(0, 180)) for o in obstacles]
+    checker = PolygonCollisionChecker(bounds, obstacles, space=space, cell_m=float(rng.uniform(0.7, 3.0)))
+    pts = rng.uniform((0, 0), (60, 30), (20000, 2))
+    expected = shapely.intersects_xy(space, pts[:, 0], pts[:, 1]) & \
+        ~shapely.intersects_xy(shapely.union_all(obstacles), pts[:, 0], pts[:, 1])
+    assert 0.05 < expected.mean() < 0.95
+    assert (checker.states_valid(pts) == expected).all()
 
 
 def test_touching_and_collinear_segments():

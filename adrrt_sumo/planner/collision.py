@@ -123,20 +123,6 @@ class PolygonCollisionChecker:
         # at most MAX_CELLS_PER_SIDE cells a side, however long and thin the box
         h = max(h, (xmax - xmin) / MAX_CELLS_PER_SIDE, (ymax - ymin) / MAX_CELLS_PER_SIDE)
         ncx, ncy = max(1, int(np.ceil((xmax - xmin) / h))), max(1, int(np.ceil((ymax - ymin) / h)))
-        ix, iy = np.meshgrid(np.arange(ncx), np.arange(ncy), indexing="ij")
-        boxes = shapely.box(xmin + ix * h, ymin + iy * h, xmin + (ix + 1) * h, ymin + (iy + 1) * h).ravel()
-        blocked = shapely.union_all(self.obstacles) if self.obstacles else shapely.Polygon()
-        if self._space is not None:
-            blocked = shapely.union(blocked, shapely.difference(shapely.box(*self.bounds), self._space))
-        state = np.zeros(len(boxes), dtype=np.int8)
-        if not blocked.is_empty:
-            shapely.prepare(blocked)
-            touch = shapely.intersects(blocked, boxes)
-            inside = touch & shapely.contains_properly(blocked, boxes)
-            state[touch] = 2
-            state[inside] = 1
-        self._blocked = blocked
-
         def csr(lo_x, lo_y, hi_x, hi_y):
             """Cells covered by each box -> CSR (ptr, idx) of box indices per cell."""
             i0 = np.clip(((lo_x - xmin) / h).astype(np.int64), 0, ncx - 1)
@@ -168,14 +154,17 @@ class PolygonCollisionChecker:
         if space_hi > space_lo:
             sp_ptr, sp_idx = csr(ex0[space_lo:], ey0[space_lo:], ex1[space_lo:], ey1[space_lo:])
             cell_space = np.diff(sp_ptr) > 0
+        bounds = np.asarray(self.bounds, dtype=np.float64)
+        space_edges = np.asarray([space_lo, space_hi], dtype=np.int64)
+        a0, a1 = np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1])
+        b0, b1 = np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1])
+        state = _k.classify_cells(bounds, h, ncx, ncy, a0, a1, b0, b1, edge_ptr, poly_ptr, poly_idx, poly_edge_ptr,
+                                  space_edges, cell_space)
         self._cd = _k.CollisionData(
-            np.asarray(self.bounds, dtype=np.float64),
+            bounds,
             np.asarray([h, ncx, ncy], dtype=np.float64),
-            state,
-            np.ascontiguousarray(a[:, 0]), np.ascontiguousarray(a[:, 1]),
-            np.ascontiguousarray(b[:, 0]), np.ascontiguousarray(b[:, 1]),
-            edge_ptr, edge_idx, poly_ptr, poly_idx, poly_edge_ptr,
-            np.asarray([space_lo, space_hi], dtype=np.int64),
+            state, a0, a1, b0, b1,
+            edge_ptr, edge_idx, poly_ptr, poly_idx, poly_edge_ptr, space_edges,
             cell_space,
             np.zeros(len(a) + 1, dtype=np.int64),  # stamp[0] counter, stamp[1:] per-edge marks
         )

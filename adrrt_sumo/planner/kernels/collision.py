@@ -15,7 +15,7 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
-__all__ = ["CollisionData", "leaf", "point_free", "points_free", "segment_free", "segments_free",
+__all__ = ["CollisionData", "leaf", "classify_cells", "point_free", "points_free", "segment_free", "segments_free",
            "segments_free_from", "shortcut_indices"]
 
 CollisionData = namedtuple("CollisionData", [
@@ -68,6 +68,34 @@ def point_free(cd, x, y):
         if not _parity(ax, ay, bx, by, sp[0], sp[1], x, y):
             return False
     return True
+
+
+@njit(cache=True)
+def classify_cells(bounds, h, ncx, ncy, ax, ay, bx, by, cep, cpp, cpi, pep, sp, cspace):
+    """Each cell's state. A cell that no edge of the space boundary reaches lies wholly inside or wholly
+    outside the space (outside: 1, blocked). Else 2 (mixed) when an edge's bounding box covers it; else
+    no boundary crosses the cell, so one point of it (inside the bounds) decides it: 1 blocked, 0 free."""
+    state = np.zeros(ncx * ncy, dtype=np.int8)
+    has_space = sp[1] > sp[0]
+    for i in range(ncx):
+        x = 0.5 * (bounds[0] + i * h + min(bounds[0] + (i + 1) * h, bounds[2]))
+        for j in range(ncy):
+            c = i * ncy + j
+            y = 0.5 * (bounds[1] + j * h + min(bounds[1] + (j + 1) * h, bounds[3]))
+            if has_space and not cspace[c] and not _parity(ax, ay, bx, by, sp[0], sp[1], x, y):
+                state[c] = 1
+                continue
+            if cep[c + 1] > cep[c]:
+                state[c] = 2
+                continue
+            blocked = False
+            for k in range(cpp[c], cpp[c + 1]):
+                p = cpi[k]
+                if _parity(ax, ay, bx, by, pep[p], pep[p + 1], x, y):
+                    blocked = True
+                    break
+            state[c] = 1 if blocked else 0
+    return state
 
 
 @njit(cache=True, inline="always")
