@@ -11,7 +11,8 @@ import math
 import numpy as np
 import shapely
 
-__all__ = ["box_corners", "box", "boxes", "cumulative_length", "points_at", "polyline_length", "menger_curvature"]
+__all__ = ["box_corners", "box", "boxes", "cumulative_length", "points_at", "polyline_length", "menger_curvature",
+           "segments_distance"]
 
 
 def box_corners(cx: float, cy: float, length_m: float, width_m: float,
@@ -64,3 +65,14 @@ def menger_curvature(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
     cross = np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
     den = ab * bc * ca
     return np.where(den > 1e-12, 2.0 * cross / np.maximum(den, 1e-300), 0.0)
+
+
+def segments_distance(polyline: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Each point's distance (m) to the polyline (n >= 2 vertices): (k,) for points (k, 2)."""
+    a, b = polyline[:-1], polyline[1:]
+    d = b - a
+    l2 = np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-18)
+    rx = points[:, None, 0] - a[None, :, 0]
+    ry = points[:, None, 1] - a[None, :, 1]
+    t = np.clip((rx * d[None, :, 0] + ry * d[None, :, 1]) / l2[None, :], 0.0, 1.0)
+    return np.hypot(rx - t * d[None, :, 0], ry - t * d[None, :, 1]).min(axis=1)

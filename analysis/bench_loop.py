@@ -4,8 +4,10 @@ context queries, planning at >= 5 Hz, write-back) beside bare SUMO stepping the 
 Usage: ``python analysis/bench_loop.py [--density 450] [--seed 1] [--planner ad-rrt-star] [--rounds 2]``
 
 Both run on the default grid from the same generated route file, each in its own process (libsumo: one
-simulation per process), one after the other, in rounds of alternating order, so that the machine's drift
-shows in the spread of the ratios. The interval timed is the ego's trip (it departs at 300 s,
+simulation per process). By default the two run at the same time, one per core, so that both see the same
+machine (on a shared host, load drifts within minutes: sequential runs of bare SUMO alone varied 0.17-0.31 s
+per simulated second within ten minutes); ``--sequential`` runs them one after the other in rounds of
+alternating order instead. The interval timed is the ego's trip (it departs at 300 s,
 when the network has filled up); bare SUMO is timed over the same simulated interval.
 """
 
@@ -50,6 +52,8 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--planner", default="ad-rrt-star")
     parser.add_argument("--rounds", type=int, default=2, help="rounds of loop and bare SUMO, in alternating order")
+    parser.add_argument("--sequential", action="store_true",
+                        help="one after the other (alternating order) instead of at the same time")
     parser.add_argument("--out", default=str(ROOT / "results" / "bench_loop"))
     args = parser.parse_args()
     out = Path(args.out)
@@ -70,35 +74,50 @@ def main() -> None:
     """))
     print(f"# {describe('eclipse-sumo', 'libsumo', 'numba')}")
     print(f"# python analysis/bench_loop.py --density {args.density:g} --seed {args.seed} --planner {args.planner} "
-          f"--rounds {args.rounds}")
+          f"--rounds {args.rounds}{' --sequential' if args.sequential else ''}")
     t = time.perf_counter()
     run_dir = out / "loop"
 
-    def loop() -> dict:
-        subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "run", str(scenario), "--planner", args.planner,
-                        "--seed", str(args.seed), "--out", str(run_dir), "--force"], check=False, capture_output=True)
+    def start_loop() -> subprocess.Popen:
+        return subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", "run", str(scenario), "--planner",
+                                 args.planner, "--seed", str(args.seed), "--out", str(run_dir), "--force"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+    def loop_result(proc: subprocess.Popen) -> dict:
+        proc.wait()
         return json.loads((run_dir / "summary.json").read_text())
 
-    def bare(t1: float) -> dict:
-        done = subprocess.run([sys.executable, "-c", BARE, str(run_dir / "background.rou.xml"), "300.0", str(t1),
-                               str(args.seed)], capture_output=True, text=True, check=True)
-        return json.loads(done.stdout.strip().splitlines()[-1])
+    def start_bare(t1: float) -> subprocess.Popen:
+        return subprocess.Popen([sys.executable, "-c", BARE, str(routes), "300.0", str(t1), str(args.seed)],
+                                stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
 
-    summary = loop()  # the first run also writes the route file both use
+    def bare_result(proc: subprocess.Popen) -> dict:
+        stdout, _ = proc.communicate()
+        if proc.returncode != 0:
+            raise SystemExit(f"bare SUMO failed (exit {proc.returncode})")
+        return json.loads(stdout.strip().splitlines()[-1])
+
+    summary = loop_result(start_loop())  # the first run writes the route file both use
+    routes = out / "background.rou.xml"
+    routes.write_bytes((run_dir / "background.rou.xml").read_bytes())  # the loop's reruns replace theirs
     t1 = 300.0 + summary["ego_sim_time_s"]
     ratios = []
     for rnd in range(args.rounds):
-        if rnd % 2 == 0:  # loop first (the first round's loop ran above), then bare SUMO
-            if rnd > 0:
-                summary = loop()
-            b = bare(t1)
+        if not args.sequential:  # both at once: same machine, same moment
+            lp, bp = start_loop(), start_bare(t1)
+            summary, b = loop_result(lp), bare_result(bp)
+        elif rnd % 2 == 0:  # loop first, then bare SUMO
+            summary = loop_result(start_loop())
+            b = bare_result(start_bare(t1))
         else:  # bare SUMO first, then the loop
-            b = bare(t1)
-            summary = loop()
+            b = bare_result(start_bare(t1))
+            summary = loop_result(start_loop())
         loop_per_s = summary["ego_wall_time_s"] / max(summary["ego_sim_time_s"], 1e-9)
         bare_per_s = b["wall_s"] / max(b["sim_s"], 1e-9)
         ratios.append(loop_per_s / bare_per_s)
-        print(f"round {rnd + 1} ({'loop, then bare' if rnd % 2 == 0 else 'bare, then loop'}): "
+        order = "at the same time" if not args.sequential else ("loop, then bare" if rnd % 2 == 0 else
+                                                                 "bare, then loop")
+        print(f"round {rnd + 1} ({order}): "
               f"loop {loop_per_s:.4f} s per simulated second, bare SUMO {bare_per_s:.4f}; loop / bare {ratios[-1]:.2f}")
     print(f"vehicles in the network (mean over the trip): loop {summary['vehicles_mean']:.0f}, bare "
           f"{b['vehicles_mean']:.0f}")

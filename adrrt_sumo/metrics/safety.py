@@ -45,8 +45,12 @@ class CollisionLog:
 def footprint_overlaps(ego: shapely.Polygon, others: list[VehicleState]) -> list[str]:
     """Ids of the vehicles whose box overlaps the ego's (exact polygon test)."""
     hits = []
+    centre = ego.centroid
+    cx, cy = centre.x, centre.y
+    # two boxes overlap only when their centres are closer than the sum of their circumradii
+    ego_r = max(math.hypot(x - cx, y - cy) for x, y in ego.exterior.coords)
     for v in others:
-        if abs(v.x_m - ego.centroid.x) > 15 or abs(v.y_m - ego.centroid.y) > 15:
+        if math.hypot(v.x_m - cx, v.y_m - cy) > ego_r + 0.5 * math.hypot(v.length_m, v.width_m) + 1e-6:
             continue
         if ego.intersects(v.footprint()):
             hits.append(v.id)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from adrrt_sumo.geometry import cumulative_length, menger_curvature, points_at
+from adrrt_sumo.geometry import cumulative_length, menger_curvature, points_at, segments_distance
 
 __all__ = ["LanePath", "chaikin", "resample", "CURVATURE_SPAN_M"]
 
@@ -172,16 +172,10 @@ class LanePath:
         """Each point's distance (m) to the path's segments that overlap arc lengths [s0, s1] (k,)."""
         lo = max(0, int(np.searchsorted(self.s_m, s0)) - 1)
         hi = min(len(self.xy) - 1, int(np.searchsorted(self.s_m, s1)) + 1)
-        a, b = self.xy[lo:hi], self.xy[lo + 1:hi + 1]
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
-        if len(a) == 0 or len(pts) == 0:
+        if hi <= lo or len(pts) == 0:
             return np.hypot(pts[:, 0] - self.xy[0, 0], pts[:, 1] - self.xy[0, 1])
-        d = b - a
-        L2 = np.maximum(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1], 1e-18)
-        rx = pts[:, None, 0] - a[None, :, 0]
-        ry = pts[:, None, 1] - a[None, :, 1]
-        t = np.clip((rx * d[None, :, 0] + ry * d[None, :, 1]) / L2[None, :], 0.0, 1.0)
-        return np.hypot(rx - t * d[None, :, 0], ry - t * d[None, :, 1]).min(axis=1)
+        return segments_distance(self.xy[lo:hi + 1], pts)
 
     def max_curvature_between(self, s0: float, s1: float) -> float:
         m = (self.s_m >= s0) & (self.s_m <= s1)

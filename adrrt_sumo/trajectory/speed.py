@@ -12,6 +12,7 @@ import shapely
 
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet, VehicleState
+from adrrt_sumo.geometry import segments_distance
 from adrrt_sumo.trajectory.path import LanePath
 
 __all__ = ["IDM", "Leader", "SpeedParams", "LongitudinalController"]
@@ -136,15 +137,18 @@ class LongitudinalController:
         line = shapely.LineString(ahead)
         best = None
         horizon, accel = self.p.conflict_horizon_s, self.p.conflict_accel_mps2
-        for v in vehicles:
-            if v.id in leader_ids or math.hypot(v.x_m - cx, v.y_m - cy) > reach + self.p.conflict_search_m:
-                continue
+        near = [v for v in vehicles if v.id not in leader_ids and
+                math.hypot(v.x_m - cx, v.y_m - cy) <= reach + self.p.conflict_search_m]
+        if not near:
+            return None
+        centres_to_path = segments_distance(ahead, np.array([(v.x_m, v.y_m) for v in near]))
+        for v, to_path in zip(near, centres_to_path):
             rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
             if rel < -self.length_m / 2:
                 continue  # behind the ego: it must yield to us
             # the region lies within its reach of its centre: a vehicle farther from the path cannot touch it
             bound = v.predicted_reach_m(horizon, self.lane_graph, accel_mps2=accel) + self.width_m / 2
-            if line.distance(shapely.Point(v.x_m, v.y_m)) > bound + 1e-6:
+            if to_path > bound + 1e-6:
                 continue
             predicted = v.predicted(horizon, self.lane_graph, accel_mps2=accel)
             if line.distance(predicted) > self.width_m / 2 + 1e-9:  # the buffer below lies within that distance
