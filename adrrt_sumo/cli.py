@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import math
 import os
 import sys
@@ -161,15 +162,30 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from adrrt_sumo.files import prepare_out_dir
-    from adrrt_sumo.sweep.executors import check_scheduler_address, make_executor
-    from adrrt_sumo.sweep.runner import run_sweep
+    from adrrt_sumo.sweep.executors import check_scheduler_address, jobqueue_cluster, make_executor
+    from adrrt_sumo.sweep.job import ArtifactTarget
+    from adrrt_sumo.sweep.runner import parse_shard, run_sweep
     from adrrt_sumo.sweep.spec import load_sweep
 
     spec = load_sweep(args.sweep)
     runs = spec.runs()
+    shard = parse_shard(args.shard) if args.shard is not None else None
+    if shard is not None:
+        runs = [r for k, r in enumerate(runs) if k % shard[1] == shard[0] - 1]
+    if args.jobqueue_config is not None and args.jobqueue is None:
+        raise AdrrtError("--jobqueue-config needs --jobqueue slurm|pbs|sge")
+    if args.dry_run and args.jobqueue is not None:
+        cluster, jobs = jobqueue_cluster(args.jobqueue, args.jobqueue_config)
+        try:
+            print(f"# {jobs} job(s) of this script would be submitted ({type(cluster).__name__}):")
+            print(cluster.job_script())
+        finally:
+            cluster.close()
     if args.dry_run:
-        print(f"{spec.name}: {len(runs)} runs ({len(spec.scenarios)} scenario(s) x {len(spec.densities_veh_per_h_per_km)}"
-              f" densities x {len(spec.seeds)} seeds x {len(spec.planners)} planners)")
+        part = f", shard {shard[0]}/{shard[1]}" if shard else ""
+        print(f"{spec.name}: {len(runs)} runs{part} ({len(spec.scenarios)} scenario(s) x "
+              f"{len(spec.densities_veh_per_h_per_km)} densities x {len(spec.seeds)} seeds x {len(spec.planners)} "
+              f"planners)")
         for r in runs:
             print(f"{r.run_id}  scenario={r.scenario_name} density={r.density_veh_per_h_per_km:g} seed={r.seed} "
                   f"planner={r.planner}")
@@ -178,19 +194,36 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         raise AdrrtError(f"--workers must be >= 1, got {args.workers}")
     if args.dask_local is not None and args.dask_local < 1:
         raise AdrrtError(f"--dask-local must be >= 1 worker, got {args.dask_local}")
-    if sum(x is not None for x in (args.workers, args.scheduler, args.dask_local)) > 1:
-        raise AdrrtError("choose one of --workers, --dask-local and --scheduler")
+    if sum(x is not None for x in (args.workers, args.scheduler, args.dask_local, args.jobqueue)) > 1:
+        raise AdrrtError("choose one of --workers, --dask-local, --scheduler and --jobqueue")
     if args.scheduler is not None:
         check_scheduler_address(args.scheduler)
+    artifacts = ArtifactTarget.parse(args.artifacts) if args.artifacts else None
     prepare_out_dir(args.out)
-    executor = make_executor(args.workers, args.scheduler, args.dask_local)
+    if artifacts is not None and artifacts.kind == "folder":
+        prepare_out_dir(artifacts.location, flag="--artifacts")
+    executor = make_executor(args.workers, args.scheduler, args.dask_local, args.jobqueue, args.jobqueue_config)
+    if getattr(executor, "dashboard", None):
+        print(f"Dask dashboard: {executor.dashboard}", file=sys.stderr, flush=True)
     try:
-        outcome = run_sweep(spec, args.out, executor, retry_failed=args.retry_failed, force=args.force)
+        outcome = run_sweep(spec, args.out, executor, retry_failed=args.retry_failed, force=args.force, shard=shard,
+                            artifacts=artifacts)
     finally:
         executor.close()
-    print(f"{spec.name}: {outcome.total} runs, {outcome.skipped} already done, {outcome.ran} run now "
-          f"({outcome.failed} failed) in {outcome.wall_s:.1f} s on {executor.description}; results in {args.out}")
+    other = f", {outcome.elsewhere} held by another sweep process" if outcome.elsewhere else ""
+    part = f" (shard {shard[0]}/{shard[1]})" if shard else ""
+    print(f"{spec.name}: {outcome.total} runs{part}, {outcome.skipped} already done, {outcome.ran} run now "
+          f"({outcome.failed} failed){other} in {outcome.wall_s:.1f} s on {executor.description}; results in "
+          f"{args.out}")
     return 0 if outcome.failed == 0 else 1
+
+
+def _cmd_merge(args: argparse.Namespace) -> int:
+    from adrrt_sumo.sweep.runner import merge_sweeps
+
+    merged, kept = merge_sweeps(args.out, args.shards)
+    print(f"{merged} row(s) merged into {args.out}, {kept} already there")
+    return 0
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
@@ -205,6 +238,8 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="adrrt", description="Route and maneuver planning in SUMO (AD-RRT*).")
+    parser.add_argument("-v", "--verbose", action="count", default=0,
+                        help="say what happens on stderr (-v: steps, -vv: details)")
     sub = parser.add_subparsers(dest="command", required=True)
 
     p = sub.add_parser("nets", help="list the networks known by name")
@@ -249,9 +284,22 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--workers", type=int, help="local worker processes (default: the machine's cores)")
     p.add_argument("--scheduler", metavar="ADDRESS", help="run on an existing Dask cluster")
     p.add_argument("--dask-local", type=int, metavar="N", help="start a local Dask cluster of N workers")
+    p.add_argument("--jobqueue", choices=["slurm", "pbs", "sge"],
+                   help="start Dask workers as batch jobs through dask-jobqueue")
+    p.add_argument("--jobqueue-config", metavar="FILE.toml",
+                   help="the jobqueue cluster's arguments (cores, memory, queue, walltime, ...; jobs = N)")
+    p.add_argument("--shard", metavar="I/N", help="run only the I-th of N slices of the matrix (job arrays)")
+    p.add_argument("--artifacts", metavar="URL",
+                   help="where run folders go: a (shared) folder or any fsspec URL (default: DIR/runs, sent "
+                        "back to this machine when the workers are elsewhere)")
     p.add_argument("--retry-failed", action="store_true", help="also re-run the runs that failed")
     p.add_argument("--force", action="store_true", help="keep going when the sweep's parameters changed")
     p.set_defaults(func=_cmd_sweep)
+
+    p = sub.add_parser("merge", help="gather the results of sweep shards run into separate folders")
+    p.add_argument("shards", nargs="+", metavar="SHARD_DIR")
+    p.add_argument("--out", required=True, metavar="DIR")
+    p.set_defaults(func=_cmd_merge)
 
     p = sub.add_parser("report", help="tables, plots and a markdown report of a sweep folder")
     p.add_argument("results", metavar="RESULTS_DIR")
@@ -268,6 +316,8 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     argv = _join_negative_places(list(sys.argv[1:] if argv is None else argv))
     args = build_parser().parse_args(argv)
+    logging.basicConfig(level=(logging.WARNING, logging.INFO, logging.DEBUG)[min(args.verbose, 2)],
+                        format="%(asctime)s %(name)s: %(message)s", datefmt="%H:%M:%S", stream=sys.stderr)
     return run_guarded(args.func, args)
 
 

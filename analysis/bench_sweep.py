@@ -3,8 +3,9 @@ Dask cluster of 2 workers, one after the other in this one run.
 
 Usage: ``python analysis/bench_sweep.py [--seeds 2] [--rounds 2] [--out results/bench_sweep]``
 
-Targets (issue 5): 2 local workers take at most 0.55 x the 1-worker time; the Dask cluster at most 5 %
-more than the 2-worker local pool. Each configuration writes into its own fresh folder, so nothing is
+Targets (issues 5 and 15): 2 local workers take at most 0.55 x the 1-worker time; the Dask cluster at most
+5 % more than the 2-worker local pool, with every row and every run folder sent back to the client (as a
+cluster without a shared filesystem does: the workers write into temporary folders of their own). Each configuration writes into its own fresh folder, so nothing is
 skipped.
 """
 
@@ -22,6 +23,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from adrrt_sumo.sweep.executors import DaskExecutor, LocalExecutor  # noqa: E402
+from adrrt_sumo.sweep.job import ArtifactTarget  # noqa: E402
 from adrrt_sumo.sweep.runner import load_results, run_sweep  # noqa: E402
 from adrrt_sumo.sweep.spec import load_sweep  # noqa: E402
 from analysis.machine import describe  # noqa: E402
@@ -75,6 +77,7 @@ def main() -> None:
           f"densities x {args.seeds} seeds x 2 planners)")
     configs = {"local, 1 worker": lambda: LocalExecutor(1), "local, 2 workers": lambda: LocalExecutor(2),
                "Dask local cluster, 2 workers": lambda: DaskExecutor(local_workers=2)}
+    stores = {"Dask local cluster, 2 workers": ArtifactTarget("return")}  # rows and run folders come back
     # rounds alternate the order (A B C, C B A, ...) so a drift in this shared machine's speed falls
     # on every configuration alike; the figures are sums over rounds. Each round also measures the
     # machine's own floor: two CPU-bound processes side by side over one after the other.
@@ -90,7 +93,7 @@ def main() -> None:
             setup[label] += time.perf_counter() - t
             folder = out / f"round{rnd}" / label.replace(" ", "_").replace(",", "")
             t = time.perf_counter()
-            outcome = run_sweep(spec, folder, executor, progress=False)
+            outcome = run_sweep(spec, folder, executor, progress=False, artifacts=stores.get(label))
             took = time.perf_counter() - t
             executor.close()
             times[label] += took

@@ -34,8 +34,11 @@ def nets_dir() -> Path:
 
 @lru_cache(maxsize=4)
 def _read_index(index_path: Path) -> tuple[str, dict[str, NetworkEntry]]:
-    with open(index_path, "rb") as f:
-        raw = tomllib.load(f)
+    try:
+        with open(index_path, "rb") as f:
+            raw = tomllib.load(f)
+    except FileNotFoundError:  # no networks by name here (a worker given the files themselves): paths only
+        return "grid", {}
     entries: dict[str, NetworkEntry] = {}
     for name, spec in raw.get("networks", {}).items():
         if "file" in spec:

@@ -5,93 +5,44 @@ Layout of the output folder::
 
     sweep.json              the sweep's definition and its run matrix (parameters per run id)
     results/RUN_ID.parquet  one row per finished run (a parquet dataset: pandas.read_parquet("results"))
-    runs/RUN_ID/            the run's own outputs (run.log, summary.json, trajectory.csv, fcd.xml, path.png)
+    runs/RUN_ID/            the run's own outputs (run.log, summary.json, trajectory.csv, fcd.xml, path.png),
+                            unless ``--artifacts URL`` puts them elsewhere (each row's ``artifacts`` says where)
+    claims/RUN_ID.claim     while a run is in flight: which process runs it (see ``claims``)
 
-Every row file has the same columns and types (``_column_types``), so the folder reads as one dataset.
+Rows are written by the client, the process that runs ``adrrt sweep``, from what the workers send back
+(``job``); the workers need no view of this folder. Every row file has the same columns and types
+(``_column_types``), so the folder reads as one dataset.
 """
 
 from __future__ import annotations
 
 import json
+import logging
 import os
-import platform
-import socket
 import sys
 import time
 from dataclasses import dataclass
-from datetime import datetime, timezone
-from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
-from adrrt_sumo.files import prepare_out_dir, write_atomic, write_text_atomic
+from adrrt_sumo.files import prepare_out_dir, safe_name, write_atomic, write_text_atomic
+from adrrt_sumo.sweep.claims import Claims
 from adrrt_sumo.sweep.executors import Executor
-from adrrt_sumo.sweep.launch import launch_run
+from adrrt_sumo.sweep.job import RETURNED, VERSIONED, ArtifactTarget, execute_job, failed_row, make_jobs
 from adrrt_sumo.sweep.spec import RunSpec, SweepError, SweepSpec
 
-__all__ = ["execute_run", "run_sweep", "load_results", "SweepOutcome", "TIMING_COLUMNS"]
+__all__ = ["run_sweep", "load_results", "merge_sweeps", "parse_shard", "SweepOutcome", "TIMING_COLUMNS"]
+
+log = logging.getLogger(__name__)
 
 # columns that depend on the machine and its load, not on the run's inputs (plans_time_capped counts the
 # plans that hit their time ceiling: nonzero means the run itself depended on the load)
 TIMING_COLUMNS = ("wall_time_s", "ego_wall_time_s", "planning_time_p50_ms", "planning_time_p95_ms",
                   "planning_time_max_ms", "run_wall_s", "host", "finished_at", "plans_time_capped", "wall_sumo_step_s",
                   "wall_perception_s", "wall_planning_s", "wall_collision_check_s", "wall_speed_control_s",
-                  "wall_write_back_s", "wall_other_s")
-
-
-VERSIONED = ("adrrt-sumo", "eclipse-sumo", "libsumo", "numba", "numpy", "shapely", "pandas")
-
-
-def _package_versions() -> dict[str, str | None]:
-    """``version_<package>`` columns (None where the package is missing)."""
-    out: dict[str, str | None] = {}
-    for name in VERSIONED:
-        try:
-            out[f"version_{name.replace('-', '_')}"] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            out[f"version_{name.replace('-', '_')}"] = None
-    return out
-
-
-def _versions() -> str:
-    """The same versions as one line, for the report."""
-    return ", ".join(f"{k[8:].replace('_', '-')} {v}" for k, v in _package_versions().items() if v)
-
-
-def execute_run(job: tuple[RunSpec, str, float]) -> dict[str, Any]:
-    """Run one closed-loop run (the job: the run, the sweep's folder, the time limit in seconds) in its
-    own process (``launch.launch_run``) and return its row (never raises for a failed run)."""
-    run, out_dir, timeout = job
-    run_dir = Path(out_dir) / "runs" / run.run_id
-    argv = [run.scenario, "--planner", run.planner, "--seed", str(run.seed), "--out", str(run_dir), "--force",
-            "--set", f"traffic.density_veh_per_h_per_km={run.density_veh_per_h_per_km!r}"]
-    for key, value in run.overrides:
-        argv += ["--set", f"{key}={json.dumps(value)}"]
-    t0 = time.perf_counter()
-    row: dict[str, Any] = {"run_id": run.run_id, **{k: v for k, v in run.params.items() if k != "overrides"},
-                           "overrides": json.dumps(dict(run.overrides), sort_keys=True)}
-    summary_path = run_dir / "summary.json"
-    summary_path.unlink(missing_ok=True)  # a retried run must not report an earlier attempt's summary
-    ended = launch_run(argv, run_dir, timeout)
-    if ended.exit_code is None:
-        row.update(status="failed", failure=f"timeout after {timeout:g} s")
-    elif ended.exit_code < 0:
-        row.update(status="failed", failure=f"run process killed by signal {-ended.exit_code}")
-    elif ended.exit_code == 2 or not summary_path.exists():
-        row.update(status="failed", failure=(ended.last_line or f"exit code {ended.exit_code}, no output")[:300])
-    else:
-        summary = json.loads(summary_path.read_text())
-        summary.pop("collision_events", None)
-        summary.pop("seed", None)
-        row.update({k: v for k, v in summary.items() if k not in row})
-        row["status"] = "failed" if summary.get("outcome") == "error" else "ok"
-        row["failure"] = summary.get("reason", "") if row["status"] == "failed" else ""
-    row.update(run_wall_s=round(time.perf_counter() - t0, 3), host=socket.gethostname(), versions=_versions(), **_package_versions(),
-               python=platform.python_version(),
-               finished_at=datetime.now(timezone.utc).isoformat(timespec="seconds"))
-    return row
+                  "wall_write_back_s", "wall_other_s", "artifacts")
 
 
 def _column_types() -> dict[str, str]:
@@ -113,7 +64,7 @@ def _column_types() -> dict[str, str]:
                 types[f.name] = "float64"
     types.update({f"version_{name.replace('-', '_')}": "string" for name in VERSIONED})
     types.update(status="string", failure="string", run_wall_s="float64", host="string", versions="string",
-                 python="string", finished_at="string")
+                 python="string", finished_at="string", artifacts="string")
     return types
 
 
@@ -167,6 +118,7 @@ class SweepOutcome:
     ran: int
     failed: int
     wall_s: float
+    elsewhere: int = 0  # runs another sweep process held (claimed) while this one looked
 
 
 def _check_manifest(spec: SweepSpec, out: Path, runs: list[RunSpec], force: bool) -> None:
@@ -184,37 +136,173 @@ def _check_manifest(spec: SweepSpec, out: Path, runs: list[RunSpec], force: bool
                                             "runs": new}, indent=1, default=str))
 
 
+def parse_shard(text: str) -> tuple[int, int]:
+    """``I/N`` (1 <= I <= N) -> (I, N); raises ``SweepError``."""
+    try:
+        i, n = (int(x) for x in text.split("/"))
+    except ValueError:
+        raise SweepError(f"--shard {text!r} must be I/N, e.g. 1/4") from None
+    if not 1 <= i <= n:
+        raise SweepError(f"--shard {text!r}: need 1 <= I <= N")
+    return i, n
+
+
+def _status_of(path: Path) -> str | None:
+    try:
+        return str(pd.read_parquet(path, columns=["status"]).status.iloc[0])
+    except Exception:  # noqa: BLE001 - an unreadable row is re-run
+        return None
+
+
+def _store_returned(out: Path, run_id: str, files: dict[str, bytes]) -> str:
+    run_dir = out / "runs" / safe_name(run_id)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    for name, content in files.items():
+        write_atomic(run_dir / safe_name(name), lambda tmp, c=content: tmp.write_bytes(c))
+    return str(run_dir)
+
+
+def _artifacts_column(out: Path, where: str | None) -> str | None:
+    """Where the run's artefacts are: relative to the sweep folder when inside it, else as given."""
+    if where is None or "://" in where:
+        return where
+    try:
+        return Path(where).resolve().relative_to(out.resolve()).as_posix()
+    except ValueError:
+        return where
+
+
+class _Progress:
+    """tqdm's bar (a notebook widget in Jupyter) when it is installed, else one line on stderr."""
+
+    def __init__(self, total: int, show: bool) -> None:
+        self.show, self.total, self.n, self.failed, self.t0 = show, total, 0, 0, time.perf_counter()
+        self.bar = None
+        if show:
+            try:
+                from tqdm.auto import tqdm
+                self.bar = tqdm(total=total, unit="run", dynamic_ncols=True, file=sys.stderr)
+            except ImportError:
+                pass
+
+    def update(self, failed: bool) -> None:
+        self.n += 1
+        self.failed += failed
+        if not self.show:
+            return
+        if self.bar is not None:
+            self.bar.set_postfix(failed=self.failed, refresh=False)
+            self.bar.update(1)
+            return
+        el = time.perf_counter() - self.t0
+        eta = el / self.n * (self.total - self.n)
+        sys.stderr.write(f"\r{self.n}/{self.total} runs, {self.failed} failed, {el:.0f} s elapsed, ETA {eta:.0f} s ")
+        sys.stderr.flush()
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+        elif self.show and self.total:
+            sys.stderr.write("\n")
+
+
 def run_sweep(spec: SweepSpec, out_dir: str | os.PathLike[str], executor: Executor, *, retry_failed: bool = False,
-              force: bool = False, progress: bool | None = None) -> SweepOutcome:
-    """Run the missing runs of ``spec`` into ``out_dir`` (failed ones too with ``retry_failed``)."""
+              force: bool = False, progress: bool | None = None, shard: tuple[int, int] | None = None,
+              artifacts: ArtifactTarget | None = None) -> SweepOutcome:
+    """Run the missing runs of ``spec`` into ``out_dir`` (failed ones too with ``retry_failed``); with
+    ``shard`` (I, N) only the runs at matrix positions I-1, I-1+N, ... The run's artefacts go to
+    ``artifacts``; by default the sweep's ``runs/`` folder, written by the runs themselves when the
+    executor's workers share this machine's files, else sent back with each row."""
     out = prepare_out_dir(out_dir)
     results = out / "results"
     results.mkdir(parents=True, exist_ok=True)
     runs = spec.runs()
     _check_manifest(spec, out, runs, force)
-    done: dict[str, str] = {}
-    for f in results.glob("*.parquet"):
-        try:
-            done[f.stem] = str(pd.read_parquet(f, columns=["status"]).status.iloc[0])
-        except Exception:  # noqa: BLE001 - an unreadable row is re-run
-            continue
-    todo = [r for r in runs if r.run_id not in done or (retry_failed and done[r.run_id] != "ok")]
-    show = sys.stderr.isatty() if progress is None else progress
+    if shard is not None:
+        runs = [r for k, r in enumerate(runs) if k % shard[1] == shard[0] - 1]
+    done = {f.stem: _status_of(f) for f in results.glob("*.parquet")}
+    todo = [r for r in runs if done.get(r.run_id) is None or (retry_failed and done[r.run_id] != "ok")]
+    if artifacts is None:
+        artifacts = ArtifactTarget("folder", str((out / "runs").resolve())) if executor.shares_files \
+            else ArtifactTarget("return")
+    log.info("%d runs, %d to do, on %s; artefacts: %s %s", len(runs), len(todo), executor.description,
+             artifacts.kind, artifacts.location)
+    jobs = make_jobs(todo, spec.timeout_s, artifacts)
+    claims = Claims(out / "claims")
+    bar = _Progress(len(todo), sys.stderr.isatty() if progress is None else progress)
+    elsewhere = 0
     t0 = time.perf_counter()
+
+    def claimed():
+        nonlocal elsewhere
+        for job in jobs:
+            run_id = job.run.run_id
+            if not claims.take(run_id):
+                elsewhere += 1
+                log.info("%s: another sweep process runs it", run_id)
+                continue
+            status = _status_of(results / f"{run_id}.parquet")  # finished meanwhile by another process?
+            if status == "ok" or (status is not None and not retry_failed):
+                claims.release(run_id)
+                elsewhere += 1
+                continue
+            log.info("%s: started", run_id)
+            yield job
+
     finished = failed = 0
-    for (run, _, _), row in executor.map_unordered(execute_run, [(r, str(out), spec.timeout_s) for r in todo]):
-        if isinstance(row, BaseException):
-            row = {"run_id": run.run_id, **{k: v for k, v in run.params.items() if k != "overrides"},
-                   "overrides": json.dumps(dict(run.overrides), sort_keys=True), "status": "failed",
-                   "failure": f"worker lost: {type(row).__name__}: {row}"[:300]}
-        _write_row(results, row)
-        finished += 1
-        failed += row.get("status") != "ok"
-        if show:
-            el = time.perf_counter() - t0
-            eta = el / finished * (len(todo) - finished)
-            sys.stderr.write(f"\r{finished}/{len(todo)} runs, {failed} failed, {el:.0f} s elapsed, ETA {eta:.0f} s ")
-            sys.stderr.flush()
-    if show and todo:
-        sys.stderr.write("\n")
-    return SweepOutcome(len(runs), len(runs) - len(todo), finished, failed, time.perf_counter() - t0)
+    try:
+        for job, row in executor.map_unordered(execute_job, claimed()):
+            if isinstance(row, BaseException):
+                row = failed_row(job.run, f"worker lost: {type(row).__name__}: {row}")
+            files = row.pop(RETURNED, None)
+            if files is not None:
+                row["artifacts"] = _store_returned(out, job.run.run_id, files)
+            row["artifacts"] = _artifacts_column(out, row.get("artifacts"))
+            _write_row(results, row)
+            claims.release(job.run.run_id)
+            finished += 1
+            failed += row.get("status") != "ok"
+            log.info("%s: %s %s", job.run.run_id, row.get("status"), row.get("failure") or "")
+            bar.update(row.get("status") != "ok")
+    finally:
+        bar.close()
+        claims.close()
+    return SweepOutcome(len(runs), len(runs) - len(todo), finished, failed, time.perf_counter() - t0, elsewhere)
+
+
+def merge_sweeps(out_dir: str | os.PathLike[str], shard_dirs: list[str]) -> tuple[int, int]:
+    """Gather the rows (and the run folders) of sweep folders of one sweep (shards run into separate
+    folders) into ``out_dir``. Refuses folders of different sweeps. Returns (rows merged, rows already
+    there and kept)."""
+    import shutil
+
+    out = prepare_out_dir(out_dir, flag="--out")
+    manifests = []
+    for d in shard_dirs:
+        m = Path(d) / "sweep.json"
+        if not m.is_file():
+            raise SweepError(f"{d} is not a sweep folder (no sweep.json)")
+        manifests.append(json.loads(m.read_text()))
+    mine = out / "sweep.json"
+    if mine.is_file():
+        manifests.insert(0, json.loads(mine.read_text()))
+    first = manifests[0]
+    for d, m in zip(([str(out)] if mine.is_file() else []) + shard_dirs, manifests):
+        if m.get("runs") != first.get("runs"):
+            raise SweepError(f"{d} holds another sweep than {shard_dirs[0]} (its run matrix differs)")
+    if not mine.is_file():
+        write_text_atomic(mine, json.dumps(first, indent=1, default=str))
+    (out / "results").mkdir(exist_ok=True)
+    merged = kept = 0
+    for d in shard_dirs:
+        for f in sorted((Path(d) / "results").glob("*.parquet")):
+            target = out / "results" / f.name
+            if target.exists() and _status_of(target) == "ok":
+                kept += 1
+                continue
+            write_atomic(target, lambda tmp, src=f: shutil.copyfile(src, tmp))
+            merged += 1
+            runs = Path(d) / "runs" / f.stem
+            if runs.is_dir() and Path(d).resolve() != out.resolve():
+                shutil.copytree(runs, out / "runs" / f.stem, dirs_exist_ok=True)
+    return merged, kept
