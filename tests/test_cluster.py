@@ -220,3 +220,14 @@ def test_real_scheduler_and_workers_that_cannot_see_the_client_folders(tmp_path)
             except ProcessLookupError:
                 pass
             p.wait()
+
+
+def test_logging_is_quiet_by_default_and_says_what_happens_with_v(tmp_path):
+    sweep = write_sweep(tmp_path, densities=(0.0,), seeds=1, planners=("sumo",))
+    quiet = adrrt("sweep", str(sweep), "--out", str(tmp_path / "q"), "--workers", "1")
+    assert quiet.returncode == 0 and "adrrt_sumo" not in quiet.stderr
+    loud = adrrt("-v", "sweep", str(sweep), "--out", str(tmp_path / "v"), "--workers", "1")
+    assert loud.returncode == 0, loud.stderr
+    assert "1 runs, 1 to do, on local pool" in loud.stderr and ": started" in loud.stderr and ": ok" in loud.stderr
+    run = adrrt("-v", "run", str(tmp_path / "short.toml"), "--planner", "sumo", "--out", str(tmp_path / "r"))
+    assert "starting SUMO:" in run.stderr and "ego departed at" in run.stderr and "run ended at" in run.stderr

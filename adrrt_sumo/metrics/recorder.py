@@ -3,6 +3,7 @@ run's ``RunSummary`` and its ``trajectory.csv`` rows."""
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 
@@ -12,6 +13,8 @@ from adrrt_sumo.metrics.safety import CollisionLog
 from adrrt_sumo.metrics.summary import RunSummary
 
 __all__ = ["RunRecorder", "StageClock", "LANE_CHANGE_DWELL_S"]
+
+log = logging.getLogger(__name__)
 
 LANE_CHANGE_DWELL_S = 1.0  # a lane change counts once the ego has been this long in the new lane
 COLLISION_MERGE_S = 1.0  # events with the same vehicle closer in time than this are one crash
@@ -84,6 +87,7 @@ class RunRecorder:
         self.summary.steps += 1
 
     def departed(self, time_s: float) -> None:
+        log.info("ego departed at %.1f s", time_s)
         self._depart_s = time_s
         self._depart_wall = time.perf_counter()
         self.clock.restart()
@@ -131,6 +135,7 @@ class RunRecorder:
     def replan_failed(self, reason: str) -> None:
         """A replan that keeps the previous path, by reason (a ``RunSummary.replans_*`` field)."""
         self.summary.replans_failed += 1
+        log.debug("t=%.1f s: replan keeps the previous path (%s)", self.summary.sim_time_s, reason)
         name = f"replans_{reason}"
         setattr(self.summary, name, getattr(self.summary, name) + 1)
 
@@ -145,6 +150,7 @@ class RunRecorder:
     # the end -----------------------------------------------------------------------------------------------
     def finish(self, now_s: float) -> RunSummary:
         s = self.summary
+        log.info("run ended at %.1f s: %s %s", now_s, s.outcome, s.reason or "")
         if self._depart_s is not None and self._depart_wall is not None:
             s.ego_sim_time_s = round(now_s - self._depart_s, 3)
             s.ego_wall_time_s = round(time.perf_counter() - self._depart_wall, 3)
@@ -152,10 +158,10 @@ class RunRecorder:
             setattr(s, f"wall_{stage}_s", round(total, 3))
         s.vehicles_mean = round(self._vehicle_sum / self._vehicle_steps, 1) if self._vehicle_steps else 0.0
         s.distance_m = round(self._odometer_m, 3)
-        log = self.collisions
-        s.collisions_sumo = len(log.sumo_events)
-        s.collisions_own = len(log.own_events)
-        s.collision_events = log.sumo_events + [dict(e, check="own") for e in log.own_events]
+        events = self.collisions
+        s.collisions_sumo = len(events.sumo_events)
+        s.collisions_own = len(events.own_events)
+        s.collision_events = events.sumo_events + [dict(e, check="own") for e in events.own_events]
         crashes = distinct_crashes(s.collision_events)
         s.collisions = len(crashes)
         if crashes and s.outcome in ("arrived", "timeout", "blocked"):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import os
 from pathlib import Path
 
@@ -11,6 +12,8 @@ from adrrt_sumo.errors import SimulationError
 from adrrt_sumo.sumo_home import sumo_binary, sumo_environ
 
 __all__ = ["SumoSession"]
+
+log = logging.getLogger(__name__)
 
 
 class SumoSession:
@@ -46,6 +49,7 @@ class SumoSession:
     def __enter__(self):
         for key, value in sumo_environ().items():
             os.environ.setdefault(key, value)
+        log.info("starting SUMO: %s", " ".join(self.args))
         try:
             libsumo.start(self.args)
         except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
