@@ -9,6 +9,7 @@ import textwrap
 from pathlib import Path
 
 import pandas as pd
+import pytest
 from helpers import adrrt
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -178,3 +179,19 @@ def test_sumo_error_is_a_failed_summary_with_outputs(tmp_path):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["outcome"] == "error" and summary["reason"]
     assert (out / "trajectory.csv").exists()
+
+
+@pytest.mark.parametrize("driver", ["ad-rrt-star", "sumo"])
+def test_driven_limits_are_measured_on_the_written_poses_for_both_drivers(tmp_path, driver):
+    """Never zero by default: the summary's lateral acceleration, curvature, acceleration and jerk come
+    from the poses (our ego's as written to SUMO, SUMO's driver's as read), and agree with trajectory.csv."""
+    from adrrt_sumo.metrics.driven import driven_metrics
+
+    summary, traj = run(ROOT / "scenarios" / "arterial_left_turn.toml", tmp_path, "--planner", driver)
+    assert summary["outcome"] == "arrived", summary["reason"]
+    for key in ("max_lat_accel_mps2", "p95_lat_accel_mps2", "max_curvature_per_m", "min_turn_radius_m",
+                "max_decel_mps2", "p95_abs_jerk_mps3"):
+        assert summary[key] is not None and summary[key] > 0, (key, summary[key])
+    again = driven_metrics(traj.time_s, traj.x_m, traj.y_m, traj.heading_rad)  # from the rounded file
+    assert again.p95_lat_accel_mps2 == pytest.approx(summary["p95_lat_accel_mps2"], rel=0.05, abs=0.05)
+    assert again.min_turn_radius_m == pytest.approx(summary["min_turn_radius_m"], rel=0.05)

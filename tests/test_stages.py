@@ -168,7 +168,10 @@ def test_follower_advances_within_its_limits():
     assert f.speed_mps == 6.0 and f.accel_mps2 == pytest.approx(10.0) and f.s_m == pytest.approx(0.6)
     for _ in range(100):
         f.advance(-1.0, 0.1, 6.0)
-    assert f.speed_mps == 0.0 and f.s_m <= f.path.length_m
+    assert f.speed_mps == 0.0
+    # past the path's end (the destination, reached at speed) it drives straight on, never stops short
+    x, y, h = f.pose()
+    assert f.s_m > f.path.length_m and x == pytest.approx(f.s_m) and y == pytest.approx(0.0) and h == 0.0
 
 
 # the SUMO boundary --------------------------------------------------------------------------------------------
@@ -319,3 +322,25 @@ def test_scripted_routes_are_xml_whatever_the_ids(tmp_path):
     assert veh.get("id") == 'a&b"<c>' and veh.get("type") == 'scripted_a&b"<c>'
     assert veh.find("route").get("edges") == "E1 E2" and veh.find("stop").get("lane") == "E1_1"
     assert [t.get("id") for t in root.findall("vType")] == ["ego_type", 'scripted_a&b"<c>']
+
+
+# metrics: how the ego was driven, from its poses ------------------------------------------------------------
+def test_driven_metrics_on_a_circle_and_a_braking_straight():
+    from adrrt_sumo.metrics.driven import driven_metrics
+
+    t = np.arange(0, 20, 0.1)
+    radius, v = 20.0, 8.0
+    phi = v * t / radius
+    m = driven_metrics(t, radius * np.cos(phi), radius * np.sin(phi), phi + np.pi / 2)
+    assert m.max_lat_accel_mps2 == pytest.approx(v * v / radius, rel=0.01)
+    assert m.p95_lat_accel_mps2 == pytest.approx(v * v / radius, rel=0.01)
+    assert m.min_turn_radius_m == pytest.approx(radius, rel=0.01)
+    assert m.max_abs_jerk_mps3 == pytest.approx(0.0, abs=1e-6) and m.max_decel_mps2 == pytest.approx(0.0, abs=1e-6)
+    # braking at 3 m/s2 from 15 m/s on a straight, then standing
+    s = np.where(t < 5, 15 * t - 1.5 * t * t, 15 * 5 - 1.5 * 25)
+    m = driven_metrics(t, s, np.zeros_like(t), np.zeros_like(t))
+    assert m.max_decel_mps2 == pytest.approx(3.0, rel=0.02) and m.max_accel_mps2 == pytest.approx(0.0, abs=1e-6)
+    assert m.min_turn_radius_m is None and m.max_lat_accel_mps2 == pytest.approx(0.0, abs=1e-9)
+    # the brake released at once: differences of step speeds spread the 3 m/s2 over two 0.1 s steps
+    assert m.max_abs_jerk_mps3 == pytest.approx(3.0 / 0.2, rel=0.05)
+    assert driven_metrics([0.0, 0.1], [0, 1], [0, 0], [0, 0]).max_lat_accel_mps2 is None  # too few poses

@@ -9,6 +9,7 @@ import time
 
 import numpy as np
 
+from adrrt_sumo.metrics.driven import driven_metrics
 from adrrt_sumo.metrics.safety import CollisionLog
 from adrrt_sumo.metrics.summary import RunSummary
 
@@ -80,6 +81,7 @@ class RunRecorder:
         self._depart_s: float | None = None
         self._depart_wall: float | None = None
         self.clock = StageClock()
+        self._poses: list[tuple[float, float, float, float]] = []
 
     # per step ----------------------------------------------------------------------------------------------
     def tick(self, time_s: float) -> None:
@@ -118,10 +120,9 @@ class RunRecorder:
                 self._lane = self._candidate
         self._min_gap_m, self._min_ttc_s = min(self._min_gap_m, gap_m), min(self._min_ttc_s, ttc_s)
 
-    def driven_curvature(self, curvature_per_m: float, speed_mps: float) -> None:
-        s = self.summary
-        s.max_curvature_per_m = max(s.max_curvature_per_m, curvature_per_m)
-        s.max_lat_accel_mps2 = max(s.max_lat_accel_mps2, speed_mps ** 2 * curvature_per_m)
+    def pose(self, time_s: float, x_m: float, y_m: float, heading_rad: float) -> None:
+        """The ego's centre pose as written to SUMO this step (unrounded; ``metrics.driven`` reads them)."""
+        self._poses.append((time_s, x_m, y_m, heading_rad))
 
     def row(self, **values) -> None:
         self.rows.append(values)
@@ -170,6 +171,9 @@ class RunRecorder:
             s.reason = (f"{len(crashes)} collision(s), the first with {first['other']} at t={first['time_s']:g} s"
                         f"{then[s.outcome]}{' (' + s.reason + ')' if s.reason else ''}")
             s.outcome = "collision"
+        if self._poses:
+            for name, value in driven_metrics(*np.asarray(self._poses).T).as_dict().items():
+                setattr(s, name, value)
         s.min_gap_m = None if math.isinf(self._min_gap_m) else round(self._min_gap_m, 3)
         s.min_ttc_s = None if math.isinf(self._min_ttc_s) else round(self._min_ttc_s, 3)
         if self._plan_times_s:

@@ -43,8 +43,16 @@ class RunSummary:
     planning_time_max_ms: float | None = None
     nodes_per_plan_mean: float | None = None
     path_cost_mean_m: float | None = None
-    max_curvature_per_m: float = 0.0
-    max_lat_accel_mps2: float = 0.0
+    # driven, measured on the poses written to SUMO (SUMO's driver: read from it), the same for every
+    # driver (``metrics.driven``); None when unmeasured
+    max_lat_accel_mps2: float | None = None
+    p95_lat_accel_mps2: float | None = None
+    max_curvature_per_m: float | None = None
+    min_turn_radius_m: float | None = None
+    max_accel_mps2: float | None = None
+    max_decel_mps2: float | None = None
+    p95_abs_jerk_mps3: float | None = None
+    max_abs_jerk_mps3: float | None = None
     sim_time_s: float = 0.0
     wall_time_s: float = 0.0
     steps: int = 0

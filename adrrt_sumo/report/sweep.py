@@ -18,6 +18,8 @@ from adrrt_sumo.sweep.runner import load_results
 
 __all__ = ["summary_table", "write_report", "METRICS"]
 
+UNIT_TEXT = {"mps2": "m/s²", "mps3": "m/s³"}  # units as the column names spell them -> as printed
+
 # metric column -> (label, unit); every one is >= 0, so intervals are clipped at 0
 METRICS = {
     "travel_time_s": ("travel time", "s"),
@@ -25,6 +27,9 @@ METRICS = {
     "nodes_per_plan_mean": ("nodes per plan", ""),
     "min_gap_m": ("minimum gap", "m"),
     "lane_changes": ("lane changes", ""),
+    "p95_lat_accel_mps2": ("lateral acceleration p95 (driven)", "mps2"),
+    "max_lat_accel_mps2": ("lateral acceleration max (driven)", "mps2"),
+    "p95_abs_jerk_mps3": ("jerk p95 (driven)", "mps3"),
 }
 
 
@@ -80,7 +85,7 @@ def summary_table(df: pd.DataFrame) -> pd.DataFrame:
 
 
 def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
-    """Per scenario, a 2 x 3 grid: success rate (Wilson interval) and each metric (mean and 95 % interval
+    """Per scenario, a grid of panels (3 a row): success rate (Wilson interval) and each metric (mean and 95 % interval
     over seeds, the table's numbers) against density, one line per planner; written as PDF and 300 dpi PNG.
     Returns the PNGs."""
     from adrrt_sumo.report.plots import pyplot
@@ -89,7 +94,8 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
     paths = []
     for scenario, g_all in df.groupby("scenario"):
         g = g_all[g_all.status == "ok"]
-        fig, axes = plt.subplots(2, 3, figsize=(12, 7))
+        rows = math.ceil((1 + len(METRICS)) / 3)
+        fig, axes = plt.subplots(rows, 3, figsize=(12, 3.5 * rows))
         axes = axes.ravel()
         ax = axes[0]
         for planner, gp in g_all.groupby("planner"):
@@ -110,9 +116,11 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
                 ax.plot(d, m, marker="o", label=planner)
                 if np.isfinite(lo).any():
                     ax.fill_between(d, lo, hi, alpha=0.2)
-            ax.set_ylabel(f"{label} [{unit}]" if unit else label)
+            ax.set_ylabel(f"{label} [{UNIT_TEXT.get(unit, unit)}]" if unit else label)
             ax.set_title(f"{label}: mean over seeds, 95 % interval", fontsize=9)
-        for ax in axes:
+        for ax in axes[1 + len(METRICS):]:
+            ax.set_visible(False)
+        for ax in axes[:1 + len(METRICS)]:
             ax.set_xlabel("background traffic [veh/h/km]")
             ax.grid(alpha=0.3)
         axes[0].legend(fontsize=8)

@@ -313,6 +313,7 @@ class ClosedLoop:
         # the same columns as our ego's rows: the centre, math heading, empty cells where nothing is ahead
         cx, cy, h = sumo_to_centre(obs.front_x_m, obs.front_y_m, obs.angle_deg, self.sc.ego.length_m)
         self._s_route, _ = self.ref.local_coordinates(cx, cy, s_hint=self._s_route, window_m=self.p.route_search_m)
+        self.rec.pose(t, cx, cy, h)
         self.rec.row(time_s=round(t, 3), x_m=round(cx, 3), y_m=round(cy, 3), heading_rad=round(h, 4),
                      speed_mps=round(obs.speed_mps, 3), accel_mps2=round(obs.accel_mps2, 3),
                      route_s_m=round(self._s_route, 2), edge=obs.road_id,
@@ -349,11 +350,11 @@ class ClosedLoop:
         a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, gap, conflict, stop_gap)
         ego.advance(a, self.dt, sc.ego.max_speed_mps)
         clock.lap("speed_control")
-        rec.driven_curvature(ego.path.max_curvature_between(ego.s_m - 1, ego.s_m + 1), ego.speed_mps)
         # write-back
         nx, ny, nh = ego.pose()
         edge, lane_index = self.corridor.lane_on_route(nx, ny, s_route)
         self.ego.write_pose(nx, ny, nh, edge, lane_index, t)
+        rec.pose(t, nx, ny, nh)
         clock.lap("write_back")
         rec.ego_step((nx, ny), (edge, lane_index), gap, ttc)
         rec.row(time_s=round(t, 3), x_m=round(nx, 3), y_m=round(ny, 3), heading_rad=round(nh, 4),

@@ -48,6 +48,13 @@ def _print_summary(summary, out_dir) -> None:
     print(f"{_count(s.lane_changes, 'lane change')}, turns {s.turns_made}/{s.turns_on_route}, "
           f"{_count(s.collisions, 'collision')} (SUMO saw {s.collisions_sumo}, our overlap check {s.collisions_own}), "
           f"min gap {gap}, min TTC {ttc}")
+    if s.max_lat_accel_mps2 is not None:
+        def f(v, unit):
+            return "-" if v is None else f"{v:.2f} {unit}"
+        print(f"driven: lateral accel max {f(s.max_lat_accel_mps2, 'm/s2')} (p95 {f(s.p95_lat_accel_mps2, 'm/s2')}), "
+              f"min turn radius {'straight' if s.min_turn_radius_m is None else f(s.min_turn_radius_m, 'm')}, "
+              f"accel {f(s.max_accel_mps2, 'm/s2')}, decel {f(s.max_decel_mps2, 'm/s2')}, "
+              f"jerk p95 {f(s.p95_abs_jerk_mps3, 'm/s3')}")
     if s.replans:
         kept = ", ".join(f"{getattr(s, 'replans_' + key)} {label}" for key, label in (
             ("too_sharp", "too sharp to drive"), ("no_solution", "unsolved"), ("blocked_ends", "start/goal blocked"),

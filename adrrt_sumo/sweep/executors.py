@@ -24,6 +24,7 @@ __all__ = ["Executor", "LocalExecutor", "DaskExecutor", "make_executor", "JOBQUE
 log = logging.getLogger(__name__)
 
 JOBQUEUES = {"slurm": "SLURMCluster", "pbs": "PBSCluster", "sge": "SGECluster"}
+IN_FLIGHT_PER_WORKER = 2  # one running, one waiting: no worker idles while the client writes a row
 
 
 class Executor(Protocol):
@@ -32,8 +33,9 @@ class Executor(Protocol):
     shares_files: bool  # the runs see this machine's folders (the sweep's runs/ folder is theirs to write)
 
     def map_unordered(self, fn: Callable[[Any], Any], items: Iterable[Any]) -> Iterator[tuple[Any, Any]]:
-        """Yield (item, result or the exception it raised) in completion order. ``items`` is read lazily:
-        the next one only when a worker is free (so that each run is claimed when it starts)."""
+        """Yield (item, result or the exception it raised) in completion order. ``items`` is read lazily,
+        ``IN_FLIGHT_PER_WORKER`` per worker at most (so that each run is claimed about when it starts, and a
+        worker that finishes finds the next one waiting)."""
         ...
 
     def close(self) -> None: ...
@@ -55,7 +57,7 @@ class LocalExecutor:
         pending: dict = {}
 
         def fill() -> None:
-            while len(pending) < self.workers:
+            while len(pending) < IN_FLIGHT_PER_WORKER * self.workers:
                 item = next(it, _END)
                 if item is _END:
                     return
@@ -150,7 +152,7 @@ class DaskExecutor:
             index[fut.key] = item
             return fut
 
-        first = [f for f in (submit() for _ in range(max(self.workers, 1))) if f is not None]
+        first = [f for f in (submit() for _ in range(IN_FLIGHT_PER_WORKER * max(self.workers, 1))) if f is not None]
         if not first:
             return
         queue = dask_completed(first)
