@@ -317,7 +317,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = _join_negative_places(list(sys.argv[1:] if argv is None else argv))
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=(logging.WARNING, logging.INFO, logging.DEBUG)[min(args.verbose, 2)],
-                        format="%(asctime)s %(name)s: %(message)s", datefmt="%H:%M:%S", stream=sys.stderr)
+                        format="%(asctime)s %(name)s: %(message)s" if args.verbose else "adrrt: warning: %(message)s",
+                        datefmt="%H:%M:%S", stream=sys.stderr)
     return run_guarded(args.func, args)
 
 

@@ -195,3 +195,31 @@ def test_driven_limits_are_measured_on_the_written_poses_for_both_drivers(tmp_pa
     again = driven_metrics(traj.time_s, traj.x_m, traj.y_m, traj.heading_rad)  # from the rounded file
     assert again.p95_lat_accel_mps2 == pytest.approx(summary["p95_lat_accel_mps2"], rel=0.05, abs=0.05)
     assert again.min_turn_radius_m == pytest.approx(summary["min_turn_radius_m"], rel=0.05)
+
+
+@pytest.mark.parametrize("driver", ["ad-rrt-star", "sumo"])
+def test_a_light_that_holds_red_for_1000_s_is_said_up_front_and_named_at_the_end(tmp_path, driver):
+    """bs3d's one light (from the SUMO wheel's game) holds each phase for 1,000 s: the run says so when it
+    starts, and stops as blocked by no route progress, naming the light, not by the speed it reports."""
+    scenario = tmp_path / "light.toml"
+    scenario.write_text(textwrap.dedent("""
+        name = "bs3d-long-light"
+        net = "bs3d"
+        duration_s = 300.0
+        [ego]
+        from = "166445405"
+        to = "23204862"
+        depart_s = 1.0
+        [traffic]
+        density_veh_per_h_per_km = 0.0
+        end_s = 300.0
+    """))
+    res = adrrt("run", str(scenario), "--planner", driver, "--out", str(tmp_path / "out"))
+    assert res.returncode == 1, res.stderr
+    assert "adrrt: warning: traffic light cluster_104171179_28142770_28298581_28298587 on the route holds " \
+           "phase 2" in res.stderr and "for 1000 s" in res.stderr
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["outcome"] == "blocked"
+    assert "no progress along the route for 60 s" in summary["reason"]
+    assert "before traffic light cluster_104171179_28142770_28298581_28298587, red, for the last 60 s" in \
+        summary["reason"]

@@ -14,6 +14,7 @@ With ``driver="sumo"`` SUMO's own driver models drive the ego (the baseline) and
 
 from __future__ import annotations
 
+import logging
 import math
 import os
 import time
@@ -57,6 +58,8 @@ from adrrt_sumo.trajectory.stitch import stitch
 
 __all__ = ["RunSummary", "prepare_run", "run_scenario", "EGO_ID", "LoopParams", "RUN_OUTPUTS"]
 
+log = logging.getLogger(__name__)
+
 # the files a run writes into its folder (an earlier run's are replaced only when asked)
 RUN_OUTPUTS = ("summary.json", "trajectory.csv", "fcd.xml", "path.png", "scripted.rou.xml", "background.rou.xml",
                "background.trips.xml", "background.rou.alt.xml")
@@ -69,7 +72,9 @@ class LoopParams:
     A replan starts ``stitch_time_s`` of driving ahead (at least ``stitch_min_m``). The path counts as
     blocked when a moving vehicle (faster than ``blocking_speed_mps``, within ``blocking_radius_m``)
     touches the next ``blocking_look_m`` of it widened by half the ego's width plus
-    ``blocking_margin_m``. The ego is stuck after ``stall_s`` below ``stall_speed_mps``, and arrived within
+    ``blocking_margin_m``. The ego is stuck when its route progress (measured on its positions, not on the
+speed the loop reports) grew by less than ``stall_progress_m`` in ``stall_s``; a light phase longer than
+``long_phase_s`` on the route is said at the start. It has arrived within
     ``arrival_m`` of the reference's end (``missing_slack_m`` when SUMO removed it). Plans get ``cell_m``
     checker cells and stop ``samples_after_first`` samples after their first solution.
     """
@@ -83,7 +88,8 @@ class LoopParams:
     route_search_m: float = 60.0
     stitch_search_m: float = 40.0
     stall_s: float = 60.0
-    stall_speed_mps: float = 0.1
+    stall_progress_m: float = 0.5
+    long_phase_s: float = 300.0
     arrival_m: float = 1.0
     missing_slack_m: float = 5.0
     cell_m: float = 2.0
@@ -236,7 +242,8 @@ class ClosedLoop:
                         depart_pos_m=self.route.origin.pos_m or 0.0, depart_speed_mps=sc.ego.depart_speed_mps)
         try:
             depart_s, traffic, follower = self._depart()
-            stuck_since = None
+            mark_t, mark_s = depart_s, self._s_route  # the last time the ego made progress on its route
+            self._say_long_lights()
             clock = rec.clock
             while True:
                 clock.lap("other")
@@ -253,16 +260,21 @@ class ClosedLoop:
                     done, speed = self._baseline_step(t), self.ego.speed_mps()
                 else:
                     done, speed = self._ego_step(follower, obstacles, t), follower.speed_mps
-                stuck_since = (stuck_since or t) if speed < self.p.stall_speed_mps else None
+                if self._s_route > mark_s + self.p.stall_progress_m:
+                    mark_t, mark_s = t, self._s_route
                 if done:
                     self._arrived(t, depart_s)
                     self.ego.remove()
                     break
                 if t >= sc.duration_s:
-                    rec.summary.outcome, rec.summary.reason = "timeout", f"not arrived after {sc.duration_s:g} s"
+                    rec.summary.outcome = "timeout"
+                    rec.summary.reason = f"not arrived after {sc.duration_s:g} s{self._waiting_at(obstacles, t - mark_t)}"
                     break
-                if stuck_since is not None and t - stuck_since > self.p.stall_s:
-                    rec.summary.outcome, rec.summary.reason = "blocked", f"standing still for {self.p.stall_s:g} s"
+                if t - mark_t > self.p.stall_s:
+                    rec.summary.outcome = "blocked"
+                    rec.summary.reason = (f"no progress along the route for {self.p.stall_s:g} s (at "
+                                          f"{self._s_route:.0f} m of {self.ref.length_m:.0f} m, reporting "
+                                          f"{speed:.1f} m/s){self._waiting_at(obstacles, t - mark_t)}")
                     break
         finally:
             try:
@@ -291,6 +303,26 @@ class ClosedLoop:
             s0, _ = self.ref.local_coordinates(cx, cy)
             follower = PathFollower(self.ref, s0, self.ego.speed_mps())
         return t, traffic, follower
+
+    def _say_long_lights(self) -> None:
+        """A light on the route that holds a phase for longer than ``long_phase_s`` is said now, not found
+        out at the end."""
+        tls = [s.tls_id for s in self.corridor.stop_lines]
+        for light, k, duration, state in self.session.long_light_phases(tls, self.p.long_phase_s):
+            log.warning("traffic light %s on the route holds phase %d (%s) for %g s", light, k, state, duration)
+
+    def _waiting_at(self, obstacles: ObstacleSet, waited_s: float) -> str:
+        """', waiting ... before traffic light X' when the next stop line ahead is close and its light says
+        stop; ``waited_s`` is how long the ego has made no progress."""
+        for stop in self.corridor.stop_lines:
+            dist = stop.s_m - self._s_route - self.sc.ego.length_m / 2
+            if dist < -0.5:
+                continue
+            if dist <= 30.0 and obstacles.signal(stop.tls_id, stop.link_index) in "rRuyY":
+                return (f", waiting {dist:.0f} m before traffic light {stop.tls_id}, red, for the last "
+                        f"{waited_s:.0f} s")
+            return ""
+        return ""
 
     def _arrived(self, t: float, depart_s: float) -> None:
         self.rec.summary.outcome, self.rec.summary.arrived = "arrived", True

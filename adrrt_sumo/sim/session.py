@@ -79,3 +79,21 @@ class SumoSession:
 
     def vehicle_count(self) -> int:
         return libsumo.vehicle.getIDCount()
+
+    def long_light_phases(self, tls_ids, longer_than_s: float) -> list[tuple[str, int, float, str]]:
+        """(light, phase index, duration s, state) of each phase of the lights' running programs that lasts
+        longer than ``longer_than_s`` (the game networks' lights hold one phase for 1,000-10,000 s)."""
+        out = []
+        for tls in dict.fromkeys(tls_ids):
+            try:
+                program = libsumo.trafficlight.getProgram(tls)
+                logics = libsumo.trafficlight.getAllProgramLogics(tls)
+            except libsumo.TraCIException:
+                continue
+            for logic in logics:
+                if logic.programID != program:
+                    continue
+                for k, phase in enumerate(logic.phases):
+                    if phase.duration > longer_than_s:
+                        out.append((tls, k, float(phase.duration), phase.state))
+        return out
