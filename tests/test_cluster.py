@@ -193,6 +193,7 @@ def test_real_scheduler_and_workers_that_cannot_see_the_client_folders(tmp_path)
         os.killpg(procs[2].pid, signal.SIGKILL)  # worker 2 dies with whatever it runs
         stdout, stderr = client.communicate(timeout=900)
         df = load_results(client_dir / "out")
+        print("after the worker's death:", df.status.value_counts().to_dict(), list(df.failure.dropna()))
         assert len(df) == 6, stdout + stderr  # a failed row or a retried one, never a lost one
         ok = df[df.status == "ok"]
         assert len(ok) >= 5 and set(df.status) <= {"ok", "failed"}, df[["run_id", "status", "failure"]]

@@ -344,3 +344,18 @@ def test_driven_metrics_on_a_circle_and_a_braking_straight():
     # the brake released at once: differences of step speeds spread the 3 m/s2 over two 0.1 s steps
     assert m.max_abs_jerk_mps3 == pytest.approx(3.0 / 0.2, rel=0.05)
     assert driven_metrics([0.0, 0.1], [0, 1], [0, 0], [0, 0]).max_lat_accel_mps2 is None  # too few poses
+
+
+def test_driven_curvature_is_what_the_follower_turns_through():
+    radius = 12.0
+    phi = np.linspace(0, np.pi / 2, 60)
+    arc = LanePath.from_points(np.column_stack([radius * np.cos(phi), radius * np.sin(phi)]))
+    assert np.median(arc.driven_curvature_per_m[1:-1]) == pytest.approx(1 / radius, rel=0.01)
+    # a kink: 90 degrees between a 1 m and a 5 m segment is turned through within the shorter half-pair
+    kink = LanePath.from_points([[0.0, 0.0], [5.0, 0.0], [6.0, 0.0], [6.0, 5.0]])
+    assert kink.driven_curvature_per_m[2] == pytest.approx((np.pi / 2) / 1.0)
+    assert kink.driven_curvature_per_m[2] > kink.curvature_per_m[2]
+    # and the follower's poses turn at that rate
+    s = np.linspace(5.0, 7.0, 2001)
+    h = np.unwrap(kink.poses_at(s)[:, 2])
+    assert np.max(np.abs(np.diff(h) / np.diff(s))) == pytest.approx(kink.driven_curvature_per_m[2], rel=0.01)

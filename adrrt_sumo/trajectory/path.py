@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numba import njit
@@ -89,6 +90,20 @@ class LanePath:
     @property
     def length_m(self) -> float:
         return float(self.s_m[-1])
+
+    @cached_property
+    def driven_curvature_per_m(self) -> np.ndarray:
+        """Curvature (1/m) at each point as a follower of ``pose_at`` drives it: the heading turns from one
+        segment's heading to the next between the two segments' midpoints, half the turn on each half
+        segment, so the sharper rate is the turn over the shorter segment. At a kink this is larger than
+        ``curvature_per_m``, which smooths over ``CURVATURE_SPAN_M``; 0 at the ends."""
+        k = np.zeros(len(self.s_m))
+        if len(self.s_m) >= 3:
+            seg = np.diff(self.s_m)
+            turn = np.abs((np.diff(self.heading_rad[:-1]) + math.pi) % (2 * math.pi) - math.pi)
+            k[1:-1] = turn / np.maximum(np.minimum(seg[:-1], seg[1:]), 1e-9)
+        k.setflags(write=False)
+        return k
 
     @property
     def x_m(self) -> np.ndarray:

@@ -169,7 +169,7 @@ class LongitudinalController:
         m = (path.s_m >= s_m) & (path.s_m <= s_m + reach)
         if not m.any():
             return math.inf
-        k = path.curvature_per_m[m]
+        k = np.maximum(path.curvature_per_m[m], path.driven_curvature_per_m[m])  # the sharper of the two
         d = path.s_m[m] - s_m
         v_curve = np.sqrt(self.max_lat_accel_mps2 / np.maximum(k, 1e-9))
         return float(np.min(np.sqrt(v_curve ** 2 + 2 * b * d)))
