@@ -161,7 +161,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
-    from adrrt_sumo.files import prepare_out_dir
+    from adrrt_sumo.files import check_out_dir, prepare_out_dir
     from adrrt_sumo.sweep.executors import check_scheduler_address, jobqueue_cluster, make_executor
     from adrrt_sumo.sweep.job import ArtifactTarget
     from adrrt_sumo.sweep.runner import parse_shard, run_sweep
@@ -199,13 +199,17 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     if args.scheduler is not None:
         check_scheduler_address(args.scheduler)
     artifacts = ArtifactTarget.parse(args.artifacts) if args.artifacts else None
-    prepare_out_dir(args.out)
+    # nothing is created before every check passed (the cluster reached too)
+    check_out_dir(args.out)
     if artifacts is not None and artifacts.kind == "folder":
-        prepare_out_dir(artifacts.location, flag="--artifacts")
+        check_out_dir(artifacts.location, flag="--artifacts")
     executor = make_executor(args.workers, args.scheduler, args.dask_local, args.jobqueue, args.jobqueue_config)
     if getattr(executor, "dashboard", None):
         print(f"Dask dashboard: {executor.dashboard}", file=sys.stderr, flush=True)
     try:
+        prepare_out_dir(args.out)
+        if artifacts is not None and artifacts.kind == "folder":
+            prepare_out_dir(artifacts.location, flag="--artifacts")
         outcome = run_sweep(spec, args.out, executor, retry_failed=args.retry_failed, force=args.force, shard=shard,
                             artifacts=artifacts)
     finally:

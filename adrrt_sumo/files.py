@@ -11,7 +11,7 @@ from pathlib import Path
 
 from adrrt_sumo.errors import AdrrtError
 
-__all__ = ["write_atomic", "write_text_atomic", "safe_name", "prepare_out_dir", "OutputError"]
+__all__ = ["write_atomic", "write_text_atomic", "safe_name", "prepare_out_dir", "check_out_dir", "OutputError"]
 
 
 class OutputError(AdrrtError):
@@ -40,6 +40,19 @@ def prepare_out_dir(path: str | os.PathLike[str], *, owned: tuple[str, ...] = ()
                           f"folder, or --force to replace them")
     for name in stale:
         (out / name).unlink()
+    return out
+
+
+def check_out_dir(path: str | os.PathLike[str], *, flag: str = "--out") -> Path:
+    """Raise ``OutputError`` when ``prepare_out_dir`` would fail on ``path`` for its place (a file on the
+    way, a folder that cannot be created or written), without creating anything."""
+    out = Path(path)
+    for parent in (out, *out.parents):
+        if parent.exists() and not parent.is_dir():
+            raise OutputError(f"{flag} {out}: {parent} is a file, not a folder")
+    existing = next((p for p in (out, *out.parents) if p.exists()), Path("."))
+    if not os.access(existing, os.W_OK | os.X_OK):
+        raise OutputError(f"{flag} {out}: {existing} is not writable")
     return out
 
 

@@ -178,6 +178,12 @@ def _problem(tmp_path, text: str) -> str:
 GOOD = '{"bounds": [0, 0, 20, 10], "start": [1, 5], "goal": [19, 5], "obstacles": []}'
 
 
+def _file(t, name: str, text: str = "x") -> str:
+    """A file in the test's folder (where a folder is expected)."""
+    (t / name).write_text(text)
+    return str(t / name)
+
+
 @pytest.mark.parametrize("argv,culprit", [
     (lambda t: ["plan", _problem(t, GOOD), "--seed", "-1"], "seed"),
     (lambda t: ["plan", _problem(t, GOOD.replace('"obstacles"', '"robot_radius_m": "big", "obstacles"'))],
@@ -201,6 +207,19 @@ GOOD = '{"bounds": [0, 0, 20, 10], "start": [1, 5], "goal": [19, 5], "obstacles"
                 "--scheduler", "not a url", "--out", str(t / "o")], "not a url"),
     (lambda t: ["sweep", _sweep(t, 'scenarios = ["a.toml"]\ndensities_veh_per_h_per_km = [0]\n').as_posix(),
                 "--scheduler", "file:///x", "--out", str(t / "o")], "file:///x"),
+    (lambda t: ["sweep", _sweep(t, 'scenarios = ["a.toml"]\ndensities_veh_per_h_per_km = [0]\n').as_posix(),
+                "--scheduler", "tcp://127.0.0.1:1", "--out", str(t / "o")], "tcp://127.0.0.1:1"),
+    (lambda t: ["sweep", _sweep(t, 'scenarios = ["a.toml"]\ndensities_veh_per_h_per_km = [0]\n').as_posix(),
+                "--artifacts", _file(t, "afile"), "--out", str(t / "o")], "afile"),
+    (lambda t: ["sweep", _sweep(t, 'scenarios = ["a.toml"]\ndensities_veh_per_h_per_km = [0]\n').as_posix(),
+                "--artifacts", str(t / "afile2" / "x"), "--out", str(t / "o")] if _file(t, "afile2") else [],
+     "afile2"),
+    (lambda t: ["sweep", _sweep(t, 'scenarios = ["a.toml"]\ndensities_veh_per_h_per_km = [0]\n').as_posix(),
+                "--jobqueue", "slurm", "--jobqueue-config", _file(t, "bad.toml", "= nope"), "--out", str(t / "o")],
+     "bad.toml"),
+    (lambda t: ["merge", str(t / "nowhere"), "--out", str(t / "o")], "nowhere"),
+    (lambda t: ["merge", _file(t, "sweep.json", "{not json").rsplit("/", 1)[0], "--out", str(t / "o")],
+     "not a sweep's manifest"),
 ])
 def test_bad_plan_route_and_sweep_input(tmp_path, argv, culprit):
     args = argv(tmp_path)

@@ -276,13 +276,19 @@ def merge_sweeps(out_dir: str | os.PathLike[str], shard_dirs: list[str]) -> tupl
     there and kept)."""
     import shutil
 
-    out = prepare_out_dir(out_dir, flag="--out")
+    from adrrt_sumo.files import check_out_dir
+
+    check_out_dir(out_dir)
+    out = Path(out_dir)
     manifests = []
     for d in shard_dirs:
         m = Path(d) / "sweep.json"
         if not m.is_file():
             raise SweepError(f"{d} is not a sweep folder (no sweep.json)")
-        manifests.append(json.loads(m.read_text()))
+        try:
+            manifests.append(json.loads(m.read_text()))
+        except (ValueError, UnicodeDecodeError):
+            raise SweepError(f"{m} is not a sweep's manifest (not JSON)") from None
     mine = out / "sweep.json"
     if mine.is_file():
         manifests.insert(0, json.loads(mine.read_text()))
@@ -290,6 +296,7 @@ def merge_sweeps(out_dir: str | os.PathLike[str], shard_dirs: list[str]) -> tupl
     for d, m in zip(([str(out)] if mine.is_file() else []) + shard_dirs, manifests):
         if m.get("runs") != first.get("runs"):
             raise SweepError(f"{d} holds another sweep than {shard_dirs[0]} (its run matrix differs)")
+    out = prepare_out_dir(out_dir)
     if not mine.is_file():
         write_text_atomic(mine, json.dumps(first, indent=1, default=str))
     (out / "results").mkdir(exist_ok=True)
