@@ -187,8 +187,13 @@ def test_driven_limits_are_measured_on_the_written_poses_for_both_drivers(tmp_pa
     from the poses (our ego's as written to SUMO, SUMO's driver's as read), and agree with trajectory.csv."""
     from adrrt_sumo.metrics.driven import driven_metrics
 
-    summary, traj = run(ROOT / "scenarios" / "arterial_left_turn.toml", tmp_path, "--planner", driver)
+    res = adrrt("run", str(ROOT / "scenarios" / "arterial_left_turn.toml"), "--out", str(tmp_path), "--planner", driver)
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    traj = pd.read_csv(tmp_path / "trajectory.csv")
     assert summary["outcome"] == "arrived", summary["reason"]
+    # printed beside the scenario's limits, so that a reader sees at once whether they held
+    assert f"lateral accel max {summary['max_lat_accel_mps2']:.2f} m/s2" in res.stdout and "limit 2.5)" in res.stdout
+    assert "(limit 5 m)" in res.stdout
     for key in ("max_lat_accel_mps2", "p95_lat_accel_mps2", "max_curvature_per_m", "min_turn_radius_m",
                 "max_decel_mps2", "p95_abs_jerk_mps3"):
         assert summary[key] is not None and summary[key] > 0, (key, summary[key])

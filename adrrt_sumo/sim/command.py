@@ -38,7 +38,9 @@ def _count(n: int, noun: str) -> str:
     return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
-def _print_summary(summary, out_dir) -> None:
+def _print_summary(summary, out_dir, limits=None) -> None:
+    """``limits``: the scenario's ego (its ``max_lat_accel_mps2`` and ``min_turn_radius_m``), printed
+    beside what was driven."""
     s = summary
     print(f"{s.scenario} [{s.driver}, seed {s.seed}]: {s.outcome}{' (' + s.reason + ')' if s.reason else ''}")
     if s.travel_time_s is not None:
@@ -51,8 +53,11 @@ def _print_summary(summary, out_dir) -> None:
     if s.max_lat_accel_mps2 is not None:
         def f(v, unit):
             return "-" if v is None else f"{v:.2f} {unit}"
-        print(f"driven: lateral accel max {f(s.max_lat_accel_mps2, 'm/s2')} (p95 {f(s.p95_lat_accel_mps2, 'm/s2')}), "
-              f"min turn radius {'straight' if s.min_turn_radius_m is None else f(s.min_turn_radius_m, 'm')}, "
+        lat_limit = f", limit {limits.max_lat_accel_mps2:g}" if limits is not None else ""
+        radius_limit = f" (limit {limits.min_turn_radius_m:g} m)" if limits is not None else ""
+        print(f"driven: lateral accel max {f(s.max_lat_accel_mps2, 'm/s2')} (p95 {f(s.p95_lat_accel_mps2, 'm/s2')}"
+              f"{lat_limit}), min turn radius "
+              f"{'straight' if s.min_turn_radius_m is None else f(s.min_turn_radius_m, 'm')}{radius_limit}, "
               f"accel {f(s.max_accel_mps2, 'm/s2')}, decel {f(s.max_decel_mps2, 'm/s2')}, "
               f"jerk p95 {f(s.p95_abs_jerk_mps3, 'm/s3')}")
     if s.replans:
@@ -97,7 +102,7 @@ def run_command(args: argparse.Namespace) -> int:
     # are replaced
     prepare_out_dir(out, owned=RUN_OUTPUTS, force=getattr(args, "force", False) or not args.out)
     summary = run_scenario(scenario, out, planner=planner, seed=seed, prepared=prepared, fcd_radius_m=fcd_radius)
-    _print_summary(summary, out)
+    _print_summary(summary, out, scenario.ego)
     if args.baseline and planner != SUMO_DRIVER:
         # libsumo runs one simulation per process (a second start in the same process can crash), so the
         # baseline runs in a child process
