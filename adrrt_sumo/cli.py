@@ -6,7 +6,6 @@ import argparse
 import json
 import logging
 import math
-import os
 import sys
 from collections.abc import Sequence
 
@@ -164,14 +163,13 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     from adrrt_sumo.files import check_out_dir, prepare_out_dir
     from adrrt_sumo.sweep.executors import check_scheduler_address, jobqueue_cluster, make_executor
     from adrrt_sumo.sweep.job import ArtifactTarget
-    from adrrt_sumo.sweep.runner import parse_shard, run_sweep
+    from adrrt_sumo.sweep.runner import parse_shard, run_sweep, shard_runs
     from adrrt_sumo.sweep.spec import load_sweep
 
     spec = load_sweep(args.sweep)
     runs = spec.runs()
     shard = parse_shard(args.shard) if args.shard is not None else None
-    if shard is not None:
-        runs = [r for k, r in enumerate(runs) if k % shard[1] == shard[0] - 1]
+    runs = shard_runs(runs, shard)
     if args.jobqueue_config is not None and args.jobqueue is None:
         raise AdrrtError("--jobqueue-config needs --jobqueue slurm|pbs|sge")
     if args.dry_run and args.jobqueue is not None:

@@ -11,7 +11,7 @@ import math
 import numpy as np
 import shapely
 
-__all__ = ["box_corners", "box", "boxes", "cumulative_length", "points_at", "polyline_length", "menger_curvature",
+__all__ = ["box_corners", "box", "cumulative_length", "points_at", "polyline_length", "menger_curvature",
            "segments_distance"]
 
 
@@ -26,11 +26,6 @@ def box_corners(cx: float, cy: float, length_m: float, width_m: float,
 def box(cx: float, cy: float, heading_rad: float, length_m: float, width_m: float) -> shapely.Polygon:
     """A vehicle's footprint: ``box_corners`` as a polygon."""
     return shapely.polygons(np.array(box_corners(cx, cy, length_m, width_m, heading_rad)))
-
-
-def boxes(poses, length_m: float, width_m: float) -> np.ndarray:
-    """Footprints of one size at several (cx, cy, heading) poses, as an array of polygons (one call)."""
-    return shapely.polygons(np.array([box_corners(cx, cy, length_m, width_m, h) for cx, cy, h in poses]))
 
 
 def cumulative_length(points: np.ndarray) -> np.ndarray:

@@ -50,7 +50,7 @@ class VehicleState:
         if travel <= 0.05:
             return self.footprint(grow_length_m)
         poses = [(self.x_m, self.y_m, self.heading_rad)]
-        line, s0 = self._on_lane(lane_graph)
+        line, s0, _ = self._lane_facts(lane_graph)
         for frac in (0.5, 1.0):
             if line is not None:
                 if s0 + frac * travel <= line.length:
@@ -69,14 +69,10 @@ class VehicleState:
         """How far it goes within ``horizon_s`` at its speed plus ``accel_mps2``."""
         return self.speed_mps * horizon_s + 0.5 * accel_mps2 * horizon_s ** 2
 
-    def _on_lane(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float]:
-        """Its lane's centre line and the arc length of its centre's projection on it (None, 0 when
-        the lane is unknown); remembered for the last lane graph asked about."""
-        line, s0, _ = self._lane_facts(lane_graph)
-        return line, s0
-
     def _lane_facts(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float, float]:
-        """(lane centre line, projection's arc length, centre's distance to the line), cached."""
+        """Its lane's centre line, the arc length of its centre's projection on it and the centre's
+        distance to it (None, 0, 0 when the lane is unknown); remembered for the last lane graph asked
+        about."""
         cached = self.__dict__.get("_lane_cache")
         if cached is not None and cached[0] is lane_graph:
             return cached[1:]

@@ -21,7 +21,6 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 import shapely
 
 from adrrt_sumo.files import write_text_atomic
@@ -314,14 +313,12 @@ class ClosedLoop:
     def _waiting_at(self, obstacles: ObstacleSet, waited_s: float) -> str:
         """', waiting ... before traffic light X' when the next stop line ahead is close and its light says
         stop; ``waited_s`` is how long the ego has made no progress."""
-        for stop in self.corridor.stop_lines:
-            dist = stop.s_m - self._s_route - self.sc.ego.length_m / 2
-            if dist < -0.5:
-                continue
-            if dist <= 30.0 and obstacles.signal(stop.tls_id, stop.link_index) in "rRuyY":
-                return (f", waiting {dist:.0f} m before traffic light {stop.tls_id}, red, for the last "
-                        f"{waited_s:.0f} s")
+        nxt = self.speed.next_stop_line(self.corridor.stop_lines, self._s_route)
+        if nxt is None:
             return ""
+        stop, dist = nxt
+        if dist <= 30.0 and obstacles.signal(stop.tls_id, stop.link_index) in "rRuyY":
+            return f", waiting {dist:.0f} m before traffic light {stop.tls_id}, red, for the last {waited_s:.0f} s"
         return ""
 
     def _arrived(self, t: float, depart_s: float) -> None:

@@ -109,15 +109,19 @@ def make_jobs(runs: list[RunSpec], timeout_s: float, artifacts: ArtifactTarget) 
     from adrrt_sumo.scenario import load_scenario
 
     contents: dict[str, bytes] = {}
+    nets: dict[str, str] = {}  # (scenario, overrides) -> its network's path
     shipped: dict[str, ShippedFile] = {}
     jobs = []
     for run in runs:
         if run.scenario not in contents:
             contents[run.scenario] = Path(run.scenario).read_bytes()
-        net = resolve_network(load_scenario(run.scenario, dict(run.overrides)).net)
-        if str(net) not in shipped:
-            shipped[str(net)] = _ship("net", net)
-        jobs.append(RunJob(run, run.scenario, contents[run.scenario], (shipped[str(net)],), timeout_s, artifacts))
+        key = json.dumps([run.scenario, run.overrides], default=str)
+        if key not in nets:
+            nets[key] = str(resolve_network(load_scenario(run.scenario, dict(run.overrides)).net))
+        net = nets[key]
+        if net not in shipped:
+            shipped[net] = _ship("net", Path(net))
+        jobs.append(RunJob(run, run.scenario, contents[run.scenario], (shipped[net],), timeout_s, artifacts))
     return jobs
 
 
@@ -132,9 +136,9 @@ def package_versions() -> dict[str, str | None]:
     return out
 
 
-def versions_line() -> str:
-    """The same versions as one line, for the report."""
-    return ", ".join(f"{k[8:].replace('_', '-')} {v}" for k, v in package_versions().items() if v)
+def versions_line(versions: dict[str, str | None]) -> str:
+    """``package_versions()`` as one line, for the report."""
+    return ", ".join(f"{k[8:].replace('_', '-')} {v}" for k, v in versions.items() if v)
 
 
 def _base_row(run: RunSpec) -> dict[str, Any]:
@@ -249,7 +253,8 @@ def execute_job(job: RunJob) -> dict[str, Any]:
 
 
 def _finish(row: dict[str, Any], t0: float) -> dict[str, Any]:
-    row.update(run_wall_s=round(time.perf_counter() - t0, 3), host=socket.gethostname(), versions=versions_line(),
-               **package_versions(), python=platform.python_version(),
+    versions = package_versions()
+    row.update(run_wall_s=round(time.perf_counter() - t0, 3), host=socket.gethostname(),
+               versions=versions_line(versions), **versions, python=platform.python_version(),
                finished_at=datetime.now(timezone.utc).isoformat(timespec="seconds"))
     return row

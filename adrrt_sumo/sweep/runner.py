@@ -33,7 +33,7 @@ from adrrt_sumo.sweep.executors import Executor
 from adrrt_sumo.sweep.job import RETURNED, VERSIONED, ArtifactTarget, execute_job, failed_row, make_jobs
 from adrrt_sumo.sweep.spec import RunSpec, SweepError, SweepSpec
 
-__all__ = ["run_sweep", "load_results", "merge_sweeps", "parse_shard", "SweepOutcome", "TIMING_COLUMNS"]
+__all__ = ["run_sweep", "load_results", "merge_sweeps", "parse_shard", "shard_runs", "SweepOutcome", "TIMING_COLUMNS"]
 
 log = logging.getLogger(__name__)
 
@@ -136,6 +136,11 @@ def _check_manifest(spec: SweepSpec, out: Path, runs: list[RunSpec], force: bool
                                             "runs": new}, indent=1, default=str))
 
 
+def shard_runs(runs: list[RunSpec], shard: tuple[int, int] | None) -> list[RunSpec]:
+    """The runs of shard (I, N): those at matrix positions I-1, I-1+N, ... (all of them for None)."""
+    return runs if shard is None else [r for k, r in enumerate(runs) if k % shard[1] == shard[0] - 1]
+
+
 def parse_shard(text: str) -> tuple[int, int]:
     """``I/N`` (1 <= I <= N) -> (I, N); raises ``SweepError``."""
     try:
@@ -218,8 +223,7 @@ def run_sweep(spec: SweepSpec, out_dir: str | os.PathLike[str], executor: Execut
     results.mkdir(parents=True, exist_ok=True)
     runs = spec.runs()
     _check_manifest(spec, out, runs, force)
-    if shard is not None:
-        runs = [r for k, r in enumerate(runs) if k % shard[1] == shard[0] - 1]
+    runs = shard_runs(runs, shard)
     done = {f.stem: _status_of(f) for f in results.glob("*.parquet")}
     todo = [r for r in runs if done.get(r.run_id) is None or (retry_failed and done[r.run_id] != "ok")]
     if artifacts is None:

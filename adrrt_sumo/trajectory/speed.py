@@ -11,7 +11,7 @@ import numpy as np
 import shapely
 
 from adrrt_sumo.network.lane_graph import LaneGraph
-from adrrt_sumo.obstacles.obstacle_set import ObstacleSet, VehicleState
+from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
 from adrrt_sumo.geometry import segments_distance
 from adrrt_sumo.trajectory.path import LanePath
 
@@ -174,20 +174,25 @@ class LongitudinalController:
         v_curve = np.sqrt(self.max_lat_accel_mps2 / np.maximum(k, 1e-9))
         return float(np.min(np.sqrt(v_curve ** 2 + 2 * b * d)))
 
+    def next_stop_line(self, stop_lines, s_route_m: float):
+        """(the next of the ``StopLine``s, in route order, that the ego's front has not passed by more than
+        half a metre, the distance from its front to it), or None."""
+        for stop in stop_lines:
+            dist = stop.s_m - s_route_m - self.length_m / 2
+            if dist >= -0.5:
+                return stop, dist
+        return None
+
     def red_light_gap(self, stop_lines, obstacles: ObstacleSet, s_route_m: float, speed_mps: float) -> float | None:
         """Distance from the ego's front to the next stop line (``StopLine``s in route order) whose light
         says stop (red, or amber when the ego can still stop comfortably), else None."""
-        half = self.length_m / 2
-        for stop in stop_lines:
-            dist = stop.s_m - s_route_m - half
-            if dist < -0.5:
-                continue
-            if dist > self.p.light_range_m:
-                return None
-            c = obstacles.signal(stop.tls_id, stop.link_index)
-            if c in "rRu" or (c in "yY" and dist > speed_mps * speed_mps / (2 * self.comfort_decel_mps2)):
-                return max(dist, 0.0)
+        nxt = self.next_stop_line(stop_lines, s_route_m)
+        if nxt is None or nxt[1] > self.p.light_range_m:
             return None
+        stop, dist = nxt
+        c = obstacles.signal(stop.tls_id, stop.link_index)
+        if c in "rRu" or (c in "yY" and dist > speed_mps * speed_mps / (2 * self.comfort_decel_mps2)):
+            return max(dist, 0.0)
         return None
 
     def accel(self, path: LanePath, s_m: float, speed_mps: float, v_limit_mps: float, leaders: list[Leader],
