@@ -240,9 +240,8 @@ class ADRRTStar(SamplingPlanner):
         if improved:
             self._solved = True
             self._c_best = best_cost
-            node, _ = kt.best_goal(tree.arrays, *self._problem.goal)
-            path = tree.path_to(int(node))
-            self._best_path = np.vstack([path, self._problem.goal])
+            node, _ = self._best_goal(tree)
+            self._best_path = self._goal_path(tree, node, self._problem)
             if p.prune:
                 removed = kt.prune_tree(tree.arrays, self._problem.goal[0], self._problem.goal[1], best_cost)
                 if removed:

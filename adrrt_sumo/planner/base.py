@@ -10,6 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from adrrt_sumo.planner.kernels import dubins as kd
+from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels.tree import best_goal, extend_tree
 from adrrt_sumo.planner.collision import CollisionChecker
 from adrrt_sumo.planner.problem import PlanningProblem
@@ -31,11 +33,24 @@ class CoreParams:
 
     step_m: Steer's delta_q (None: 1/40 of the map's larger side). gamma_factor: multiple of the
     near-radius bound (> 1 keeps asymptotic optimality). goal_bias: share of samples at the goal point.
+    For problems with a turning radius (Dubins steering): ``chord_tol_m``, how far an arc may leave the
+    chords it is checked (and returned) as; ``goal_radius_turns``, the distance from the goal, in turning
+    radii, within which a node tries a curve to the goal pose; ``step_turns``, Steer's step in turning
+    radii when that is longer than ``step_m`` (a curve much shorter than its radius can barely turn:
+    almost every sample would need a loop); ``max_detour_turns``, how much longer than its chord (in
+    turning radii) a curve may be and still be tried (longer ones are loops); a sample's heading is the guide's (the
+    problem's guide, else the straight line from start to goal) at the sample's projection on it, plus
+    a normal jitter of ``heading_jitter_rad``, and the goal's own heading for goal-bias samples.
     """
 
     step_m: float | None = None
     gamma_factor: float = 1.1
     goal_bias: float = 0.05
+    chord_tol_m: float = 0.01
+    goal_radius_turns: float = 2.0
+    step_turns: float = 2.0
+    max_detour_turns: float = math.pi
+    heading_jitter_rad: float = 0.1
 
 
 class SamplingPlanner(ABC):
@@ -63,6 +78,46 @@ class SamplingPlanner(ABC):
     def _extras(self) -> dict:
         return {}
 
+    def _steering(self, problem: PlanningProblem) -> dict:
+        if not self._kinematic:
+            return {}
+        out = {"steering": f"Dubins curves of radius {problem.min_turn_radius_m:g} m, chords within "
+                           f"{self.core.chord_tol_m:g} m", "chord_step_m": self._chord_m}
+        if getattr(self, "_poses", None) is not None:
+            out["poses"] = self._poses  # the path's tree nodes and the goal: (k, 3) x, y, heading
+        return out
+
+    def _sample_headings(self, rng: np.random.Generator, pts: np.ndarray, goal_mask: np.ndarray) -> np.ndarray:
+        """Poses (k, 3) for samples ``pts`` (see ``CoreParams``)."""
+        s = kg.project_polyline(self._hguide, self._hcum, np.ascontiguousarray(pts))[0]
+        seg = np.clip(np.searchsorted(self._hcum, s, side="right") - 1, 0, len(self._hheading) - 1)
+        h = self._hheading[seg]
+        if self.core.heading_jitter_rad > 0:
+            h = h + rng.normal(0.0, self.core.heading_jitter_rad, len(h))
+        h[goal_mask] = self._goal_heading
+        return np.column_stack([pts, h])
+
+    def _best_goal(self, tree: Tree) -> tuple[int, float]:
+        """(node, cost to the goal) of the cheapest path in the tree, or (-1, inf)."""
+        if self._kinematic:
+            node, cost = kd.best_goal_dubins(tree.arrays, tree.goal_len)
+        else:
+            node, cost = best_goal(tree.arrays, *self._goal)
+        return int(node), float(cost)
+
+    def _goal_path(self, tree: Tree, node: int, problem: PlanningProblem) -> np.ndarray:
+        """The path (n, 2) from the root through ``node`` to the exact goal: the tree's segments, or for
+        Dubins steering the chord points of its curves."""
+        if self._kinematic:
+            poses = np.vstack([tree.path_to(node, with_heading=True),
+                               [[*problem.goal, problem.goal_heading_rad]]])
+            self._poses = poses
+            return kd.path_points(np.ascontiguousarray(poses), problem.min_turn_radius_m, self._chord_m)[:, :2]
+        path = tree.path_to(node)
+        if math.dist(path[-1], problem.goal) > 0:
+            path = np.vstack([path, problem.goal])
+        return path
+
     # the loop -------------------------------------------------------------------------------------------
     def solve(self, problem: PlanningProblem, checker: CollisionChecker,
               termination: Termination | None = None, seed: int = 0) -> PlanResult:
@@ -79,6 +134,22 @@ class SamplingPlanner(ABC):
         tol = problem.goal_tolerance_m
         cd = checker.kernel_data()
         tree = Tree(np.asarray(problem.start, dtype=float), problem.bounds, cell_m=step, capacity=4096)
+        self._kinematic = problem.kinematic
+        self._poses = None
+        self._goal = (gx, gy)
+        if self._kinematic:
+            rho = float(problem.min_turn_radius_m)
+            tree.TH[0] = problem.start_heading_rad
+            self._chord_m = float(kd.chord_step(rho, self.core.chord_tol_m))
+            goal_radius = max(tol, self.core.goal_radius_turns * rho)
+            kin_step = max(step, self.core.step_turns * rho)
+            self._goal_heading = float(problem.goal_heading_rad)
+            g = np.asarray(problem.guide if problem.guide is not None else (problem.start, problem.goal), dtype=float)
+            keep = np.concatenate([[True], np.hypot(*np.diff(g, axis=0).T) > 1e-9])
+            g = g[keep] if keep.sum() >= 2 else np.array([problem.start, problem.goal], dtype=float)
+            self._hguide = np.ascontiguousarray(g)
+            self._hcum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(g, axis=0).T))])
+            self._hheading = np.arctan2(*np.diff(g, axis=0)[:, ::-1].T)
         self._begin(problem, checker, rng, step)
         best_node, best_cost = -1, math.inf
         trace: list[tuple[float, float]] = []
@@ -110,14 +181,20 @@ class SamplingPlanner(ABC):
                 k = min(k, term.samples_after_first - (samples_done - samples_at_first))
             k = max(1, min(k, term.max_nodes - tree.n_alive))
             samples = self._draw(rng, k)
-            if self.core.goal_bias > 0:
-                goal_mask = rng.random(k) < self.core.goal_bias
-                samples[goal_mask] = (gx, gy)
+            goal_mask = rng.random(k) < self.core.goal_bias if self.core.goal_bias > 0 else np.zeros(k, bool)
+            samples[goal_mask] = (gx, gy)
+            if self._kinematic:
+                samples = self._sample_headings(rng, samples, goal_mask)
             samples = np.ascontiguousarray(samples)
             tree.ensure_capacity(k + 1)
-            extend_tree(tree.arrays, cd, samples, step, gamma, gx, gy, tol, accepted[:k])
+            if self._kinematic:
+                kd.extend_tree_dubins(tree.arrays, tree.TH, tree.goal_len, cd, samples, kin_step, gamma, rho,
+                                      self._chord_m, gx, gy, problem.goal_heading_rad, goal_radius,
+                                      self.core.max_detour_turns * rho, accepted[:k])
+            else:
+                extend_tree(tree.arrays, cd, samples, step, gamma, gx, gy, tol, accepted[:k])
             samples_done += k
-            node, cost = best_goal(tree.arrays, gx, gy)
+            node, cost = self._best_goal(tree)
             improved = node >= 0 and cost < best_cost - 1e-12
             if improved:
                 best_node, best_cost = int(node), float(cost)
@@ -134,11 +211,9 @@ class SamplingPlanner(ABC):
             batch = min(256, batch * 2) if time_first is not None or samples_done > 512 else 32
         elapsed = time.perf_counter() - t0
         if best_node >= 0:
-            best_node, best_cost = (int(v) if i == 0 else float(v) for i, v in enumerate(best_goal(tree.arrays, gx, gy)))
+            best_node, best_cost = self._best_goal(tree)
         if best_node >= 0:
-            path = tree.path_to(best_node)
-            if math.dist(path[-1], (gx, gy)) > 0:
-                path = np.vstack([path, [gx, gy]])
+            path = self._goal_path(tree, best_node, problem)
             status = PlanStatus.SOLVED
         else:
             path = np.zeros((0, 2))
@@ -146,5 +221,5 @@ class SamplingPlanner(ABC):
         return PlanResult(
             planner=self.name, status=status, path=path, cost_m=best_cost, nodes=tree.n_alive,
             samples=samples_done, time_to_first_s=time_first, elapsed_s=elapsed, cost_trace=tuple(trace),
-            seed=seed, tree=tree.snapshot(), extras=self._extras(), stopped_by=stopped_by,
+            seed=seed, tree=tree.snapshot(), extras=self._extras() | self._steering(problem), stopped_by=stopped_by,
         )

@@ -13,8 +13,15 @@ JSON format
       "goal_tolerance_m": 2.0,                     # optional, default 2: how near a tree node must come
       "guide": [[x, y], ...],                      # optional global path (e.g. the route's reference path)
       "drivable": [[x, y], ...],                   # optional outer ring of the drivable area
-      "name": "S1"                                 # optional
+      "name": "S1",                                # optional
+      "min_turn_radius_m": 5.0,                    # optional: plan curves of at least this radius
+      "start_heading_rad": 0.0,                    # with min_turn_radius_m: headings (CCW from east)
+      "goal_heading_rad": 1.57
     }
+
+Without ``min_turn_radius_m`` a problem is a point robot's (a path is a polyline, as in the paper's
+Table I); with it, planners connect poses by curves of bounded curvature (Dubins curves) that leave the
+start at ``start_heading_rad`` and reach the goal at ``goal_heading_rad``.
 
 Obstacles are grown by ``robot_radius_m`` with mitred corners (a box grows into a box), which contains the
 exact Minkowski sum with the robot's disc; the grown polygons are *the* obstacles for every planner, the
@@ -104,6 +111,9 @@ class PlanningProblem:
     guide: tuple[tuple[float, float], ...] | None = None
     drivable: tuple[tuple[float, float], ...] | None = None
     name: str = ""
+    min_turn_radius_m: float | None = None
+    start_heading_rad: float | None = None
+    goal_heading_rad: float | None = None
     _grown: tuple[shapely.Polygon, ...] = field(default=(), repr=False)
 
     @classmethod
@@ -120,6 +130,9 @@ class PlanningProblem:
         drivable=None,
         name: str = "",
         check_ends: bool = True,
+        min_turn_radius_m: float | None = None,
+        start_heading_rad: float | None = None,
+        goal_heading_rad: float | None = None,
     ) -> PlanningProblem:
         """Validate and build. Raises ``InvalidProblem`` naming the bad value; with ``check_ends=False``
         start and goal may lie outside the free space (see ``ends_free`` and ``with_goal``)."""
@@ -163,7 +176,23 @@ class PlanningProblem:
             dpoly = shapely.Polygon(dr)
             if not dpoly.is_valid or dpoly.area <= 0:
                 raise InvalidProblem(f"drivable area is not a simple polygon: {explain_validity(dpoly)}")
-        problem = cls(b, s, g, tuple(polys), radius, tol, gd, dr, str(name), tuple(grown))
+        turn = None
+        heads = [None, None]
+        if min_turn_radius_m is not None:
+            turn = _number(min_turn_radius_m, "min_turn_radius_m")
+            if not (math.isfinite(turn) and turn > 0):
+                raise InvalidProblem(f"min_turn_radius_m must be finite and > 0, got {min_turn_radius_m!r}")
+            for i, (what, v) in enumerate((("start_heading_rad", start_heading_rad),
+                                           ("goal_heading_rad", goal_heading_rad))):
+                if v is None:
+                    raise InvalidProblem(f"{what} is needed with min_turn_radius_m")
+                heads[i] = _number(v, what)
+                if not math.isfinite(heads[i]):
+                    raise InvalidProblem(f"{what} must be finite, got {v!r}")
+        elif start_heading_rad is not None or goal_heading_rad is not None:
+            raise InvalidProblem("start_heading_rad and goal_heading_rad need min_turn_radius_m")
+        problem = cls(b, s, g, tuple(polys), radius, tol, gd, dr, str(name), turn, heads[0], heads[1],
+                      tuple(grown))
         if check_ends:
             problem._check_free("start", s)
             problem._check_free("goal", g)
@@ -174,12 +203,13 @@ class PlanningProblem:
             where = "outside the bounds or drivable area" if not self.point_in_space(p) else "inside an obstacle"
             raise InvalidProblem(f"{what} {list(p)} is {where}")
 
-    def with_goal(self, goal, guide=None) -> PlanningProblem:
-        """The same problem towards another goal (and guide); the obstacles are not grown again.
-        Raises ``InvalidProblem`` when the goal is not free."""
+    def with_goal(self, goal, guide=None, goal_heading_rad: float | None = None) -> PlanningProblem:
+        """The same problem towards another goal (and guide, and goal heading); the obstacles are not
+        grown again. Raises ``InvalidProblem`` when the goal is not free."""
         g = _point(goal, "goal")
         gd = _ring(guide, "guide", 2) if guide is not None else None
-        problem = replace(self, goal=g, guide=gd)
+        heading = self.goal_heading_rad if goal_heading_rad is None else float(goal_heading_rad)
+        problem = replace(self, goal=g, guide=gd, goal_heading_rad=heading)
         for name in ("space", "free_space", "free_area_m2"):  # they do not depend on the goal
             if name in self.__dict__:
                 problem.__dict__[name] = self.__dict__[name]
@@ -219,6 +249,11 @@ class PlanningProblem:
         return self.point_in_space(p) and not any(shapely.intersects(g, pt) for g in self._grown)
 
     @property
+    def kinematic(self) -> bool:
+        """Whether paths must be curves of bounded curvature between headed poses."""
+        return self.min_turn_radius_m is not None
+
+    @property
     def straight_line_m(self) -> float:
         return math.dist(self.start, self.goal)
 
@@ -231,7 +266,7 @@ def problem_from_dict(data: Any, source: str = "problem") -> PlanningProblem:
     if missing:
         raise ProblemFileError(f"{source}: missing key(s) {', '.join(missing)}")
     known = {"bounds", "start", "goal", "obstacles", "robot_radius_m", "goal_tolerance_m", "guide", "drivable",
-             "name"}
+             "name", "min_turn_radius_m", "start_heading_rad", "goal_heading_rad"}
     unknown = sorted(set(data) - known)
     if unknown:
         raise ProblemFileError(f"{source}: unknown key(s) {', '.join(unknown)}")
@@ -244,6 +279,8 @@ def problem_from_dict(data: Any, source: str = "problem") -> PlanningProblem:
             robot_radius_m=data.get("robot_radius_m", 0.0), goal_tolerance_m=data.get("goal_tolerance_m",
                                                                                      DEFAULT_GOAL_TOLERANCE_M),
             guide=data.get("guide"), drivable=data.get("drivable"), name=data.get("name", ""),
+            min_turn_radius_m=data.get("min_turn_radius_m"), start_heading_rad=data.get("start_heading_rad"),
+            goal_heading_rad=data.get("goal_heading_rad"),
         )
     except InvalidProblem as exc:
         raise InvalidProblem(f"{source}: {exc.message}") from None
@@ -263,6 +300,9 @@ def problem_to_dict(problem: PlanningProblem) -> dict[str, Any]:
         out["guide"] = [list(p) for p in problem.guide]
     if problem.drivable is not None:
         out["drivable"] = [list(p) for p in problem.drivable]
+    if problem.kinematic:
+        out.update(min_turn_radius_m=problem.min_turn_radius_m, start_heading_rad=problem.start_heading_rad,
+                   goal_heading_rad=problem.goal_heading_rad)
     return out
 
 

@@ -50,6 +50,8 @@ class Tree:
         self.cell_next = np.full(capacity, -1, dtype=np.int64)
         self.goal_ids = np.zeros(capacity, dtype=np.int64)
         self.stack = np.zeros(capacity, dtype=np.int64)
+        self.TH = np.zeros(capacity)  # headings (rad), used by curvature-bounded steering only
+        self.goal_len = np.full(capacity, np.inf)  # each goal-list node's curve to the goal pose (m)
 
     def ensure_capacity(self, extra: int) -> None:
         n = int(self._meta[0])
@@ -57,11 +59,11 @@ class Tree:
         if n + extra <= cap:
             return
         new_cap = max(2 * cap, n + extra)
-        old = (self.X, self.parent, self.cost, self.alive, self.first_child, self.next_sibling, self.cell_next,
-               self.goal_ids)
+        names = ("X", "parent", "cost", "alive", "first_child", "next_sibling", "cell_next", "goal_ids", "TH",
+                 "goal_len")
+        old = [getattr(self, n) for n in names]
         self._alloc(new_cap)
-        for dst, src in zip((self.X, self.parent, self.cost, self.alive, self.first_child, self.next_sibling,
-                             self.cell_next, self.goal_ids), old):
+        for dst, src in zip((getattr(self, n) for n in names), old):
             dst[: len(src)] = src
 
     @property
@@ -79,10 +81,11 @@ class Tree:
     def n_alive(self) -> int:
         return int(self._meta[1])
 
-    def path_to(self, node: int) -> np.ndarray:
+    def path_to(self, node: int, with_heading: bool = False) -> np.ndarray:
+        """The nodes from the root to ``node``: (k, 2) positions, or (k, 3) poses ``with_heading``."""
         out = []
         while node >= 0:
-            out.append(self.X[node].copy())
+            out.append((*self.X[node], self.TH[node]) if with_heading else self.X[node].copy())
             node = int(self.parent[node])
         return np.array(out[::-1])
 

@@ -50,5 +50,9 @@ def warm_up() -> None:
     kg.polyline_points(np.zeros((2, 2)), 0, samples, np.arange(4.0), np.array([0.5, 2.5]))
     problem = PlanningProblem.create((0, 0, 20, 10), (1, 5), (19, 5), [[(8, 2), (12, 2), (12, 8), (8, 8)]])
     small = PolygonCollisionChecker.for_problem(problem)
-    for planner in (ADRRTStar(), RRTStar()):
-        planner.solve(problem, small, Termination(time_budget_s=1.0, max_samples=600))
+    kinematic = PlanningProblem.create((0, 0, 20, 10), (1, 5), (19, 5), [[(8, 2), (12, 2), (12, 4), (8, 4)]],
+                                       min_turn_radius_m=2.0, start_heading_rad=0.0, goal_heading_rad=0.0)
+    for p in (problem, kinematic):
+        small = PolygonCollisionChecker.for_problem(p)
+        for planner in (ADRRTStar(), RRTStar()):
+            planner.solve(p, small, Termination(time_budget_s=5.0, max_samples=600))
