@@ -11,7 +11,6 @@ import subprocess
 import sys
 import textwrap
 import time
-from pathlib import Path
 
 import pytest
 
@@ -157,7 +156,7 @@ def test_real_scheduler_and_workers_that_cannot_see_the_client_folders(tmp_path)
     client_dir, store, sched = tmp_path / "client", tmp_path / "store", tmp_path / "sched"
     for d in (client_dir, store, sched):
         d.mkdir()
-    sweep = write_sweep(client_dir, densities=(0.0, 10.0, 20.0), seeds=2, planners=("sumo",))
+    write_sweep(client_dir, densities=(0.0, 10.0, 20.0), seeds=2, planners=("sumo",))
     scheduler_file = sched / "scheduler.json"
     procs = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--scheduler-file",
                                str(scheduler_file), "--port", "0", "--no-dashboard"], cwd=sched,

@@ -10,11 +10,11 @@ import textwrap
 
 import numpy as np
 import pytest
-import shapely
 
 from adrrt_sumo.maneuver.corridor import RouteCorridor
 from adrrt_sumo.maneuver.local_problem import NoLocalProblem, build_local_problem
 from adrrt_sumo.maneuver.target import choose_target, local_guide
+from adrrt_sumo.metrics.driven import driven_metrics
 from adrrt_sumo.metrics.recorder import RunRecorder
 from adrrt_sumo.metrics.safety import gap_and_ttc
 from adrrt_sumo.metrics.summary import RunSummary
@@ -26,7 +26,7 @@ from adrrt_sumo.route.route import plan_route
 from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.sim.ego import centre_to_sumo, sumo_to_centre
 from adrrt_sumo.sumo_home import sumo_binary, sumo_environ
-from adrrt_sumo.trajectory.follow import PathFollower
+from adrrt_sumo.trajectory.track import PathTracker, TrackerParams
 from adrrt_sumo.trajectory.path import LanePath
 from adrrt_sumo.trajectory.speed import IDM, LongitudinalController
 from adrrt_sumo.trajectory.stitch import stitch
@@ -162,16 +162,58 @@ def test_gap_and_ttc_on_boxes_that_touch_and_that_open():
     assert gap_and_ttc(0.0, 10.0, 4.0, opening) == (16.0, math.inf)
 
 
-def test_follower_advances_within_its_limits():
-    f = PathFollower(LanePath.from_points([[0.0, 0.0], [10.0, 0.0]]), 0.0, 5.0)
-    f.advance(100.0, 0.1, 6.0)
-    assert f.speed_mps == 6.0 and f.accel_mps2 == pytest.approx(10.0) and f.s_m == pytest.approx(0.6)
-    for _ in range(100):
+def test_tracker_speed_keeps_its_limits_and_jerk_bound():
+    p = TrackerParams(max_jerk_mps3=4.0)
+    f = PathTracker(LanePath.from_points([[0.0, 0.0], [10.0, 0.0]]), (0.0, 0.0, 0.0), 5.0, p)
+    accels = []
+    for _ in range(20):
+        f.advance(100.0, 0.1, 6.0)
+        accels.append(f.accel_mps2)
+    assert f.speed_mps == 6.0
+    rising = np.diff([0.0, *accels])[:5]  # before the speed cap cuts the acceleration
+    assert rising == pytest.approx([0.4] * 5)  # the jerk bound, never a jump to the asked 100 m/s2
+    for _ in range(200):
         f.advance(-1.0, 0.1, 6.0)
     assert f.speed_mps == 0.0
     # past the path's end (the destination, reached at speed) it drives straight on, never stops short
-    x, y, h = f.pose()
-    assert f.s_m > f.path.length_m and x == pytest.approx(f.s_m) and y == pytest.approx(0.0) and h == 0.0
+    g = PathTracker(LanePath.from_points([[0.0, 0.0], [10.0, 0.0]]), (0.0, 0.0, 0.0), 8.0, p)
+    for _ in range(30):
+        g.advance(0.0, 0.1, 8.0)
+    x, y, h = g.pose()
+    assert x == pytest.approx(24.0) and abs(y) < 1e-9 and h == 0.0
+
+
+@pytest.mark.parametrize("corner_deg", [30, 90, 135])
+def test_tracker_poses_never_turn_tighter_than_the_ego_can(corner_deg):
+    """A path with a kink (no car can drive it): the written poses turn at 1 / min_turn_radius_m at most,
+    the heading never jumps, and the ego ends back on the path."""
+    a = math.radians(corner_deg)
+    path = LanePath.from_points([[0.0, 0.0], [30.0, 0.0], [30.0 + 60 * math.cos(a), 60 * math.sin(a)]])
+    p = TrackerParams(min_turn_radius_m=5.0, max_lat_accel_mps2=2.5)
+    f = PathTracker(path, (0.0, 0.0, 0.0), 3.0, p)
+    poses = [f.pose()]
+    for _ in range(240):  # 72 m: 42 m past the corner, before the path's end
+        f.advance(0.0, 0.1, 3.0)
+        poses.append(f.pose())
+    t = np.arange(len(poses)) * 0.1
+    x, y, h = np.array(poses).T
+    m = driven_metrics(t, x, y, h)
+    assert m.max_curvature_per_m <= 1 / 5.0 * 1.001  # measured on chords: an arc reads a hair sharper
+    assert np.abs(np.diff(np.unwrap(h))).max() <= 3.0 * 0.1 / 5.0 * 1.01  # v dt / R per step
+    assert abs(f.lateral_error_m) < 0.05 and 40.0 < f.s_m < path.length_m
+
+
+def test_tracker_closes_an_offset_without_exceeding_the_lateral_bound():
+    path = LanePath.from_points([[0.0, 0.0], [200.0, 0.0]])
+    f = PathTracker(path, (0.0, 1.5, 0.2), 10.0, TrackerParams(max_lat_accel_mps2=2.5))
+    poses = [f.pose()]
+    for _ in range(120):
+        f.advance(0.0, 0.1, 10.0)
+        poses.append(f.pose())
+    x, y, h = np.array(poses).T
+    m = driven_metrics(np.arange(len(poses)) * 0.1, x, y, h)
+    assert m.max_lat_accel_mps2 <= 2.5 * 1.01
+    assert abs(f.lateral_error_m) < 0.05
 
 
 # the SUMO boundary --------------------------------------------------------------------------------------------

@@ -52,14 +52,18 @@ class NoLocalProblem(AdrrtError):
 
 def build_local_problem(start_pose: tuple[float, float, float], guide: np.ndarray, obstacles: ObstacleSet,
                         lane_graph: LaneGraph, ego_length_m: float, ego_width_m: float,
-                        params: LocalProblemParams = LocalProblemParams()) -> PlanningProblem:
-    """The problem from ``start_pose`` (x, y, heading rad) to ``guide[-1]`` along ``guide``; raises
-    ``NoLocalProblem``."""
+                        params: LocalProblemParams = LocalProblemParams(),
+                        min_turn_radius_m: float | None = None,
+                        route_s_m: tuple[float, float] | None = None) -> PlanningProblem:
+    """The problem from ``start_pose`` (x, y, heading rad) to ``guide[-1]`` along ``guide``; with
+    ``min_turn_radius_m``, paths must be curves of that radius or wider that leave at the start's
+    heading and arrive along the guide's last segment; with ``route_s_m`` (from, to), the drivable area
+    is the route's over that stretch only. Raises ``NoLocalProblem``."""
     sx, sy, sh = start_pose
     span = np.vstack([guide, [[sx, sy]]])
     xmin, ymin = span.min(axis=0) - params.margin_m
     xmax, ymax = span.max(axis=0) + params.margin_m
-    area = obstacles.drivable.around(xmin, ymin, xmax, ymax)
+    area = obstacles.drivable.around(xmin, ymin, xmax, ymax, route_s_m)
     radius = ego_width_m / 2 + params.clearance_m
     region = max(getattr(area, "geoms", [area]), key=lambda g: g.area if g.contains(shapely.Point(sx, sy)) else -1.0)
     if region.is_empty or not isinstance(region, shapely.Polygon):
@@ -90,7 +94,10 @@ def build_local_problem(start_pose: tuple[float, float, float], guide: np.ndarra
     try:
         problem = PlanningProblem.create(bounds, (sx, sy), tuple(guide[-1]), polygons, robot_radius_m=radius,
                                          goal_tolerance_m=params.goal_tolerance_m, guide=[tuple(p) for p in guide],
-                                         drivable=drivable, check_ends=False)
+                                         drivable=drivable, check_ends=False, min_turn_radius_m=min_turn_radius_m,
+                                         start_heading_rad=sh if min_turn_radius_m else None,
+                                         goal_heading_rad=_heading(guide, len(guide) - 1) if min_turn_radius_m
+                                         else None)
     except InvalidProblem:
         raise NoLocalProblem("blocked_ends") from None
     if not problem.point_free(problem.start):
@@ -100,5 +107,12 @@ def build_local_problem(start_pose: tuple[float, float, float], guide: np.ndarra
     # the goal is taken: pull it back along the guide
     for back in range(len(guide) - 2, 0, -params.goal_backoff_points):
         if problem.point_free(tuple(guide[back])):
-            return problem.with_goal(tuple(guide[back]), [tuple(p) for p in guide[:back + 1]])
+            return problem.with_goal(tuple(guide[back]), [tuple(p) for p in guide[:back + 1]],
+                                     goal_heading_rad=_heading(guide, back) if min_turn_radius_m else None)
     raise NoLocalProblem("blocked_ends")
+
+
+def _heading(guide: np.ndarray, i: int) -> float:
+    """The guide's heading (rad) arriving at point ``i`` (leaving it, for the first point)."""
+    a, b = (guide[i - 1], guide[i]) if i > 0 else (guide[0], guide[1])
+    return math.atan2(b[1] - a[1], b[0] - a[0])

@@ -26,7 +26,9 @@ class TargetParams:
     ``slow_speed_floor_mps``). A pass shifts the reference one lane width sideways over
     ``pass_half_span_m`` either side of the leader with ramps of ``pass_ramp_m``, starting from the
     reference ``pass_lead_in_m`` before the leader; its lane is safe when no other vehicle's centre is
-    within ``pass_clearance_m`` of it. Without a pass the goal stays ``stop_short_m`` behind the leader.
+    within ``pass_clearance_m`` of it; a pass that cannot move back before the route's end stays in that
+    lane to the end (a vehicle arrives in any lane of its last edge, as in SUMO). Without a pass the
+    goal stays ``stop_short_m`` behind the leader.
     """
 
     leader_range_m: float = 60.0
@@ -84,14 +86,21 @@ def passing_path(corridor: RouteCorridor, obstacles: ObstacleSet, s_b: float, bl
     for side in (1, -1):
         if not corridor.has_lane(edge, idx + side):
             continue
-        pts = ref.offset(s_b - params.pass_half_span_m, s_b + params.pass_half_span_m, side * width, params.pass_ramp_m)
+        s_to = s_b + params.pass_half_span_m
+        to_end = s_to + params.pass_ramp_m + params.pass_run_out_m >= ref.length_m
+        if to_end:  # no room to move back before the destination: stay in that lane (any lane arrives)
+            s_to = ref.length_m + params.pass_ramp_m
+        pts = ref.offset(s_b - params.pass_half_span_m, s_to, side * width, params.pass_ramp_m)
         if len(pts) < 2 or not all(obstacles.drivable.contains(x, y) for x, y in pts[::4]):
             continue
         lane_line = shapely.LineString(pts)
         if any(v.id != blocker.id and lane_line.distance(shapely.Point(v.x_m, v.y_m)) < params.pass_clearance_m
                for v in obstacles.vehicles):
             continue
-        before = ref.piece(max(0.0, s_start), max(0.0, s_b - params.pass_lead_in_m))
+        lead_in = s_b - params.pass_lead_in_m
+        before = ref.piece(max(0.0, s_start), lead_in) if lead_in > s_start else np.zeros((0, 2))
+        if to_end:
+            return LanePath.from_points(resample(np.vstack([before, pts]), 1.0))
         after_s, _ = ref.local_coordinates(*pts[-1])
         after = ref.piece(after_s, min(after_s + params.pass_run_out_m, ref.length_m))
         return LanePath.from_points(resample(np.vstack([before, pts, after]), 1.0))
@@ -105,6 +114,12 @@ def choose_target(corridor: RouteCorridor, obstacles: ObstacleSet, s_start: floa
     ref = corridor.reference
     goal_s = min(s_start + lookahead_m, ref.length_m)
     blocker = slow_leader(corridor, obstacles.vehicles, s_start, params)
+    if blocker is None and goal_s >= ref.length_m:
+        # the destination is within reach: a vehicle standing on its last metres, even beside the ego, is
+        # passed into another lane of the last edge (one arrives in any lane)
+        near_end = ref.length_m - 2 * ego_length_m - params.stop_short_m
+        if near_end < s_start:
+            blocker = slow_leader(corridor, obstacles.vehicles, near_end, params)
     if blocker is not None:
         s_b, v_b = blocker
         passing = passing_path(corridor, obstacles, s_b, v_b, s_start, params)

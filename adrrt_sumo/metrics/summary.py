@@ -53,6 +53,12 @@ class RunSummary:
     max_decel_mps2: float | None = None
     p95_abs_jerk_mps3: float | None = None
     max_abs_jerk_mps3: float | None = None
+    # our planners: the route's stretches that turn tighter than the ego's minimum radius (said at the
+    # start; the ego drives them at its radius, off the lane's centre), and the tracker's largest offset
+    # from the path it followed
+    tight_turns_on_route: int = 0
+    tightest_route_radius_m: float | None = None
+    max_tracking_error_m: float | None = None
     sim_time_s: float = 0.0
     wall_time_s: float = 0.0
     steps: int = 0

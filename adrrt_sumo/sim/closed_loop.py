@@ -6,7 +6,7 @@ Each step (``step_length_s``), for our planners::
     -> when due (``replan_hz``) or blocked: target (maneuver.target) -> local problem
        (maneuver.local_problem) -> plan (planner.api) -> smooth (trajectory.smooth) -> stitch
        (trajectory.stitch)
-    -> speed (trajectory.speed) -> advance (trajectory.follow) -> write back (sim.ego) -> record
+    -> speed (trajectory.speed) -> track (trajectory.track) -> write back (sim.ego) -> record
        (metrics.recorder)
 
 With ``driver="sumo"`` SUMO's own driver models drive the ego (the baseline) and the loop only records.
@@ -49,15 +49,19 @@ from adrrt_sumo.sim.routes_xml import write_scripted_routes
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.sim.traffic import generate_background_traffic
 from adrrt_sumo.sim.traffic_view import LiveTraffic
-from adrrt_sumo.trajectory.follow import PathFollower
+from adrrt_sumo.trajectory.track import PathTracker, TrackerParams
 from adrrt_sumo.trajectory.path import LanePath
-from adrrt_sumo.trajectory.smooth import smooth_polyline
+from adrrt_sumo.trajectory.smooth import shorten_curves, smooth_polyline
 from adrrt_sumo.trajectory.speed import LongitudinalController
 from adrrt_sumo.trajectory.stitch import stitch
 
 __all__ = ["RunSummary", "prepare_run", "run_scenario", "EGO_ID", "LoopParams", "RUN_OUTPUTS"]
 
 log = logging.getLogger(__name__)
+
+PLAN_RADIUS_LANE_SHARE = 0.8  # a plan may turn this much tighter than the guide's sharpest curve
+TIGHT_TURN_FACTOR = 1.05  # a route stretch is said to be too tight beyond this share of 1 / min_turn_radius_m
+TOO_SHARP_TOLERANCE = 1.02  # a plan's curvature may exceed 1 / min_turn_radius_m by this factor (sampling)
 
 # the files a run writes into its folder (an earlier run's are replaced only when asked)
 RUN_OUTPUTS = ("summary.json", "trajectory.csv", "fcd.xml", "path.png", "scripted.rou.xml", "background.rou.xml",
@@ -74,8 +78,10 @@ class LoopParams:
     ``blocking_margin_m``. The ego is stuck when its route progress (measured on its positions, not on the
 speed the loop reports) grew by less than ``stall_progress_m`` in ``stall_s``; a light phase longer than
 ``long_phase_s`` on the route is said at the start. It has arrived within
-    ``arrival_m`` of the reference's end (``missing_slack_m`` when SUMO removed it). Plans get ``cell_m``
-    checker cells and stop ``samples_after_first`` samples after their first solution.
+    ``arrival_m`` of the reference's end with its front (in any lane, as SUMO arrives) (``missing_slack_m`` when SUMO removed it). Plans get ``cell_m``
+    checker cells and stop ``samples_after_first`` samples after their first solution; their turning radius
+    allows for the speed ``plan_speed_margin_s`` of full acceleration from now, and their drivable area
+    is the route's from ``drivable_behind_m`` behind the start to ``drivable_ahead_m`` past the lookahead.
     """
 
     stitch_time_s: float = 0.3
@@ -92,6 +98,9 @@ speed the loop reports) grew by less than ``stall_progress_m`` in ``stall_s``; a
     arrival_m: float = 1.0
     missing_slack_m: float = 5.0
     cell_m: float = 2.0
+    plan_speed_margin_s: float = 1.0
+    drivable_behind_m: float = 20.0
+    drivable_ahead_m: float = 30.0
     samples_after_first: int = 400
     seed_stride: int = 100003
 
@@ -228,7 +237,8 @@ class ClosedLoop:
                                             max_lat_accel_mps2=sc.ego.max_lat_accel_mps2, lane_graph=self.lg)
         self.problem_params = LocalProblemParams(prediction_horizon_s=sc.planner.prediction_horizon_s)
         self.plans = driver != SUMO_DRIVER
-        self.drivable = DrivableArea(self.lg, self.route.edges) if self.plans else None
+        self.drivable = DrivableArea(self.lg, self.route.edges, self.corridor.junction_entries_m) \
+            if self.plans else None
         self._s_route = 0.0
         self._last_plan = -math.inf
         if self.plans:
@@ -243,6 +253,8 @@ class ClosedLoop:
             depart_s, traffic, follower = self._depart()
             mark_t, mark_s = depart_s, self._s_route  # the last time the ego made progress on its route
             self._say_long_lights()
+            if self.plans:
+                self._say_tight_turns()
             clock = rec.clock
             while True:
                 clock.lap("other")
@@ -282,7 +294,7 @@ class ClosedLoop:
                 now = rec.summary.sim_time_s
             rec.finish(now)
 
-    def _depart(self) -> tuple[float, LiveTraffic, PathFollower | None]:
+    def _depart(self) -> tuple[float, LiveTraffic, PathTracker | None]:
         """Step until the ego is in the network; then perception starts and, for our planners, control
         is taken from SUMO."""
         while True:
@@ -298,17 +310,43 @@ class ClosedLoop:
         follower = None
         if self.plans:
             self.ego.take_control()
-            cx, cy, _ = self.ego.centre_pose()
-            s0, _ = self.ref.local_coordinates(cx, cy)
-            follower = PathFollower(self.ref, s0, self.ego.speed_mps())
+            e = self.sc.ego
+            follower = PathTracker(self.ref, self.ego.centre_pose(), self.ego.speed_mps(), TrackerParams(
+                min_turn_radius_m=e.min_turn_radius_m, max_lat_accel_mps2=e.max_lat_accel_mps2,
+                comfort_decel_mps2=e.comfort_decel_mps2), s_hint_m=0.0)
         return t, traffic, follower
 
     def _say_long_lights(self) -> None:
         """A light on the route that holds a phase for longer than ``long_phase_s`` is said now, not found
         out at the end."""
         tls = [s.tls_id for s in self.corridor.stop_lines]
+        by_light: dict[str, list[str]] = {}
         for light, k, duration, state in self.session.long_light_phases(tls, self.p.long_phase_s):
-            log.warning("traffic light %s on the route holds phase %d (%s) for %g s", light, k, state, duration)
+            by_light.setdefault(light, []).append(f"{k} ({state}) for {duration:g} s")
+        for light, phases in by_light.items():
+            log.warning("traffic light %s on the route holds phase%s %s", light, "s" if len(phases) > 1 else "",
+                        ", ".join(phases))
+
+    def _say_tight_turns(self) -> None:
+        """Stretches of the route tighter than the ego can turn are said now (and counted in the summary):
+        the tracker drives them at the ego's radius, a little off the lane's centre."""
+        ref, r_min = self.ref, self.sc.ego.min_turn_radius_m
+        tight = ref.curvature_per_m > TIGHT_TURN_FACTOR / r_min
+        starts = [i for i in range(len(tight)) if tight[i] and (i == 0 or not tight[i - 1])]
+        summary = self.rec.summary
+        summary.tight_turns_on_route = len(starts)
+        if not starts:
+            return
+        summary.tightest_route_radius_m = round(1.0 / float(ref.curvature_per_m.max()), 2)
+        for i in starts:
+            j = i
+            while j + 1 < len(tight) and tight[j + 1]:
+                j += 1
+            k = i + int(ref.curvature_per_m[i:j + 1].argmax())
+            edge, _ = self.corridor.lane_at(float(ref.s_m[k]))
+            log.warning("the route turns at radius %.1f m at %.0f m (near %s), tighter than the ego's %g m: the "
+                        "ego drives it at %g m, off the lane's centre", 1.0 / ref.curvature_per_m[k], ref.s_m[k],
+                        edge, r_min, r_min)
 
     def _waiting_at(self, obstacles: ObstacleSet, waited_s: float) -> str:
         """', waiting ... before traffic light X' when the next stop line ahead is close and its light says
@@ -325,7 +363,7 @@ class ClosedLoop:
         self.rec.summary.outcome, self.rec.summary.arrived = "arrived", True
         self.rec.summary.travel_time_s = round(t - depart_s, 3)
 
-    def _finish_missing(self, follower: PathFollower | None, t: float, depart_s: float) -> None:
+    def _finish_missing(self, follower: PathTracker | None, t: float, depart_s: float) -> None:
         slack = self.p.missing_slack_m
         if follower is None or follower.path.length_m - follower.s_m < slack or \
                 self.ref.local_coordinates(*follower.pose()[:2])[0] > self.ref.length_m - slack:
@@ -354,7 +392,7 @@ class ClosedLoop:
         return False
 
     # our ego ---------------------------------------------------------------------------------------------
-    def _ego_step(self, ego: PathFollower, obstacles: ObstacleSet, t: float) -> bool:
+    def _ego_step(self, ego: PathTracker, obstacles: ObstacleSet, t: float) -> bool:
         sc, rec, clock = self.sc, self.rec, self.rec.clock
         others = obstacles.vehicles
         cx, cy, ch = ego.pose()
@@ -378,6 +416,9 @@ class ClosedLoop:
         stop_gap = self.speed.red_light_gap(self.corridor.stop_lines, obstacles, s_route, ego.speed_mps)
         a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, gap, conflict, stop_gap)
         ego.advance(a, self.dt, sc.ego.max_speed_mps)
+        err = abs(ego.lateral_error_m)
+        if rec.summary.max_tracking_error_m is None or err > rec.summary.max_tracking_error_m:
+            rec.summary.max_tracking_error_m = round(err, 3)
         clock.lap("speed_control")
         # write-back
         nx, ny, nh = ego.pose()
@@ -390,9 +431,9 @@ class ClosedLoop:
                 speed_mps=round(ego.speed_mps, 3), accel_mps2=round(ego.accel_mps2, 3), route_s_m=round(s_route, 2),
                 edge=edge, lane_index=lane_index, gap_m=round(gap, 2) if math.isfinite(gap) else None,
                 ttc_s=round(ttc, 2) if math.isfinite(ttc) else None, replanned=planned)
-        return s_route >= self.ref.length_m - self.p.arrival_m
+        return s_route + sc.ego.length_m / 2 >= self.ref.length_m - self.p.arrival_m  # its front, as SUMO has it
 
-    def _replan_due(self, ego: PathFollower, others, t: float, cx: float, cy: float) -> bool:
+    def _replan_due(self, ego: PathTracker, others, t: float, cx: float, cy: float) -> bool:
         """At the fixed rate, or at once (but not twice in a step) when a moving vehicle touches the
         path just ahead."""
         p = self.p
@@ -408,7 +449,19 @@ class ClosedLoop:
                    if v.speed_mps > p.blocking_speed_mps and math.hypot(v.x_m - cx, v.y_m - cy) < p.blocking_radius_m)
 
     # planning --------------------------------------------------------------------------------------------
-    def _replan(self, ego: PathFollower, obstacles: ObstacleSet, s_route: float) -> None:
+    def _plan_radius(self, ego: PathTracker, s_start_m: float) -> float:
+        """The turning radius (m) a plan may use: the one at which the ego keeps its lateral acceleration
+        bound at the speed it may reach within ``plan_speed_margin_s`` (the plan starts ahead, and a
+        replan can come late), but no wider than the route's own sharpest curve over the plan's stretch
+        (the ego slows for that), and never below ``min_turn_radius_m``."""
+        e = self.sc.ego
+        v = min(ego.speed_mps + e.max_accel_mps2 * self.p.plan_speed_margin_s, e.max_speed_mps)
+        comfortable = v ** 2 / e.max_lat_accel_mps2
+        k_route = self.ref.max_curvature_between(s_start_m, s_start_m + self.sc.planner.lookahead_m + 10.0)
+        lane = 1.0 / k_route if k_route > 1e-9 else math.inf
+        return max(e.min_turn_radius_m, min(comfortable, PLAN_RADIUS_LANE_SHARE * lane))
+
+    def _replan(self, ego: PathTracker, obstacles: ObstacleSet, s_route: float) -> None:
         sc, ps, rec, p = self.sc, self.sc.planner, self.rec, self.p
         replan_no = rec.replan_started()
         s_stitch = ego.s_m + max(ego.speed_mps * p.stitch_time_s, p.stitch_min_m)
@@ -420,7 +473,10 @@ class ClosedLoop:
             return  # the goal is right ahead: keep the path
         try:
             problem = build_local_problem(start, guide, obstacles, self.lg, sc.ego.length_m, sc.ego.width_m,
-                                          self.problem_params)
+                                          self.problem_params,
+                                          min_turn_radius_m=self._plan_radius(ego, s_start),
+                                          route_s_m=(s_start - p.drivable_behind_m,
+                                                     s_start + ps.lookahead_m + p.drivable_ahead_m))
         except NoLocalProblem as exc:
             rec.replan_failed(exc.reason)
             return
@@ -434,9 +490,14 @@ class ClosedLoop:
             rec.replan_failed("no_solution")
             return
         rec.solved(result.cost_m)
-        smooth = smooth_polyline(result.path, checker, step_m=1.0)
+        # a curvature-bounded plan is driven as planned (a shortcut would cut its curves)
+        if problem.kinematic:
+            smooth = shorten_curves(result.extras["poses"], checker, problem.min_turn_radius_m,
+                                    result.extras["chord_step_m"])
+        else:
+            smooth = smooth_polyline(result.path, checker, step_m=1.0)
         bend = LanePath.from_points(smooth).curvature_per_m.max() if len(smooth) > 2 else 0.0
-        if bend > 1.0 / sc.ego.min_turn_radius_m:  # sharper than the ego can turn: keep the previous path
+        if bend > TOO_SHARP_TOLERANCE / sc.ego.min_turn_radius_m:  # sharper than the ego can turn: keep the old path
             rec.replan_failed("too_sharp")
             return
         ego.commit(stitch(ego.path, ego.s_m, s_stitch, smooth, problem.goal, target.path, self.ref))

@@ -59,7 +59,11 @@ def _print_summary(summary, out_dir, limits=None) -> None:
               f"{lat_limit}), min turn radius "
               f"{'straight' if s.min_turn_radius_m is None else f(s.min_turn_radius_m, 'm')}{radius_limit}, "
               f"accel {f(s.max_accel_mps2, 'm/s2')}, decel {f(s.max_decel_mps2, 'm/s2')}, "
-              f"jerk p95 {f(s.p95_abs_jerk_mps3, 'm/s3')}")
+              f"jerk p95 {f(s.p95_abs_jerk_mps3, 'm/s3')}"
+              + ("" if s.max_tracking_error_m is None else f", off its path by up to {s.max_tracking_error_m:.2f} m"))
+    if s.tight_turns_on_route:
+        print(f"{_count(s.tight_turns_on_route, 'turn')} on the route tighter than the ego can take (down to radius "
+              f"{s.tightest_route_radius_m:g} m): driven at the ego's radius, off the lane's centre")
     if s.replans:
         kept = ", ".join(f"{getattr(s, 'replans_' + key)} {label}" for key, label in (
             ("too_sharp", "too sharp to drive"), ("no_solution", "unsolved"), ("blocked_ends", "start/goal blocked"),

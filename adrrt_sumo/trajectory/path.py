@@ -206,7 +206,10 @@ class LanePath:
         """Points of the path shifted ``offset_m`` sideways (left positive) between two arc lengths,
         with smoothstep ramps of ``ramp_m`` at both ends, every ``step_m`` from ``s_from - ramp_m`` to
         ``s_to + ramp_m`` (clamped to the path)."""
-        s = np.arange(max(0.0, s_from - ramp_m), min(self.length_m, s_to + ramp_m), step_m)
+        end = min(self.length_m, s_to + ramp_m)
+        s = np.arange(max(0.0, s_from - ramp_m), end, step_m)
+        if len(s) and end - s[-1] > 1e-9:
+            s = np.append(s, end)
         pts = self.poses_at(s)
         w = np.clip(np.minimum((s - (s_from - ramp_m)) / ramp_m, ((s_to + ramp_m) - s) / ramp_m), 0, 1)
         w = w * w * (3 - 2 * w)

@@ -1,14 +1,16 @@
-"""From a planner's polyline to a drivable one: collision-free shortcuts, then rounded corners."""
+"""From a planner's path to a drivable one: a polyline gets collision-free shortcuts, then rounded
+corners; a path of Dubins curves gets shortcuts by Dubins curves (which keep its curvature bound)."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from adrrt_sumo.planner.collision import CollisionChecker
+from adrrt_sumo.planner.kernels import dubins as kd
 from adrrt_sumo.planner.smoothing import shortcut
 from adrrt_sumo.trajectory.path import chaikin, resample
 
-__all__ = ["smooth_polyline"]
+__all__ = ["smooth_polyline", "shorten_curves"]
 
 
 def smooth_polyline(path: np.ndarray, checker: CollisionChecker | None, step_m: float = 1.0) -> np.ndarray:
@@ -24,3 +26,14 @@ def smooth_polyline(path: np.ndarray, checker: CollisionChecker | None, step_m: 
         if not ok:
             return resample(p, step_m)
     return resample(smooth, step_m)
+
+
+def shorten_curves(poses: np.ndarray, checker: CollisionChecker, radius_m: float, chord_step_m: float,
+                   step_m: float = 1.0) -> np.ndarray:
+    """The points every ``step_m`` of a path of Dubins curves of ``radius_m`` through ``poses`` (k, 3:
+    x, y, heading), after greedy shortcuts by single free curves (``kernels.dubins.shortcut_poses``,
+    checked as chords ``chord_step_m`` apart, as the planner checks them)."""
+    p = np.ascontiguousarray(poses, dtype=float)
+    keep = kd.shortcut_poses(checker.kernel_data(), p, float(radius_m), float(chord_step_m))
+    pts = kd.path_points(np.ascontiguousarray(p[keep]), float(radius_m), float(chord_step_m))
+    return resample(pts[:, :2], step_m)

@@ -68,7 +68,9 @@ class SpeedParams:
     against each other vehicle's predicted region over ``conflict_horizon_s`` (at up to
     ``conflict_accel_mps2``). Lights: looked at within ``light_range_m``; the ego stops
     ``stop_before_m`` short of the line. Curves: looked at over the braking distance plus
-    ``curve_extra_m``.
+    ``curve_extra_m``; the deceleration that brings the speed down to each point's bound is applied
+    as such (IDM alone lets the speed overshoot a lower desired speed), planned to start
+    ``brake_onset_s`` late (the jerk bound ramps the braking up).
     """
 
     leader_behind_m: float = 2.0
@@ -82,6 +84,7 @@ class SpeedParams:
     light_range_m: float = 120.0
     stop_before_m: float = 1.0
     curve_extra_m: float = 15.0
+    brake_onset_s: float = 0.4
 
 
 class LongitudinalController:
@@ -174,6 +177,19 @@ class LongitudinalController:
         v_curve = np.sqrt(self.max_lat_accel_mps2 / np.maximum(k, 1e-9))
         return float(np.min(np.sqrt(v_curve ** 2 + 2 * b * d)))
 
+    def curve_decel(self, path: LanePath, s_m: float, speed_mps: float) -> float:
+        """The deceleration (m/s^2, <= 0) that brings the speed to the lateral-acceleration bound of every
+        point ahead by the time it is reached (0 when none needs braking)."""
+        v = speed_mps
+        reach = v ** 2 / (2 * self.comfort_decel_mps2) + self.p.curve_extra_m
+        m = (path.s_m >= s_m) & (path.s_m <= s_m + reach)
+        if not m.any():
+            return 0.0
+        k = np.maximum(path.curvature_per_m[m], path.driven_curvature_per_m[m])
+        d = np.maximum(path.s_m[m] - s_m - v * self.p.brake_onset_s, 0.5)
+        v_curve2 = self.max_lat_accel_mps2 / np.maximum(k, 1e-9)
+        return float(min(np.min((v_curve2 - v * v) / (2 * d)), 0.0))
+
     def next_stop_line(self, stop_lines, s_route_m: float):
         """(the next of the ``StopLine``s, in route order, that the ego's front has not passed by more than
         half a metre, the distance from its front to it), or None."""
@@ -204,6 +220,9 @@ class LongitudinalController:
         v_des = min(v_limit_mps, self.curve_cap(path, s_m, v))
         lead = min(leaders, key=lambda l: l.s_m) if leaders else None
         a = self.idm.accel(v, v_des, None if lead is None else gap_m, 0.0 if lead is None else lead.speed_mps)
+        brake = self.curve_decel(path, s_m, v)
+        if brake < 0.0:
+            a = min(a, max(brake, -self.idm.max_decel_mps2))
         if conflict_m is not None:  # a vehicle predicted to cross or merge into the path: stop short of it
             a = min(a, self.idm.accel(v, v_des, conflict_m, 0.0))
         if stop_gap_m is not None:

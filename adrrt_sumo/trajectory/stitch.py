@@ -7,7 +7,9 @@ import numpy as np
 
 from adrrt_sumo.trajectory.path import LanePath, chaikin, resample
 
-__all__ = ["stitch"]
+__all__ = ["stitch", "END_SLACK_M"]
+
+END_SLACK_M = 0.5
 
 
 def stitch(committed: LanePath, s_now_m: float, s_stitch_m: float, plan_xy: np.ndarray, goal_xy,
@@ -21,6 +23,7 @@ def stitch(committed: LanePath, s_now_m: float, s_stitch_m: float, plan_xy: np.n
     rest = target.piece(ts, target.length_m)
     if target is not reference:
         rs, _ = reference.local_coordinates(*target.xy[-1])
-        rest = np.vstack([rest, reference.piece(rs, reference.length_m)])
+        if rs < reference.length_m - END_SLACK_M:  # a target that runs to the route's end ends the path
+            rest = np.vstack([rest, reference.piece(rs, reference.length_m)])
     ahead = chaikin(resample(np.vstack([kept[-1:], plan_xy[1:], rest[1:]]), 2.0), 2)
     return LanePath.from_points(resample(np.vstack([kept, ahead[1:]]), 1.0))

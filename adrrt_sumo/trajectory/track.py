@@ -1,0 +1,145 @@
+"""The ego as a car on its committed path: a kinematic path tracker whose poses are reachable one from
+the next.
+
+Each step the tracker reads where the ego stands against the path (arc length ``s``, lateral error
+``e``, heading error), commands a curvature (the path's own ahead of the ego, plus a feedback that
+closes the errors over ``lookahead_m``), bounds it by the ego's turning radius, by its lateral
+acceleration at the speed driven and by a steering rate, and moves the ego on that circular arc. The
+pose written to SUMO is the result, so the driven curvature never exceeds ``1 / min_turn_radius_m`` and
+the heading never jumps, whatever the path.
+
+The reference point is the vehicle's centre (a unicycle: the rear-axle offset of a bicycle model is
+left out, it changes where on the body the arc is drawn, not the arc's radius).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from adrrt_sumo.trajectory.path import LanePath
+
+__all__ = ["TrackerParams", "PathTracker", "VERTEX_SPAN_M"]
+
+VERTEX_SPAN_M = 0.5  # a polyline's turn at a vertex is taken as a curve this far either side of it
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+@dataclass(frozen=True)
+class TrackerParams:
+    """The car's limits and the tracker's gains (m, s, rad).
+
+    ``min_turn_radius_m`` bounds the curvature; ``max_lat_accel_mps2`` bounds what the feedback may add
+    at speed (the path's own curvature, which the speed profile has planned for, is always allowed up to
+    the turning radius); ``max_curvature_rate_per_m_s`` is the steering rate (curvature per second),
+    lower at speed so that the lateral acceleration changes by at most ``max_lat_jerk_mps3``;
+    ``lookahead_min_m`` / ``lookahead_time_s`` set the distance over which errors close (critically
+    damped); ``max_jerk_mps3`` bounds how fast the acceleration changes, ``emergency_jerk_mps3`` when the
+    command is to brake harder than ``comfort_decel_mps2``.
+    """
+
+    min_turn_radius_m: float = 5.0
+    max_lat_accel_mps2: float = 2.5
+    max_curvature_rate_per_m_s: float = 0.5
+    max_lat_jerk_mps3: float = 5.0
+    lookahead_min_m: float = 4.0
+    lookahead_time_s: float = 0.8
+    max_jerk_mps3: float = 4.0
+    emergency_jerk_mps3: float = 20.0
+    comfort_decel_mps2: float = 3.0
+
+
+class PathTracker:
+    """The ego's pose (centre, heading), speed and curvature, tracking ``path``. ``s_m`` is the ego's arc
+    length on the path (its projection), ``lateral_error_m`` its signed offset (left positive)."""
+
+    def __init__(self, path: LanePath, pose: tuple[float, float, float], speed_mps: float,
+                 params: TrackerParams = TrackerParams(), s_hint_m: float | None = None) -> None:
+        """``s_hint_m``: where on the path to look for the ego (within 40 m), for a path that passes the
+        same place twice."""
+        self.p = params
+        self.x_m, self.y_m, self.heading_rad = (float(v) for v in pose)
+        self.speed_mps = float(speed_mps)
+        self.accel_mps2 = 0.0
+        self.curvature_per_m = 0.0
+        self.path = path
+        self.s_m, self.lateral_error_m = path.local_coordinates(self.x_m, self.y_m, s_hint=s_hint_m)
+
+    def pose(self) -> tuple[float, float, float]:
+        """(x, y, heading rad CCW from east) of the ego's centre now."""
+        return self.x_m, self.y_m, self.heading_rad
+
+    def commit(self, path: LanePath) -> None:
+        """Track a new path (it starts at, or near, the ego's position now)."""
+        self.path = path
+        self.s_m, self.lateral_error_m = path.local_coordinates(self.x_m, self.y_m, s_hint=0.0, window_m=20.0)
+
+    def lookahead_m(self) -> float:
+        return max(self.p.lookahead_min_m, self.p.lookahead_time_s * self.speed_mps)
+
+    def advance(self, accel_mps2: float, dt_s: float, max_speed_mps: float) -> None:
+        """One step: the acceleration asked for (jerk-bounded), then one arc at the commanded curvature."""
+        p = self.p
+        jerk = p.emergency_jerk_mps3 if accel_mps2 < -p.comfort_decel_mps2 else p.max_jerk_mps3
+        a = min(max(accel_mps2, self.accel_mps2 - jerk * dt_s), self.accel_mps2 + jerk * dt_s)
+        v0 = self.speed_mps
+        v1 = min(max(0.0, v0 + a * dt_s), max_speed_mps)
+        self.accel_mps2 = (v1 - v0) / dt_s
+        self.speed_mps = v1
+        ds = 0.5 * (v0 + v1) * dt_s
+        if ds <= 0.0:
+            return
+        kappa = self._curvature(ds, dt_s)
+        self.curvature_per_m = kappa
+        h0 = self.heading_rad
+        h1 = h0 + kappa * ds
+        if abs(kappa * ds) > 1e-9:
+            self.x_m += (math.sin(h1) - math.sin(h0)) / kappa
+            self.y_m -= (math.cos(h1) - math.cos(h0)) / kappa
+        else:
+            self.x_m += ds * math.cos(h0 + 0.5 * kappa * ds)
+            self.y_m += ds * math.sin(h0 + 0.5 * kappa * ds)
+        self.heading_rad = _wrap(h1)
+        self.s_m, self.lateral_error_m = self.path.local_coordinates(self.x_m, self.y_m, s_hint=self.s_m,
+                                                                     window_m=10.0 + ds)
+
+    def _curvature(self, ds: float, dt_s: float) -> float:
+        """The curvature for the next ``ds`` metres: feed-forward plus error feedback, bounded."""
+        p, path = self.p, self.path
+        k_max = 1.0 / p.min_turn_radius_m
+        s = self.s_m
+        beyond = s >= path.length_m - 1e-9
+        if beyond:  # past the path's end (the destination reached at speed): straight on
+            k_ff, h_path, e = 0.0, float(path.heading_rad[-1]), 0.0
+        else:
+            seg = min(max(int(path.s_m.searchsorted(s, side="right")) - 1, 0), len(path.s_m) - 2)
+            h_path = float(path.heading_rad[seg]) if len(path.s_m) > 1 else float(path.heading_rad[0])
+            k_ff = self._path_curvature(s + 0.5 * ds)
+            e = self.lateral_error_m
+        look = self.lookahead_m()
+        herr = _wrap(self.heading_rad - h_path)
+        k_fb = -(2.0 / look) * math.sin(herr) - e / (look * look)
+        v = max(self.speed_mps, 1e-3)
+        k_lat = p.max_lat_accel_mps2 / (v * v)
+        bound = max(min(k_max, k_lat), min(abs(k_ff), k_max))
+        k = min(max(k_ff + k_fb, -bound), bound)
+        rate = min(p.max_curvature_rate_per_m_s, p.max_lat_jerk_mps3 / (v * v)) * dt_s
+        return min(max(k, self.curvature_per_m - rate), self.curvature_per_m + rate)
+
+    def _path_curvature(self, s: float) -> float:
+        """The path's signed curvature at ``s``: the heading's turn at the nearest vertex spread over
+        ``VERTEX_SPAN_M`` either side of it (or the half segments, when shorter); 0 elsewhere."""
+        path = self.path
+        n = len(path.s_m)
+        if n < 3:
+            return 0.0
+        j = min(max(int(np.abs(path.s_m[1:-1] - s).argmin()) + 1, 1), n - 2)  # the nearest inner vertex
+        half = min(VERTEX_SPAN_M, 0.5 * (path.s_m[j] - path.s_m[j - 1]), 0.5 * (path.s_m[j + 1] - path.s_m[j]))
+        if half <= 1e-9 or abs(s - path.s_m[j]) > half:
+            return 0.0
+        return _wrap(float(path.heading_rad[j] - path.heading_rad[j - 1])) / (2.0 * half)
