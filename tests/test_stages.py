@@ -188,11 +188,11 @@ def test_tracker_poses_never_turn_tighter_than_the_ego_can(corner_deg):
     """A path with a kink (no car can drive it): the written poses turn at 1 / min_turn_radius_m at most,
     the heading never jumps, and the ego ends back on the path."""
     a = math.radians(corner_deg)
-    path = LanePath.from_points([[0.0, 0.0], [30.0, 0.0], [30.0 + 60 * math.cos(a), 60 * math.sin(a)]])
+    path = LanePath.from_points([[0.0, 0.0], [30.0, 0.0], [30.0 + 100 * math.cos(a), 100 * math.sin(a)]])
     p = TrackerParams(min_turn_radius_m=5.0, max_lat_accel_mps2=2.5)
     f = PathTracker(path, (0.0, 0.0, 0.0), 3.0, p)
     poses = [f.pose()]
-    for _ in range(240):  # 72 m: 42 m past the corner, before the path's end
+    for _ in range(330):  # 99 m: about 60 m past the corner, before the path's end
         f.advance(0.0, 0.1, 3.0)
         poses.append(f.pose())
     t = np.arange(len(poses)) * 0.1
@@ -200,7 +200,7 @@ def test_tracker_poses_never_turn_tighter_than_the_ego_can(corner_deg):
     m = driven_metrics(t, x, y, h)
     assert m.max_curvature_per_m <= 1 / 5.0 * 1.001  # measured on chords: an arc reads a hair sharper
     assert np.abs(np.diff(np.unwrap(h))).max() <= 3.0 * 0.1 / 5.0 * 1.01  # v dt / R per step
-    assert abs(f.lateral_error_m) < 0.05 and 40.0 < f.s_m < path.length_m
+    assert abs(f.lateral_error_m) < 0.05 and 80.0 < f.s_m < path.length_m
 
 
 def test_tracker_closes_an_offset_without_exceeding_the_lateral_bound():

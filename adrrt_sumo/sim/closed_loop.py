@@ -311,9 +311,13 @@ class ClosedLoop:
         if self.plans:
             self.ego.take_control()
             e = self.sc.ego
-            follower = PathTracker(self.ref, self.ego.centre_pose(), self.ego.speed_mps(), TrackerParams(
+            # the ego starts on the reference at its heading there: SUMO inserts it along the lane's first
+            # segment, which the reference's rounded corners may leave at an angle (41 degrees on bs3d)
+            cx, cy, _ = self.ego.centre_pose()
+            s0, _ = self.ref.local_coordinates(cx, cy, s_hint=0.0, window_m=self.p.route_search_m)
+            follower = PathTracker(self.ref, self.ref.pose_at(s0), self.ego.speed_mps(), TrackerParams(
                 min_turn_radius_m=e.min_turn_radius_m, max_lat_accel_mps2=e.max_lat_accel_mps2,
-                comfort_decel_mps2=e.comfort_decel_mps2), s_hint_m=0.0)
+                comfort_decel_mps2=e.comfort_decel_mps2), s_hint_m=s0)
         return t, traffic, follower
 
     def _say_long_lights(self) -> None:

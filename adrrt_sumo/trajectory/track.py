@@ -30,6 +30,19 @@ def _wrap(a: float) -> float:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
+def _frenet(path: LanePath, x: float, y: float, s_hint: float | None, window_m: float) -> tuple[float, float]:
+    """(arc length, signed lateral offset) of a point; before the path's start or past its end, against
+    the first or last segment's line (the distance to the end point would not be a lateral offset)."""
+    s, d = path.local_coordinates(x, y, s_hint=s_hint, window_m=window_m)
+    if len(path.s_m) >= 2 and (s <= 1e-9 or s >= path.length_m - 1e-9):
+        i = 0 if s <= 1e-9 else len(path.s_m) - 2
+        (ax, ay), h = path.xy[i], float(path.heading_rad[i])
+        along = (x - ax) * math.cos(h) + (y - ay) * math.sin(h)
+        d = -(x - ax) * math.sin(h) + (y - ay) * math.cos(h)
+        s = float(path.s_m[i]) + along if (along < 0 or i > 0) else s
+    return s, d
+
+
 @dataclass(frozen=True)
 class TrackerParams:
     """The car's limits and the tracker's gains (m, s, rad).
@@ -48,7 +61,7 @@ class TrackerParams:
     max_curvature_rate_per_m_s: float = 0.5
     max_lat_jerk_mps3: float = 5.0
     lookahead_min_m: float = 4.0
-    lookahead_time_s: float = 0.8
+    lookahead_time_s: float = 1.5
     max_jerk_mps3: float = 4.0
     emergency_jerk_mps3: float = 20.0
     comfort_decel_mps2: float = 3.0
@@ -68,7 +81,7 @@ class PathTracker:
         self.accel_mps2 = 0.0
         self.curvature_per_m = 0.0
         self.path = path
-        self.s_m, self.lateral_error_m = path.local_coordinates(self.x_m, self.y_m, s_hint=s_hint_m)
+        self.s_m, self.lateral_error_m = _frenet(path, self.x_m, self.y_m, s_hint_m, 40.0)
 
     def pose(self) -> tuple[float, float, float]:
         """(x, y, heading rad CCW from east) of the ego's centre now."""
@@ -77,7 +90,7 @@ class PathTracker:
     def commit(self, path: LanePath) -> None:
         """Track a new path (it starts at, or near, the ego's position now)."""
         self.path = path
-        self.s_m, self.lateral_error_m = path.local_coordinates(self.x_m, self.y_m, s_hint=0.0, window_m=20.0)
+        self.s_m, self.lateral_error_m = _frenet(path, self.x_m, self.y_m, 0.0, 20.0)
 
     def lookahead_m(self) -> float:
         return max(self.p.lookahead_min_m, self.p.lookahead_time_s * self.speed_mps)
@@ -105,8 +118,7 @@ class PathTracker:
             self.x_m += ds * math.cos(h0 + 0.5 * kappa * ds)
             self.y_m += ds * math.sin(h0 + 0.5 * kappa * ds)
         self.heading_rad = _wrap(h1)
-        self.s_m, self.lateral_error_m = self.path.local_coordinates(self.x_m, self.y_m, s_hint=self.s_m,
-                                                                     window_m=10.0 + ds)
+        self.s_m, self.lateral_error_m = _frenet(self.path, self.x_m, self.y_m, self.s_m, 10.0 + ds)
 
     def _curvature(self, ds: float, dt_s: float) -> float:
         """The curvature for the next ``ds`` metres: feed-forward plus error feedback, bounded."""
