@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import json
+import math
+import re
 import subprocess
+import xml.etree.ElementTree as ET
 import sys
 import textwrap
 from pathlib import Path
@@ -221,10 +224,62 @@ def test_a_light_that_holds_red_for_1000_s_is_said_up_front_and_named_at_the_end
     """))
     res = adrrt("run", str(scenario), "--planner", driver, "--out", str(tmp_path / "out"))
     assert res.returncode == 1, res.stderr
-    assert "adrrt: warning: traffic light cluster_104171179_28142770_28298581_28298587 on the route holds " \
-           "phase 2" in res.stderr and "for 1000 s" in res.stderr
+    assert re.search(r"adrrt: warning: traffic light cluster_104171179_28142770_28298581_28298587 on the route "
+                     r"holds phases? 2 \(\w+\) for 1000 s", res.stderr), res.stderr
+    assert res.stderr.count("cluster_104171179_28142770_28298581_28298587 on the route") == 1  # once per light
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert summary["outcome"] == "blocked"
     assert "no progress along the route for 60 s" in summary["reason"]
     assert "before traffic light cluster_104171179_28142770_28298581_28298587, red, for the last 60 s" in \
         summary["reason"]
+
+
+def fcd_centre_poses(fcd: Path, vehicle: str, length_m: float):
+    """The ego's poses as SUMO has them (FCD: front bumper, degrees clockwise from north), as centres."""
+    from adrrt_sumo.sim.ego import sumo_to_centre
+
+    out = []
+    for step in ET.parse(fcd).getroot():
+        for v in step:
+            if v.get("id") == vehicle:
+                cx, cy, h = sumo_to_centre(float(v.get("x")), float(v.get("y")), float(v.get("angle")), length_m)
+                out.append((float(step.get("time")), cx, cy, h, v.get("lane")))
+    return out
+
+
+def test_left_turn_and_lane_changes_drive_within_the_ego_limits_in_sumo(tmp_path):
+    """The poses SUMO received (its FCD) turn no tighter than min_turn_radius_m and keep the lateral
+    acceleration under max_lat_accel_mps2 (5 % tolerance), and the plans were driveable as planned;
+    inside the junction the trajectory names the internal edge SUMO has the ego on."""
+    from adrrt_sumo.metrics.driven import driven_metrics
+
+    summary, traj = run(ROOT / "scenarios" / "arterial_left_turn.toml", tmp_path)
+    assert summary["outcome"] == "arrived" and summary["collisions"] == 0, summary["reason"]
+    assert summary["lane_changes"] >= 2 and summary["turns_made"] == 1
+    assert summary["max_lat_accel_mps2"] <= 2.5 * 1.05 and summary["min_turn_radius_m"] >= 5.0 * 0.95
+    assert summary["replans_too_sharp"] <= 0.05 * summary["replans"]
+    poses = fcd_centre_poses(tmp_path / "fcd.xml", "ego", 5.0)
+    t, x, y, h = (list(c) for c in zip(*[p[:4] for p in poses]))
+    seen = driven_metrics(t, x, y, h)  # FCD rounds positions to 0.01 m: a little noisier than our own
+    assert seen.min_turn_radius_m >= 5.0 * 0.95 and seen.max_lat_accel_mps2 <= 2.5 * 1.1, seen
+    by_time = {round(p[0], 1): p[4].rsplit("_", 1)[0] for p in poses}
+    rows = [(r.edge, by_time.get(round(r.time_s + 0.1, 1))) for r in traj.itertuples()]  # written, then seen
+    rows = [(ours, sumo) for ours, sumo in rows if sumo is not None]
+    assert sum(ours == sumo for ours, sumo in rows) >= 0.9 * len(rows)
+    inside = [ours for ours, sumo in rows if sumo.startswith(":")]
+    assert inside and sum(o.startswith(":") for o in inside) >= 0.8 * len(inside)
+
+
+@pytest.mark.parametrize("trip", ["a10kw_loop", "a10kw_shift"])
+def test_real_network_trips_that_tripped_the_loop_arrive(tmp_path, trip):
+    """A10KW from the SUMO wheel: a route that passes the same junction twice, and one whose lane shifts
+    across the last junction to a lane where a car stands; both arrive, without a collision, within the
+    ego's limits."""
+    summary, traj = run(ROOT / "analysis" / "maneuvers" / "trips" / f"{trip}.toml", tmp_path)
+    assert summary["outcome"] == "arrived", summary["reason"]
+    assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0
+    assert summary["min_turn_radius_m"] >= 5.0 * 0.95 and summary["max_lat_accel_mps2"] <= 2.5 * 1.05
+    assert summary["tight_turns_on_route"] > 0  # A10KW's ramps turn at 1.5-4.5 m: said, not cut
+    # progress grew with the ego's positions the whole way: no jump onto the route's later pass
+    assert (traj.route_s_m.diff().dropna() > -1.0).all() and math.isclose(traj.route_s_m.max(),
+                                                                         summary["route_length_m"], rel_tol=0.02)

@@ -5,8 +5,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import shapely
 
+from adrrt_sumo.geometry import segments_distance
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.route.route import Route
 from adrrt_sumo.trajectory.path import LanePath, chaikin, resample
@@ -39,18 +41,68 @@ class RouteCorridor:
     junction_entries_m: tuple[float, ...]
     stop_lines: tuple[StopLine, ...]
     route_edges: frozenset[str]
+    junction_lanes: tuple[tuple[tuple[float, str], ...], ...] = ()
 
     @classmethod
     def from_route(cls, lane_graph: LaneGraph, route: Route) -> RouteCorridor:
         ref = LanePath.from_points(resample(chaikin(resample(route.reference_path.xy, 2.0), 3), 1.0))
         entries = []
-        hint = 0.0
-        for t in route.turns:
+        for t in route.turns:  # near the route distance SUMO gives (the rounded reference is a little shorter)
             end = lane_graph.shape_of(t.from_lane)[-1]
-            hint, _ = ref.local_coordinates(float(end[0]), float(end[1]), s_hint=hint, window_m=400)
-            entries.append(hint)
+            s, _ = ref.local_coordinates(float(end[0]), float(end[1]), s_hint=t.at_m, window_m=60.0)
+            entries.append(s)
         stops = tuple(StopLine(s, t.tls, t.tl_link) for s, t in zip(entries, route.turns) if t.tls and t.tl_link >= 0)
-        return cls(lane_graph, route, ref, tuple(entries), stops, frozenset(route.edges))
+        # inside each junction: where each of its internal lanes ends on the reference (SUMO lengths)
+        junction_lanes = []
+        for s_entry, t in zip(entries, route.turns):
+            ends, s = [], s_entry
+            for via in t.via:
+                s += float(np.hypot(*np.diff(lane_graph.shape_of(via), axis=0).T).sum())
+                ends.append((s, via))
+            junction_lanes.append(tuple(ends))
+        return cls(lane_graph, route, ref, tuple(entries), stops, frozenset(route.edges), tuple(junction_lanes))
+
+    def internal_lane_at(self, s_m: float) -> str | None:
+        """The internal lane (``:J_k_i``) of the route's connection at arc length ``s_m`` when that lies
+        inside a junction, else None."""
+        for s_entry, ends in zip(self.junction_entries_m, self.junction_lanes):
+            if ends and s_entry <= s_m < ends[-1][0]:
+                return next(via for s_end, via in ends if s_m < s_end)
+        return None
+
+    def route_step_at(self, s_m: float) -> tuple[int, bool]:
+        """(i, inside): the route's edge i at arc length ``s_m``, or, with ``inside``, its junction i
+        (between edges i and i + 1)."""
+        for i, (s_entry, ends) in enumerate(zip(self.junction_entries_m, self.junction_lanes)):
+            if s_m < s_entry:
+                return i, False
+            if ends and s_m < ends[-1][0]:
+                return i, True
+        return len(self.route.edges) - 1, False
+
+    def _nearest_lane_of(self, edge: str, x: float, y: float) -> int:
+        lanes = self.lane_graph.edge_lanes[edge]
+        point = np.array([[x, y]])
+        dist = [float(segments_distance(self.lane_graph.shape_of(lane), point)[0]) for lane in lanes]
+        return self.lane_graph.graph.nodes[lanes[int(np.argmin(dist))]]["index"]
+
+    def label_at(self, x: float, y: float, s_m: float) -> tuple[str, int | None]:
+        """Where the ego is on its route, as SUMO's outputs name it: (internal edge, None) inside a
+        junction (SUMO's FCD shows its internal lane), else (the route's edge at ``s_m``, its lane nearest
+        to the point). Never a crossing or oncoming edge."""
+        i, inside = self.route_step_at(s_m)
+        if inside:
+            via = self.internal_lane_at(s_m)
+            return via.rsplit("_", 1)[0], None
+        edge = self.route.edges[i]
+        return edge, self._nearest_lane_of(edge, x, y)
+
+    def hint_at(self, x: float, y: float, s_m: float) -> tuple[str, int]:
+        """The (edge, lane index) to give ``moveToXY`` with the pose: always an edge of the route (the
+        one after the junction while inside it), so SUMO keeps the ego's route."""
+        i, inside = self.route_step_at(s_m)
+        edge = self.route.edges[i + 1] if inside else self.route.edges[i]
+        return edge, self._nearest_lane_of(edge, x, y)
 
     def lane_near(self, x: float, y: float) -> tuple[str, int]:
         """(edge, lane index) of the lane nearest to a point (any lane of the graph)."""
@@ -62,14 +114,6 @@ class RouteCorridor:
     def lane_at(self, s_m: float) -> tuple[str, int]:
         """(edge, lane index) of the reference path at arc length ``s_m``."""
         return self.lane_near(*self.reference.position_at(s_m))
-
-    def lane_on_route(self, x: float, y: float, s_m: float) -> tuple[str, int]:
-        """The lane nearest to a point, or, where that lane is not on the route (near a junction it can
-        be a crossing street's), the reference path's lane half a metre past ``s_m``."""
-        edge, index = self.lane_near(x, y)
-        if edge not in self.route_edges:
-            edge, index = self.lane_at(min(s_m + 0.5, self.reference.length_m))
-        return edge, index
 
     def _lane_attr(self, s_m: float, key: str, default: float) -> float:
         edge, idx = self.lane_at(s_m)

@@ -91,6 +91,7 @@ speed the loop reports) grew by less than ``stall_progress_m`` in ``stall_s``; a
     blocking_speed_mps: float = 0.5
     blocking_radius_m: float = 30.0
     route_search_m: float = 60.0
+    route_back_m: float = 5.0
     stitch_search_m: float = 40.0
     stall_s: float = 60.0
     stall_progress_m: float = 0.5
@@ -320,6 +321,14 @@ class ClosedLoop:
                 comfort_decel_mps2=e.comfort_decel_mps2), s_hint_m=s0)
         return t, traffic, follower
 
+    def _progress(self, x: float, y: float, s_before_m: float) -> float:
+        """Route progress (m) at a position: its projection on the reference within ``route_back_m``
+        behind and ``route_search_m`` ahead of the progress before (a route that comes back past itself
+        must not pull the progress back onto its earlier pass)."""
+        back, ahead = self.p.route_back_m, self.p.route_search_m
+        s, _ = self.ref.local_coordinates(x, y, s_hint=s_before_m + (ahead - back) / 2, window_m=(ahead + back) / 2)
+        return s
+
     def _say_long_lights(self) -> None:
         """A light on the route that holds a phase for longer than ``long_phase_s`` is said now, not found
         out at the end."""
@@ -383,7 +392,7 @@ class ClosedLoop:
         self.rec.ego_step((obs.front_x_m, obs.front_y_m), lane, obs.gap_m, obs.ttc_s)
         # the same columns as our ego's rows: the centre, math heading, empty cells where nothing is ahead
         cx, cy, h = sumo_to_centre(obs.front_x_m, obs.front_y_m, obs.angle_deg, self.sc.ego.length_m)
-        self._s_route, _ = self.ref.local_coordinates(cx, cy, s_hint=self._s_route, window_m=self.p.route_search_m)
+        self._s_route = self._progress(cx, cy, self._s_route)
         self.rec.pose(t, cx, cy, h)
         self.rec.row(time_s=round(t, 3), x_m=round(cx, 3), y_m=round(cy, 3), heading_rad=round(h, 4),
                      speed_mps=round(obs.speed_mps, 3), accel_mps2=round(obs.accel_mps2, 3),
@@ -401,7 +410,7 @@ class ClosedLoop:
         others = obstacles.vehicles
         cx, cy, ch = ego.pose()
         rec.own_overlaps(t, footprint_overlaps(box(cx, cy, ch, sc.ego.length_m, sc.ego.width_m), others))
-        s_route, _ = self.ref.local_coordinates(cx, cy, s_hint=self._s_route, window_m=self.p.route_search_m)
+        s_route = self._progress(cx, cy, self._s_route)
         self._s_route = s_route
         rec.summary.turns_made = self.corridor.turns_made(s_route)
         planned = False
@@ -426,11 +435,15 @@ class ClosedLoop:
         clock.lap("speed_control")
         # write-back
         nx, ny, nh = ego.pose()
-        edge, lane_index = self.corridor.lane_on_route(nx, ny, s_route)
-        self.ego.write_pose(nx, ny, nh, edge, lane_index, t)
+        # where its front is, as SUMO names a vehicle's lane
+        s_new = self._progress(nx, ny, s_route)
+        fx, fy = nx + sc.ego.length_m / 2 * math.cos(nh), ny + sc.ego.length_m / 2 * math.sin(nh)
+        s_front = s_new + sc.ego.length_m / 2
+        self.ego.write_pose(nx, ny, nh, *self.corridor.hint_at(fx, fy, s_front), t)
         rec.pose(t, nx, ny, nh)
         clock.lap("write_back")
-        rec.ego_step((nx, ny), (edge, lane_index), gap, ttc)
+        edge, lane_index = self.corridor.label_at(fx, fy, s_front)
+        rec.ego_step((nx, ny), None if lane_index is None else (edge, lane_index), gap, ttc)
         rec.row(time_s=round(t, 3), x_m=round(nx, 3), y_m=round(ny, 3), heading_rad=round(nh, 4),
                 speed_mps=round(ego.speed_mps, 3), accel_mps2=round(ego.accel_mps2, 3), route_s_m=round(s_route, 2),
                 edge=edge, lane_index=lane_index, gap_m=round(gap, 2) if math.isfinite(gap) else None,
