@@ -50,17 +50,29 @@ def _cmd_nets(args: argparse.Namespace) -> int:
 
 def _cmd_route(args: argparse.Namespace) -> int:
     from adrrt_sumo.network.lane_graph import load_lane_graph
-    from adrrt_sumo.route.route import plan_route
+    from adrrt_sumo.errors import NoRoute
+    from adrrt_sumo.route.route import plan_route, u_turn_note
     from adrrt_sumo.route.snapping import parse_place
 
+    if args.u_turn_penalty is not None and not (math.isfinite(args.u_turn_penalty) and args.u_turn_penalty >= 0):
+        raise AdrrtError(f"--u-turn-penalty must be a finite number >= 0, got {args.u_turn_penalty:g}")
     if not (math.isfinite(args.lane_change_penalty) and args.lane_change_penalty >= 0):
         raise AdrrtError(f"--lane-change-penalty must be a finite number >= 0, got {args.lane_change_penalty:g}")
     _check_plot_path(args.plot)
     lane_graph = load_lane_graph(args.net, vclass=args.vclass, lane_change_penalty_m=args.lane_change_penalty)
-    route = plan_route(
-        lane_graph, parse_place(args.origin), parse_place(args.destination), cost=args.cost,
-        allow_u_turns=args.allow_u_turns, forbidden_edges=args.forbid or (),
-    )
+    origin, destination = parse_place(args.origin), parse_place(args.destination)
+    options = dict(cost=args.cost, forbidden_edges=args.forbid or ())
+    u_free = not args.allow_u_turns and args.u_turn_penalty is None
+    try:
+        route = plan_route(lane_graph, origin, destination, allow_u_turns=args.allow_u_turns,
+                           u_turn_penalty=args.u_turn_penalty, **options)
+    except NoRoute as exc:
+        note = u_turn_note(lane_graph, origin, destination, None, **options) if u_free else None
+        raise NoRoute(f"{exc}; {note} (--u-turn-penalty or --allow-u-turns takes it)" if note else str(exc)) \
+            from None
+    note = u_turn_note(lane_graph, origin, destination, route, **options) if u_free else None
+    if note:
+        print(f"adrrt: note: {note} (--u-turn-penalty or --allow-u-turns takes it)", file=sys.stderr)
     if args.plot:
         from adrrt_sumo.report.plots import plot_route
 
@@ -255,7 +267,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--vclass", default="passenger", help="SUMO vehicle class (default passenger)")
     p.add_argument("--lane-change-penalty", type=float, default=10.0, metavar="M",
                    help="cost of one lane change in metres (default 10)")
-    p.add_argument("--allow-u-turns", action="store_true")
+    p.add_argument("--allow-u-turns", action="store_true", help="take U-turns (turnarounds) at no extra cost")
+    p.add_argument("--u-turn-penalty", type=float, metavar="COST",
+                   help="take U-turns at this extra cost (m, or s with --cost time); default: none taken")
     p.add_argument("--forbid", nargs="*", metavar="EDGE", help="edges the route must not use")
     p.add_argument("--json", action="store_true", help="print the route as JSON")
     p.add_argument("--with-geometry", action="store_true", help="with --json: include the reference path")

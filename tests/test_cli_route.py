@@ -84,3 +84,16 @@ def test_bad_input_one_line_exit_2(tmp_path, not_a_net):
     bad(["route", "--net", "drt", "--vclass", "ship", "--from", "142575690#8", "--to", "24214694#4"], "'ship'")
     bad(["route", "--vclass", "zeppelin", "--from", "A0A1", "--to", "D3D4"], "'zeppelin'")
     bad(["route", "--lane-change-penalty", "-1", "--from", "A0A1", "--to", "D3D4"], "-1")
+
+
+def test_a_u_turn_left_out_is_said_and_the_penalty_takes_it():
+    out = adrrt("route", "--net", "grid", "--from", "B1B2.160.00", "--to", "B2B1")
+    assert out.returncode == 0, out.stderr
+    assert "adrrt: note: this route avoids a U-turn at junction B2" in out.stderr
+    taken = adrrt("route", "--net", "grid", "--from", "B1B2.160.00", "--to", "B2B1", "--u-turn-penalty", "50")
+    assert taken.returncode == 0 and "u-turn" in taken.stdout and "note" not in taken.stderr
+    only = adrrt("route", "--net", "arterial", "--from", "J1_W", "--to", "J2_E")
+    assert only.returncode == 2 and "Traceback" not in only.stderr
+    assert "the only routes take a U-turn at junction W (J1_W -> W_J1" in only.stderr
+    bad = adrrt("route", "--net", "grid", "--from", "B1B2.160.00", "--to", "B2B1", "--u-turn-penalty", "-3")
+    assert bad.returncode == 2 and "--u-turn-penalty must be a finite number >= 0, got -3" in bad.stderr

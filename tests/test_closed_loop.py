@@ -283,3 +283,22 @@ def test_real_network_trips_that_tripped_the_loop_arrive(tmp_path, trip):
     # progress grew with the ego's positions the whole way: no jump onto the route's later pass
     assert (traj.route_s_m.diff().dropna() > -1.0).all() and math.isclose(traj.route_s_m.max(),
                                                                          summary["route_length_m"], rel_tol=0.02)
+
+
+def test_a_trip_only_a_u_turn_reaches_is_refused_before_the_run(tmp_path):
+    """The arterial's western dead end is left only by its turnaround (radius 1.6 m, the ego turns at 5 m):
+    refused up front, naming the junction, exit 2, nothing written."""
+    scenario = tmp_path / "uturn.toml"
+    scenario.write_text(textwrap.dedent("""
+        name = "u-turn-only"
+        net = "arterial"
+        duration_s = 100.0
+        [ego]
+        from = "J1_W"
+        to = "J2_E"
+    """))
+    res = adrrt("run", str(scenario), "--out", str(tmp_path / "out"))
+    assert res.returncode == 2 and "Traceback" not in res.stderr
+    assert "the only routes take a U-turn at junction W" in res.stderr and "tighter than the ego's 5 m" in res.stderr
+    assert "which the closed loop does not drive" in res.stderr
+    assert not (tmp_path / "out").exists()

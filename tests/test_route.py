@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from adrrt_sumo.errors import NoRoute, PositionFarFromLane, RouteError, UnknownEdge, UnknownLane
-from adrrt_sumo.route.route import TURN_WORDS, plan_route
+from adrrt_sumo.route.route import TURN_WORDS, plan_route, u_turn_note, u_turn_radius_m
 from helpers import ROUTING_NETS, lane_graph, od_pairs
 
 
@@ -118,6 +118,24 @@ def test_u_turns_forbidden_by_default_and_allowed_on_request():
     without = plan_route(g, "B1B2.160.00", "B2B1")
     assert "t" not in [t.dir for t in without.turns]
     assert without.length_m > with_u.length_m
+    # at a penalty: taken while it pays (the cost carries the penalty), not once it costs more than the detour
+    cheap = plan_route(g, "B1B2.160.00", "B2B1", u_turn_penalty=50.0)
+    assert [t.dir for t in cheap.turns] == ["t"] and cheap.cost == pytest.approx(with_u.cost + 50.0)
+    dear = plan_route(g, "B1B2.160.00", "B2B1", u_turn_penalty=without.cost - with_u.cost + 1.0)
+    assert dear.edges == without.edges
+    with pytest.raises(RouteError, match="U-turn penalty must be a finite number >= 0"):
+        plan_route(g, "B1B2.160.00", "B2B1", u_turn_penalty=-1.0)
+
+
+def test_a_u_turn_left_out_is_said_with_its_junction_and_radius():
+    g = lane_graph("grid")
+    without = plan_route(g, "B1B2.160.00", "B2B1")
+    note = u_turn_note(g, "B1B2.160.00", "B2B1", without, 5.0)
+    assert "avoids a U-turn at junction B2 (B1B2.160.00 -> B2B1, radius" in note
+    assert "tighter than the ego's 5 m" in note and f"{without.length_m:.0f} m instead of" in note
+    radius = u_turn_radius_m(g, plan_route(g, "B1B2.160.00", "B2B1", allow_u_turns=True).turns[0])
+    assert 0.5 < radius < 5.0  # a turnaround between opposite lanes: far tighter than a car turns
+    assert u_turn_note(g, "A0A1", "D3D4", plan_route(g, "A0A1", "D3D4")) is None  # no U-turn would help
 
 
 def test_forbidden_edges_are_avoided():

@@ -19,6 +19,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 import networkx as nx
+import numpy as np
 
 from adrrt_sumo.errors import NoRoute, RouteError
 from adrrt_sumo.network.lane_graph import COST_ATTRIBUTES, LaneGraph
@@ -144,12 +145,14 @@ def plan_route(
     allow_u_turns: bool = False,
     forbidden_edges: Collection[str] = (),
     max_snap_m: float = DEFAULT_MAX_SNAP_M,
+    u_turn_penalty: float | None = None,
 ) -> Route:
     """Cheapest route from ``origin`` to ``destination`` (edge ids, lane ids or (x, y) positions).
 
     ``cost`` is ``"distance"`` (m), ``"time"`` (s at the speed limit) or a callable weight
     ``(u, v, data) -> float | None`` over lane-graph arcs (None hides the arc). U-turns (``dir == "t"``)
-    are hidden unless ``allow_u_turns``; lanes of ``forbidden_edges`` are never entered.
+    are hidden unless ``allow_u_turns``, or taken at ``u_turn_penalty`` more (in the cost's unit: m or s)
+    when that is given; lanes of ``forbidden_edges`` are never entered.
 
     Raises ``UnknownEdge``, ``UnknownLane``, ``PositionFarFromLane``, or ``NoRoute``.
     """
@@ -159,7 +162,9 @@ def plan_route(
     for anchor, what in ((o, "origin"), (d, "destination")):
         if anchor.edge in forbidden:
             raise RouteError(f"{what} edge {anchor.edge!r} is among the forbidden edges")
-    weight, cost_kind, heuristic = _weight(lane_graph, cost, allow_u_turns, forbidden, d.edge)
+    if u_turn_penalty is not None and not (math.isfinite(u_turn_penalty) and u_turn_penalty >= 0):
+        raise RouteError(f"the U-turn penalty must be a finite number >= 0, got {u_turn_penalty:g}")
+    weight, cost_kind, heuristic = _weight(lane_graph, cost, allow_u_turns, forbidden, d.edge, u_turn_penalty)
     path = None
     if o.edge == d.edge and (o.pos_m or 0.0) <= (d.pos_m if d.pos_m is not None else math.inf):
         # Same edge, destination ahead: only lane changes on this edge.
@@ -181,7 +186,7 @@ def plan_route(
             raise NoRoute(
                 f"no route for {lane_graph.vclass} from {o.query!r} to {d.query!r} in "
                 f"{lane_graph.net_path or 'the network'}"
-                + ("" if allow_u_turns else " without U-turns")
+                + ("" if allow_u_turns or u_turn_penalty is not None else " without U-turns")
                 + (f" avoiding {len(forbidden)} forbidden edge(s)" if forbidden else "")
             ) from None
         if prefixes:
@@ -209,31 +214,34 @@ def _leave_edge(lane_graph: LaneGraph, o: Anchor, weight) -> tuple[dict[str, flo
     return sources, prefixes
 
 
-def _weight(lane_graph: LaneGraph, cost, allow_u_turns: bool, forbidden: frozenset[str], target_edge: str):
+def _weight(lane_graph: LaneGraph, cost, allow_u_turns: bool, forbidden: frozenset[str], target_edge: str,
+            u_turn_penalty: float | None = None):
     nodes = lane_graph.graph.nodes
+    extra = 0.0 if allow_u_turns else u_turn_penalty  # None: U-turns hidden
     if callable(cost):
         user: Weight = cost
 
         def weight(u, v, data):
-            if not allow_u_turns and data["dir"] == "t":
+            if data["dir"] == "t" and extra is None:
                 return None
             if forbidden and nodes[v]["edge"] in forbidden:
                 return None
-            return user(u, v, data)
+            w = user(u, v, data)
+            return w + extra if (w is not None and data["dir"] == "t") else w
 
         return weight, "custom", None
     if cost not in COST_ATTRIBUTES:
         raise ValueError(f"cost must be 'distance', 'time' or a callable, got {cost!r}")
     attr = COST_ATTRIBUTES[cost]
-    if allow_u_turns and not forbidden:
+    if extra == 0.0 and not forbidden:
         def weight(u, v, data):
             return data[attr]
     else:
         def weight(u, v, data):
-            if data["dir"] == "t" and not allow_u_turns:
-                return None
             if forbidden and nodes[v]["edge"] in forbidden:
                 return None
+            if data["dir"] == "t":
+                return None if extra is None else data[attr] + extra
             return data[attr]
 
     scale = lane_graph.heuristic_scale(cost)
@@ -323,3 +331,35 @@ def _lanes_ok(lane_graph: LaneGraph, from_edge: str, to_edge: str) -> tuple[int,
         if any(data["kind"] == "connection" and nodes[v]["edge"] == to_edge for v, data in g._succ[lane].items()):
             ok.append(nodes[lane]["index"])
     return tuple(ok)
+
+
+def u_turn_radius_m(lane_graph: LaneGraph, turn: Turn) -> float:
+    """The tightest radius (m) of a junction passage's internal lanes (0 when it has none: SUMO jumps)."""
+    shapes = [lane_graph.shape_of(v) for v in turn.via]
+    pts = np.vstack(shapes) if shapes else np.zeros((0, 2))
+    if len(pts) < 3:
+        return 0.0
+    k = float(LanePath.from_points(pts).curvature_per_m.max())
+    return 1.0 / k if k > 1e-9 else math.inf
+
+
+def u_turn_note(lane_graph: LaneGraph, origin: Place, destination: Place, route: Route | None,
+                min_radius_m: float | None = None, **kwargs) -> str | None:
+    """When U-turns were left out and a route with one is shorter (by half at least, or the only one): a
+    sentence saying so, naming the junction and the turnaround's radius (and that it is tighter than
+    ``min_radius_m``, when given); else None. ``kwargs`` go to ``plan_route``."""
+    try:
+        with_u = plan_route(lane_graph, origin, destination, allow_u_turns=True, **kwargs)
+    except RouteError:
+        return None
+    u_turns = [t for t in with_u.turns if t.dir == "t"]
+    if not u_turns or (route is not None and with_u.length_m > 0.5 * route.length_m):
+        return None
+    t = u_turns[0]
+    radius = u_turn_radius_m(lane_graph, t)
+    tight = f", tighter than the ego's {min_radius_m:g} m" if min_radius_m is not None and radius < min_radius_m \
+        else ""
+    where = f"a U-turn at junction {t.junction} ({t.from_edge} -> {t.to_edge}, radius {radius:.1f} m{tight})"
+    if route is None:
+        return f"the only routes take {where}: {with_u.length_m:.0f} m"
+    return f"this route avoids {where}: {route.length_m:.0f} m instead of {with_u.length_m:.0f} m with it"

@@ -24,7 +24,7 @@ from pathlib import Path
 import shapely
 
 from adrrt_sumo.files import write_text_atomic
-from adrrt_sumo.errors import AdrrtError, ScenarioError, SimulationError
+from adrrt_sumo.errors import AdrrtError, NoRoute, ScenarioError, SimulationError
 from adrrt_sumo.geometry import box
 from adrrt_sumo.maneuver.corridor import RouteCorridor
 from adrrt_sumo.maneuver.local_problem import LocalProblemParams, NoLocalProblem, build_local_problem
@@ -41,7 +41,7 @@ from adrrt_sumo.planner.names import SUMO_DRIVER
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.result import Termination
 from adrrt_sumo.planner.warmup import warm_up
-from adrrt_sumo.route.route import Route, plan_route
+from adrrt_sumo.route.route import Route, plan_route, u_turn_note
 from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.scenario import Scenario
 from adrrt_sumo.sim.ego import EGO_ID, SumoEgo, sumo_to_centre
@@ -122,7 +122,16 @@ def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
         raise ScenarioError(f"unknown planner {name!r}; choose from {', '.join(DRIVERS)}")
     net_path = resolve_network(scenario.net)
     lane_graph = load_lane_graph(net_path)
-    route = plan_route(lane_graph, parse_place(scenario.ego.origin), parse_place(scenario.ego.destination))
+    origin, destination = parse_place(scenario.ego.origin), parse_place(scenario.ego.destination)
+    r_min = scenario.ego.min_turn_radius_m
+    try:  # U-turns are left out: a turnaround is far tighter than a car turns (1.5-5 m on real networks)
+        route = plan_route(lane_graph, origin, destination)
+    except NoRoute as exc:
+        note = u_turn_note(lane_graph, origin, destination, None, r_min)
+        raise NoRoute(f"{exc}; {note}, which the closed loop does not drive" if note else str(exc)) from None
+    note = u_turn_note(lane_graph, origin, destination, route, r_min)
+    if note:
+        log.warning("%s", note)
     for v in scenario.vehicles:
         _check_scripted_vehicle(scenario, lane_graph, v)
     return PreparedRun(scenario, net_path, lane_graph, route)
