@@ -2,7 +2,9 @@
 trips in ``analysis/maneuvers/trips/`` (A10KW, bs3d, DRT from the SUMO wheel), over seeds, for our
 planners and SUMO's driver on the same trip and traffic.
 
-Usage: ``python analysis/bench_maneuvers.py [--seeds 10] [--workers 2] [--drivers ad-rrt-star rrt-star sumo]``
+Usage: ``python analysis/bench_maneuvers.py [--seeds 10] [--workers 2] [--drivers ad-rrt-star rrt-star sumo]
+[--trips NAME ...] [--set KEY=VALUE ...]`` (``--set`` overrides scenario keys for our planners, e.g.
+``ego.max_lat_accel_mps2=5.5``, the lateral acceleration netconvert gives SUMO's drivers in junctions)
 
 Per trip and driver: runs arrived, collisions by each check (SUMO's, our exact overlap), the driven
 lateral acceleration (max over the seeds; median of the per-run p95), the smallest driven turn radius,
@@ -42,10 +44,11 @@ def scenario_files() -> list[tuple[str, Path]]:
     return out
 
 
-def one(name: str, path: Path, driver: str, seed: int, runs_dir: Path) -> dict:
+def one(name: str, path: Path, driver: str, seed: int, runs_dir: Path, overrides: tuple[str, ...] = ()) -> dict:
     run_dir = runs_dir / f"{name}-{driver}-seed{seed}"
     (run_dir / "summary.json").unlink(missing_ok=True)
-    launch_run([str(path), "--planner", driver, "--seed", str(seed), "--set", "planner.time_budget_s=10.0",
+    sets = [a for kv in overrides for a in ("--set", kv)] if driver != "sumo" else []
+    launch_run([str(path), "--planner", driver, "--seed", str(seed), "--set", "planner.time_budget_s=10.0", *sets,
                 "--out", str(run_dir), "--force"], run_dir, timeout_s=1800.0)
     try:
         summary = json.loads((run_dir / "summary.json").read_text())
@@ -105,23 +108,32 @@ def main() -> int:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--drivers", nargs="+", default=["ad-rrt-star", "rrt-star", "sumo"])
     parser.add_argument("--trips", nargs="+", help="only these (file stems)")
+    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                        help="a scenario key for our planners' runs (repeatable)")
     parser.add_argument("--out", default=str(OUT))
     args = parser.parse_args()
     from adrrt_sumo.scenario import load_scenario
 
     out = Path(args.out)
-    runs_dir = ROOT / "results" / "bench_maneuvers"
+    runs_dir = ROOT / "results" / ("bench_maneuvers" + ("-" + "-".join(args.overrides) if args.overrides else ""))
     runs_dir.mkdir(parents=True, exist_ok=True)
     trips = [(n, p) for n, p in scenario_files() if not args.trips or n in args.trips]
-    limits = {n: (load_scenario(p).ego.max_lat_accel_mps2, load_scenario(p).ego.min_turn_radius_m) for n, p in trips}
+    from adrrt_sumo.scenario import parse_override
+
+    def ego_limits(p):
+        ego = load_scenario(p, dict(parse_override(kv) for kv in args.overrides)).ego
+        return ego.max_lat_accel_mps2, ego.min_turn_radius_m
+
+    limits = {n: ego_limits(p) for n, p in trips}
     header = [f"# {describe('eclipse-sumo', 'libsumo', 'numba')}",
               f"# python analysis/bench_maneuvers.py {' '.join(sys.argv[1:])}".rstrip(),
-              f"# seeds 1-{args.seeds}, drivers {', '.join(args.drivers)}"]
+              f"# seeds 1-{args.seeds}, drivers {', '.join(args.drivers)}"
+              + (f", our planners with {', '.join(args.overrides)}" if args.overrides else "")]
     print("\n".join(header), flush=True)
     jobs = [(n, p, d, s) for n, p in trips for d in args.drivers for s in range(1, args.seeds + 1)]
     t0 = time.perf_counter()
     with ThreadPoolExecutor(args.workers) as pool:
-        rows = list(pool.map(lambda j: one(*j, runs_dir), jobs))
+        rows = list(pool.map(lambda j: one(*j, runs_dir, tuple(args.overrides)), jobs))
     lines = table(rows, limits)
     print("\n".join(lines))
     failed = [f"{r['trip']} {r['driver']} seed {r['seed']}: {r.get('outcome')} ({r.get('reason', '')})"
