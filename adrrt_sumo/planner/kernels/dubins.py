@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import point_free, segment_free
-from adrrt_sumo.planner.kernels.tree import _attach, _detach, _nearest, _propagate, _tcell
+from adrrt_sumo.planner.kernels.tree import _gather_near, _insert, _nearest, _reparent
 
 __all__ = ["WORDS", "shortest", "pose_on", "chord_step", "curve_free", "curve_points", "extend_tree_dubins",
            "best_goal_dubins", "path_points", "shortcut_poses"]
@@ -203,9 +203,6 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
     ``max_detour`` m (a loop) is never tried. Returns the number of nodes added."""
     (X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, goal_ids,
      near_buf, near_d, near_c, near_ok, stack) = tree
-    ncy = int(tg[4])
-    ncx = int(tg[3])
-    h = tg[2]
     added = 0
     cap = X.shape[0]
     for s in range(samples.shape[0]):
@@ -235,26 +232,7 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
         n_alive = meta[1]
         r = max(min(gamma * math.sqrt(math.log(n_alive + 1.0) / (n_alive + 1.0)), eta), 1e-9)
         # Near: alive nodes within r (Euclidean, a lower bound of the curve length), plus the nearest
-        k = 0
-        ci, cj = _tcell(tg, nx_, ny_)
-        span = int(math.ceil(r / h))
-        has_nn = False
-        for i in range(max(0, ci - span), min(ncx, ci + span + 1)):
-            for j in range(max(0, cj - span), min(ncy, cj + span + 1)):
-                n = cell_head[i * ncy + j]
-                while n >= 0:
-                    if alive[n]:
-                        ex = X[n, 0] - nx_
-                        ey = X[n, 1] - ny_
-                        if ex * ex + ey * ey <= r * r and k < near_buf.shape[0]:
-                            near_buf[k] = n
-                            k += 1
-                            if n == nn:
-                                has_nn = True
-                    n = cell_next[n]
-        if not has_nn and k < near_buf.shape[0]:
-            near_buf[k] = nn
-            k += 1
+        k = _gather_near(X, alive, cell_head, cell_next, tg, nx_, ny_, r, nn, near_buf, near_d)
         for q in range(k):
             m = near_buf[q]
             L, _, _, _, _ = shortest(X[m, 0], X[m, 1], TH[m], nx_, ny_, nh_, rho)
@@ -277,21 +255,9 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
                 break
         if best < 0:
             continue
-        node = n_total
-        X[node, 0] = nx_
-        X[node, 1] = ny_
+        node = _insert(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, nx_, ny_,
+                       near_c[best], near_buf[best])
         TH[node] = nh_
-        cost[node] = near_c[best]
-        alive[node] = 1
-        first_child[node] = -1
-        next_sibling[node] = -1
-        _attach(first_child, next_sibling, parent, node, near_buf[best])
-        ci, cj = _tcell(tg, nx_, ny_)
-        cidx = ci * ncy + cj
-        cell_next[node] = cell_head[cidx]
-        cell_head[cidx] = node
-        meta[0] = n_total + 1
-        meta[1] = n_alive + 1
         added += 1
         accepted[s] = node
         # Rewire: the curve from the new node to each neighbour's pose (its heading stays)
@@ -304,11 +270,7 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
             newc = cn + L
             chord = math.sqrt((X[m, 0] - nx_) ** 2 + (X[m, 1] - ny_) ** 2)
             if newc < cost[m] - 1e-12 and L <= chord + max_detour and curve_free(cd, nx_, ny_, nh_, rho, w, t, p, qq, step):
-                delta = newc - cost[m]
-                _detach(first_child, next_sibling, parent, m)
-                _attach(first_child, next_sibling, parent, m, node)
-                cost[m] = newc
-                _propagate(cost, first_child, next_sibling, stack, m, delta)
+                _reparent(parent, cost, first_child, next_sibling, stack, m, node, newc)
         # goal: a curve to the goal pose that is not a loop around it
         gdx = gx - nx_
         gdy = gy - ny_

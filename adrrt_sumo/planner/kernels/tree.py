@@ -114,20 +114,82 @@ def _propagate(cost, first_child, next_sibling, stack, root, delta):
             c = next_sibling[c]
 
 
+@leaf
+def _gather_near(X, alive, cell_head, cell_next, tg, x, y, r, nn, near_buf, near_d):
+    """Near: every alive node within ``r`` of (x, y) into ``near_buf`` (with its distance in
+    ``near_d``), plus node ``nn`` when it is not among them. Returns how many."""
+    ncx = int(tg[3])
+    ncy = int(tg[4])
+    r2 = r * r
+    k = 0
+    ci, cj = _tcell(tg, x, y)
+    span = int(math.ceil(r / tg[2]))
+    has_nn = False
+    for i in range(max(0, ci - span), min(ncx, ci + span + 1)):
+        for j in range(max(0, cj - span), min(ncy, cj + span + 1)):
+            n = cell_head[i * ncy + j]
+            while n >= 0:
+                if alive[n]:
+                    ex = X[n, 0] - x
+                    ey = X[n, 1] - y
+                    e2 = ex * ex + ey * ey
+                    if e2 <= r2 and k < near_buf.shape[0]:
+                        near_buf[k] = n
+                        near_d[k] = math.sqrt(e2)
+                        k += 1
+                        if n == nn:
+                            has_nn = True
+                n = cell_next[n]
+    if not has_nn and k < near_buf.shape[0]:
+        ex = X[nn, 0] - x
+        ey = X[nn, 1] - y
+        near_buf[k] = nn
+        near_d[k] = math.sqrt(ex * ex + ey * ey)
+        k += 1
+    return k
+
+
+@leaf
+def _insert(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, x, y, c, p):
+    """Insert a node at (x, y) with cost-to-come ``c`` under parent ``p``; returns its index."""
+    node = meta[0]
+    X[node, 0] = x
+    X[node, 1] = y
+    cost[node] = c
+    alive[node] = 1
+    first_child[node] = -1
+    next_sibling[node] = -1
+    _attach(first_child, next_sibling, parent, node, p)
+    ci, cj = _tcell(tg, x, y)
+    cidx = ci * int(tg[4]) + cj
+    cell_next[node] = cell_head[cidx]
+    cell_head[cidx] = node
+    meta[0] = node + 1
+    meta[1] += 1
+    return node
+
+
+@leaf
+def _reparent(parent, cost, first_child, next_sibling, stack, m, node, new_cost):
+    """Rewire: ``m`` moves under ``node`` at ``new_cost``; its descendants' costs follow."""
+    delta = new_cost - cost[m]
+    _detach(first_child, next_sibling, parent, m)
+    _attach(first_child, next_sibling, parent, m, node)
+    cost[m] = new_cost
+    _propagate(cost, first_child, next_sibling, stack, m, delta)
+
+
 @njit(cache=True)
 def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
     """Run the RRT* core (Nearest, Steer, CollisionCheck, Near, ChooseParent, Insert, Rewire) once per
     sample. ``accepted[k]`` is set to the new node's index or -1. Returns the number of nodes added."""
     (X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, goal_ids,
      near_buf, near_d, near_c, near_ok, stack) = tree
-    ncy = int(tg[4])
-    h = tg[2]
     added = 0
     cap = X.shape[0]
     for s in range(samples.shape[0]):
         accepted[s] = -1
-        n_total = meta[0]
-        if n_total >= cap:
+        if meta[0] >= cap:
             break
         sx = samples[s, 0]
         sy = samples[s, 1]
@@ -149,34 +211,7 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
             continue
         n_alive = meta[1]
         r = min(gamma * math.sqrt(math.log(n_alive + 1.0) / (n_alive + 1.0)), eta)
-        r2 = r * r
-        # Near: every alive node within r, plus the nearest node itself
-        k = 0
-        ci, cj = _tcell(tg, nx_, ny_)
-        span = int(math.ceil(r / h))
-        ncx = int(tg[3])
-        has_nn = False
-        for i in range(max(0, ci - span), min(ncx, ci + span + 1)):
-            for j in range(max(0, cj - span), min(ncy, cj + span + 1)):
-                n = cell_head[i * ncy + j]
-                while n >= 0:
-                    if alive[n]:
-                        ex = X[n, 0] - nx_
-                        ey = X[n, 1] - ny_
-                        e2 = ex * ex + ey * ey
-                        if e2 <= r2 and k < near_buf.shape[0]:
-                            near_buf[k] = n
-                            near_d[k] = math.sqrt(e2)
-                            k += 1
-                            if n == nn:
-                                has_nn = True
-                    n = cell_next[n]
-        if not has_nn and k < near_buf.shape[0]:
-            ex = X[nn, 0] - nx_
-            ey = X[nn, 1] - ny_
-            near_buf[k] = nn
-            near_d[k] = math.sqrt(ex * ex + ey * ey)
-            k += 1
+        k = _gather_near(X, alive, cell_head, cell_next, tg, nx_, ny_, r, nn, near_buf, near_d)
         # ChooseParent: cheapest cost-to-come whose motion is free (checked in cost order, lazily)
         for q in range(k):
             near_c[q] = cost[near_buf[q]] + near_d[q]
@@ -193,20 +228,8 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
                 break
         if best < 0:
             continue
-        node = n_total
-        X[node, 0] = nx_
-        X[node, 1] = ny_
-        cost[node] = near_c[best]
-        alive[node] = 1
-        first_child[node] = -1
-        next_sibling[node] = -1
-        _attach(first_child, next_sibling, parent, node, near_buf[best])
-        ci, cj = _tcell(tg, nx_, ny_)
-        cidx = ci * ncy + cj
-        cell_next[node] = cell_head[cidx]
-        cell_head[cidx] = node
-        meta[0] = n_total + 1
-        meta[1] = n_alive + 1
+        node = _insert(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, nx_, ny_,
+                       near_c[best], near_buf[best])
         added += 1
         accepted[s] = node
         # Rewire: neighbours that get cheaper through the new node; descendants follow
@@ -220,11 +243,7 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
                 if near_ok[q] == -1:
                     near_ok[q] = 1 if segment_free(cd, nx_, ny_, X[m, 0], X[m, 1]) else 0
                 if near_ok[q] == 1:
-                    delta = newc - cost[m]
-                    _detach(first_child, next_sibling, parent, m)
-                    _attach(first_child, next_sibling, parent, m, node)
-                    cost[m] = newc
-                    _propagate(cost, first_child, next_sibling, stack, m, delta)
+                    _reparent(parent, cost, first_child, next_sibling, stack, m, node, newc)
         # goal region
         gdx = gx - nx_
         gdy = gy - ny_
