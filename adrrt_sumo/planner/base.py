@@ -38,7 +38,9 @@ class CoreParams:
     radii, within which a node tries a curve to the goal pose; ``step_turns``, Steer's step in turning
     radii when that is longer than ``step_m`` (a curve much shorter than its radius can barely turn:
     almost every sample would need a loop); ``max_detour_turns``, how much longer than its chord (in
-    turning radii) a curve may be and still be tried (longer ones are loops); a sample's heading is the guide's (the
+    turning radii) a curve may be and still be tried (longer ones are loops); ``near_k_factor``: ChooseParent
+    checks at most k log(n) candidates, the cheapest first (k-nearest RRT* takes k > e (1 + 1/3) = 3.6
+    neighbours in the three dimensions of a pose); a sample's heading is the guide's (the
     problem's guide, else the straight line from start to goal) at the sample's projection on it, plus
     a normal jitter of ``heading_jitter_rad``, and the goal's own heading for goal-bias samples.
     """
@@ -50,6 +52,7 @@ class CoreParams:
     goal_radius_turns: float = 2.0
     step_turns: float = 2.0
     max_detour_turns: float = math.pi
+    near_k_factor: float = 4.0
     heading_jitter_rad: float = 0.1
 
 
@@ -133,8 +136,11 @@ class SamplingPlanner(ABC):
         gx, gy = problem.goal
         tol = problem.goal_tolerance_m
         cd = checker.kernel_data()
-        tree = Tree(np.asarray(problem.start, dtype=float), problem.bounds, cell_m=step, capacity=4096)
         self._kinematic = problem.kinematic
+        # the tree's buckets: Steer's step, or for curves a quarter of theirs (their Near radius is long:
+        # buckets of the short step would have each query scan thousands of empty cells)
+        cell = max(step, self.core.step_turns * problem.min_turn_radius_m / 4) if self._kinematic else step
+        tree = Tree(np.asarray(problem.start, dtype=float), problem.bounds, cell_m=cell, capacity=4096)
         self._poses = None
         self._goal = (gx, gy)
         if self._kinematic:
@@ -190,7 +196,7 @@ class SamplingPlanner(ABC):
             if self._kinematic:
                 kd.extend_tree_dubins(tree.arrays, tree.TH, tree.goal_len, cd, samples, kin_step, gamma, rho,
                                       self._chord_m, gx, gy, problem.goal_heading_rad, goal_radius,
-                                      self.core.max_detour_turns * rho, accepted[:k])
+                                      self.core.max_detour_turns * rho, self.core.near_k_factor, accepted[:k])
             else:
                 extend_tree(tree.arrays, cd, samples, step, gamma, gx, gy, tol, accepted[:k])
             samples_done += k

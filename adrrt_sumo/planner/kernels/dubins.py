@@ -193,14 +193,15 @@ def curve_points(out, start, x0, y0, h0, rho, word, t, p, q, step):
 
 @njit(cache=True)
 def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, gx, gy, gh, goal_radius,
-                       max_detour, accepted):
+                       max_detour, k_near, accepted):
     """The RRT* core of ``kernels.tree.extend_tree`` with headings ``TH`` and Dubins edges of radius
     ``rho`` (costs are curve lengths). ``samples`` are poses (k, 3); Steer moves a sample farther than
     ``eta`` from its nearest node (Euclidean) to ``eta`` from it, keeping the sample's heading, and the
     new node's parent is the near node with the cheapest free curve to it. A node within
     ``goal_radius`` whose curve to the goal pose is free (and no loop) enters the goal list,
     ``goal_len`` holding that curve's length. A curve longer than its chord by more than
-    ``max_detour`` m (a loop) is never tried. Returns the number of nodes added."""
+    ``max_detour`` m (a loop) is never tried; ChooseParent tries the ``k_near`` log(n) cheapest candidates
+    at most. Returns the number of nodes added."""
     (X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, goal_ids,
      near_buf, near_d, near_c, near_ok, stack) = tree
     added = 0
@@ -233,6 +234,9 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
         r = max(min(gamma * math.sqrt(math.log(n_alive + 1.0) / (n_alive + 1.0)), eta), 1e-9)
         # Near: alive nodes within r (Euclidean, a lower bound of the curve length), plus the nearest
         k = _gather_near(X, alive, cell_head, cell_next, tg, nx_, ny_, r, nn, near_buf, near_d)
+        # ChooseParent checks at most k_near log(n) candidates (the steps are long: the radius alone takes in
+        # most of the tree, and a sample no candidate reaches would have them all checked)
+        k_max = max(1, int(math.ceil(k_near * math.log(n_alive + 1.0))))
         for q in range(k):
             m = near_buf[q]
             L, _, _, _, _ = shortest(X[m, 0], X[m, 1], TH[m], nx_, ny_, nh_, rho)
@@ -242,7 +246,7 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
             near_ok[q] = -1
         order = np.argsort(near_c[:k])
         best = -1
-        for oi in range(k):
+        for oi in range(min(k, k_max)):
             q = order[oi]
             if near_c[q] == np.inf:
                 break
