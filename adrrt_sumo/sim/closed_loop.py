@@ -436,7 +436,8 @@ class ClosedLoop:
         conflict = self.speed.conflict_gap(ego.path, ego.s_m, ego.speed_mps, others, {ld.id for ld in leaders})
         v_limit = min(sc.ego.max_speed_mps, self.corridor.speed_limit_at(s_route))
         stop_gap = self.speed.red_light_gap(self.corridor.stop_lines, obstacles, s_route, ego.speed_mps)
-        a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, gap, conflict, stop_gap)
+        a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, gap, conflict, stop_gap,
+                             curvature_now_per_m=ego.curvature_per_m)
         ego.advance(a, self.dt, sc.ego.max_speed_mps)
         err = abs(ego.lateral_error_m)
         if rec.summary.max_tracking_error_m is None or err > rec.summary.max_tracking_error_m:

@@ -212,7 +212,8 @@ class LongitudinalController:
         return None
 
     def accel(self, path: LanePath, s_m: float, speed_mps: float, v_limit_mps: float, leaders: list[Leader],
-              gap_m: float, conflict_m: float | None, stop_gap_m: float | None) -> float:
+              gap_m: float, conflict_m: float | None, stop_gap_m: float | None,
+              curvature_now_per_m: float = 0.0) -> float:
         """The acceleration (m/s^2): IDM towards min(limit, curve cap) behind the nearest leader
         (``gap_m`` to it), no more than IDM short of a conflict, and a constant deceleration that ends
         ``stop_before_m`` before a red light's stop line."""
@@ -223,6 +224,9 @@ class LongitudinalController:
         brake = self.curve_decel(path, s_m, v)
         if brake < 0.0:
             a = min(a, max(brake, -self.idm.max_decel_mps2))
+        k_now = abs(curvature_now_per_m)
+        if k_now > 1e-9 and v * v * k_now > self.max_lat_accel_mps2:  # turning now too fast: brake, comfortably
+            a = min(a, -self.comfort_decel_mps2)
         if conflict_m is not None:  # a vehicle predicted to cross or merge into the path: stop short of it
             a = min(a, self.idm.accel(v, v_des, conflict_m, 0.0))
         if stop_gap_m is not None:

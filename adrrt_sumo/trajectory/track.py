@@ -47,9 +47,10 @@ def _frenet(path: LanePath, x: float, y: float, s_hint: float | None, window_m: 
 class TrackerParams:
     """The car's limits and the tracker's gains (m, s, rad).
 
-    ``min_turn_radius_m`` bounds the curvature; ``max_lat_accel_mps2`` bounds what the feedback may add
-    at speed (the path's own curvature, which the speed profile has planned for, is always allowed up to
-    the turning radius); ``max_curvature_rate_per_m_s`` is the steering rate (curvature per second),
+    ``min_turn_radius_m`` and ``max_lat_accel_mps2`` (at the speed driven) bound the curvature: where the
+    path is sharper than that at the ego's speed (a plan made late, the speed profile had no time to brake
+    for it), the ego runs wide of it rather than past its limits; ``max_curvature_rate_per_m_s`` is the
+    steering rate (curvature per second),
     lower at speed so that the lateral acceleration changes by at most ``max_lat_jerk_mps3``;
     ``lookahead_min_m`` / ``lookahead_time_s`` set the distance over which errors close (critically
     damped); ``max_jerk_mps3`` bounds how fast the acceleration changes, ``emergency_jerk_mps3`` when the
@@ -138,7 +139,7 @@ class PathTracker:
         k_fb = -(2.0 / look) * math.sin(herr) - e / (look * look)
         v = max(self.speed_mps, 1e-3)
         k_lat = p.max_lat_accel_mps2 / (v * v)
-        bound = max(min(k_max, k_lat), min(abs(k_ff), k_max))
+        bound = min(k_max, k_lat)
         k = min(max(k_ff + k_fb, -bound), bound)
         rate = min(p.max_curvature_rate_per_m_s, p.max_lat_jerk_mps3 / (v * v)) * dt_s
         return min(max(k, self.curvature_per_m - rate), self.curvature_per_m + rate)
