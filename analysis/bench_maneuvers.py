@@ -44,8 +44,11 @@ def scenario_files() -> list[tuple[str, Path]]:
     return out
 
 
-def one(name: str, path: Path, driver: str, seed: int, runs_dir: Path, overrides: tuple[str, ...] = ()) -> dict:
+def one(name: str, path: Path, driver: str, seed: int, runs_dir: Path, overrides: tuple[str, ...] = (),
+        reuse: tuple[str, ...] = ()) -> dict:
     run_dir = runs_dir / f"{name}-{driver}-seed{seed}"
+    if driver in reuse and (run_dir / "summary.json").is_file():
+        return {"trip": name, "driver": driver, "seed": seed, **json.loads((run_dir / "summary.json").read_text())}
     (run_dir / "summary.json").unlink(missing_ok=True)
     sets = [a for kv in overrides for a in ("--set", kv)] if driver != "sumo" else []
     launch_run([str(path), "--planner", driver, "--seed", str(seed), "--set", "planner.time_budget_s=10.0", *sets,
@@ -110,6 +113,9 @@ def main() -> int:
     parser.add_argument("--trips", nargs="+", help="only these (file stems)")
     parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                         help="a scenario key for our planners' runs (repeatable)")
+    parser.add_argument("--reuse", nargs="*", default=[], metavar="DRIVER",
+                        help="read these drivers' runs already in the runs folder instead of running them again "
+                             "(e.g. sumo, when only our planner changed)")
     parser.add_argument("--out", default=str(OUT))
     args = parser.parse_args()
     from adrrt_sumo.scenario import load_scenario
@@ -133,7 +139,7 @@ def main() -> int:
     jobs = [(n, p, d, s) for n, p in trips for d in args.drivers for s in range(1, args.seeds + 1)]
     t0 = time.perf_counter()
     with ThreadPoolExecutor(args.workers) as pool:
-        rows = list(pool.map(lambda j: one(*j, runs_dir, tuple(args.overrides)), jobs))
+        rows = list(pool.map(lambda j: one(*j, runs_dir, tuple(args.overrides), tuple(args.reuse)), jobs))
     lines = table(rows, limits)
     print("\n".join(lines))
     failed = [f"{r['trip']} {r['driver']} seed {r['seed']}: {r.get('outcome')} ({r.get('reason', '')})"

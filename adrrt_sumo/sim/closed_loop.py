@@ -450,6 +450,7 @@ class ClosedLoop:
         fx, fy = nx + sc.ego.length_m / 2 * math.cos(nh), ny + sc.ego.length_m / 2 * math.sin(nh)
         s_front = s_new + sc.ego.length_m / 2
         self.ego.write_pose(nx, ny, nh, *self.corridor.hint_at(fx, fy, s_front), t)
+        self.ego.keep_route(self.route.edges, self.corridor.route_step_at(s_front)[0])
         rec.pose(t, nx, ny, nh)
         clock.lap("write_back")
         edge, lane_index = self.corridor.label_at(fx, fy, s_front)

@@ -110,6 +110,28 @@ class SumoEgo:
         self._last_front = (fx, fy)
         self._traci.vehicle.moveToXY(self.id, edge, lane_index, fx, fy, angle, 2)
 
+    def keep_route(self, route_edges, step_index: int) -> bool:
+        """Give SUMO back the ego's remaining route when its mapping of a moved pose replaced it (SUMO
+        sets a route of the edge it mapped onto and the next one at junctions; a one-edge route ends the
+        ego at that edge's end). ``step_index`` is where the ego is in ``route_edges``. Returns whether
+        the route was restored; inside a junction SUMO may refuse (its internal lane can lead elsewhere),
+        and the next step outside it tries again."""
+        v = self._traci.vehicle
+        current = v.getRoute(self.id)
+        if current and current[-1] == route_edges[-1] and len(current) >= len(route_edges) - step_index:
+            return False
+        if v.getRoadID(self.id).startswith(":"):
+            return False
+        on = current[v.getRouteIndex(self.id)] if current else None
+        for i in range(max(step_index - 1, 0), min(step_index + 2, len(route_edges))):  # the nearest pass
+            if route_edges[i] == on:
+                try:
+                    v.setRoute(self.id, list(route_edges[i:]))
+                except self._traci.TraCIException:
+                    return False
+                return True
+        return False
+
     def remove(self) -> None:
         if self.present():
             self._traci.vehicle.remove(self.id)
