@@ -137,7 +137,7 @@ class PathTracker:
         look = self.lookahead_m()
         herr = _wrap(self.heading_rad - h_path)
         k_fb = -(2.0 / look) * math.sin(herr) - e / (look * look)
-        v = max(self.speed_mps, 1e-3)
+        v = max(ds / dt_s, self.speed_mps, 1e-3)  # the step's own speed: braking, it exceeds the end speed
         k_lat = p.max_lat_accel_mps2 / (v * v)
         bound = min(k_max, k_lat)
         k = min(max(k_ff + k_fb, -bound), bound)
