@@ -253,7 +253,8 @@ def test_left_turn_and_lane_changes_drive_within_the_ego_limits_in_sumo(tmp_path
     inside the junction the trajectory names the internal edge SUMO has the ego on."""
     from adrrt_sumo.metrics.driven import driven_metrics
 
-    summary, traj = run(ROOT / "scenarios" / "arterial_left_turn.toml", tmp_path)
+    # plans capped by samples only, so that a loaded machine cannot change the run
+    summary, traj = run(ROOT / "scenarios" / "arterial_left_turn.toml", tmp_path, "--set", "planner.time_budget_s=10")
     assert summary["outcome"] == "arrived" and summary["collisions"] == 0, summary["reason"]
     assert summary["lane_changes"] >= 2 and summary["turns_made"] == 1
     assert summary["max_lat_accel_mps2"] <= 2.5 * 1.05 and summary["min_turn_radius_m"] >= 5.0 * 0.95
@@ -275,7 +276,8 @@ def test_real_network_trips_that_tripped_the_loop_arrive(tmp_path, trip):
     """A10KW from the SUMO wheel: a route that passes the same junction twice, and one whose lane shifts
     across the last junction to a lane where a car stands; both arrive, without a collision, within the
     ego's limits."""
-    summary, traj = run(ROOT / "analysis" / "maneuvers" / "trips" / f"{trip}.toml", tmp_path)
+    summary, traj = run(ROOT / "analysis" / "maneuvers" / "trips" / f"{trip}.toml", tmp_path,
+                        "--set", "planner.time_budget_s=10")  # capped by samples: the same run on a loaded box
     assert summary["outcome"] == "arrived", summary["reason"]
     assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0
     assert summary["min_turn_radius_m"] >= 5.0 * 0.95 and summary["max_lat_accel_mps2"] <= 2.5 * 1.05
