@@ -86,23 +86,20 @@ class RouteCorridor:
         dist = [float(segments_distance(self.lane_graph.shape_of(lane), point)[0]) for lane in lanes]
         return self.lane_graph.graph.nodes[lanes[int(np.argmin(dist))]]["index"]
 
-    def label_at(self, x: float, y: float, s_m: float) -> tuple[str, int | None]:
-        """Where the ego is on its route, as SUMO's outputs name it: (internal edge, None) inside a
-        junction (SUMO's FCD shows its internal lane), else (the route's edge at ``s_m``, its lane nearest
-        to the point). Never a crossing or oncoming edge."""
+    def place(self, x: float, y: float, s_m: float) -> tuple[tuple[str, int | None], tuple[str, int], int]:
+        """Where a point at arc length ``s_m`` is on the route: (its label as SUMO's outputs name it,
+        the hint to give ``moveToXY``, the route step). The label is (internal edge, None) inside a junction
+        (SUMO's FCD shows its internal lane), else (the route's edge there, its lane nearest to the point):
+        never a crossing or oncoming edge. The hint is always an edge of the route (the one after the
+        junction while inside it), so SUMO keeps the ego's route."""
         i, inside = self.route_step_at(s_m)
         if inside:
             via = self.internal_lane_at(s_m)
-            return via.rsplit("_", 1)[0], None
+            edge = self.route.edges[i + 1]
+            return (via.rsplit("_", 1)[0], None), (edge, self._nearest_lane_of(edge, x, y)), i
         edge = self.route.edges[i]
-        return edge, self._nearest_lane_of(edge, x, y)
-
-    def hint_at(self, x: float, y: float, s_m: float) -> tuple[str, int]:
-        """The (edge, lane index) to give ``moveToXY`` with the pose: always an edge of the route (the
-        one after the junction while inside it), so SUMO keeps the ego's route."""
-        i, inside = self.route_step_at(s_m)
-        edge = self.route.edges[i + 1] if inside else self.route.edges[i]
-        return edge, self._nearest_lane_of(edge, x, y)
+        lane = self._nearest_lane_of(edge, x, y)
+        return (edge, lane), (edge, lane), i
 
     def lane_near(self, x: float, y: float) -> tuple[str, int]:
         """(edge, lane index) of the lane nearest to a point (any lane of the graph)."""

@@ -449,11 +449,11 @@ class ClosedLoop:
         s_new = self._progress(nx, ny, s_route)
         fx, fy = nx + sc.ego.length_m / 2 * math.cos(nh), ny + sc.ego.length_m / 2 * math.sin(nh)
         s_front = s_new + sc.ego.length_m / 2
-        self.ego.write_pose(nx, ny, nh, *self.corridor.hint_at(fx, fy, s_front), t)
-        self.ego.keep_route(self.route.edges, self.corridor.route_step_at(s_front)[0])
+        (edge, lane_index), hint, step = self.corridor.place(fx, fy, s_front)
+        self.ego.write_pose(nx, ny, nh, *hint, t)
+        self.ego.keep_route(self.route.edges, step)
         rec.pose(t, nx, ny, nh)
         clock.lap("write_back")
-        edge, lane_index = self.corridor.label_at(fx, fy, s_front)
         rec.ego_step((nx, ny), None if lane_index is None else (edge, lane_index), gap, ttc)
         rec.row(time_s=round(t, 3), x_m=round(nx, 3), y_m=round(ny, 3), heading_rad=round(nh, 4),
                 speed_mps=round(ego.speed_mps, 3), accel_mps2=round(ego.accel_mps2, 3), route_s_m=round(s_route, 2),
