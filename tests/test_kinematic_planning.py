@@ -169,3 +169,9 @@ def test_cli_prints_curves_that_pass_the_same_exact_check(tmp_path):
         checker = PolygonCollisionChecker.for_problem(problem)
         assert checker.states_valid(path).all() and checker.path_motions_valid(path).all()
         assert out["steering"].startswith("Dubins curves of radius 5 m")
+        plot = tmp_path / f"{name}.png"
+        drawn = subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", "plan", str(tmp_path / "p.json"), "--planner",
+                                name, "--seed", "2", "--max-nodes", "3000", "--plot", str(plot)],
+                               capture_output=True, text=True, timeout=300)
+        assert drawn.returncode == 0, drawn.stderr
+        assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and plot.stat().st_size > 10_000

@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import point_free, segment_free
-from adrrt_sumo.planner.kernels.tree import _gather_near, _insert, _nearest, _reparent
+from adrrt_sumo.planner.kernels.tree import _gather_near, _insert, _nearest, _reparent, _steer
 
 __all__ = ["WORDS", "shortest", "pose_on", "chord_step", "curve_free", "curve_points", "extend_tree_dubins",
            "best_goal_dubins", "path_points", "shortcut_poses"]
@@ -216,17 +216,9 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
         nn = _nearest(X, alive, cell_head, cell_next, tg, sx, sy)
         if nn < 0:
             continue
-        dx = sx - X[nn, 0]
-        dy = sy - X[nn, 1]
-        d = math.sqrt(dx * dx + dy * dy)
+        d, nx_, ny_ = _steer(X, nn, sx, sy, eta)
         if d < 1e-9 and abs(math.sin(0.5 * (samples[s, 2] - TH[nn]))) < 1e-9:
             continue  # the nearest node's own pose (the same place with another heading is a new pose)
-        if d > eta:
-            nx_ = X[nn, 0] + eta * dx / d
-            ny_ = X[nn, 1] + eta * dy / d
-        else:
-            nx_ = sx
-            ny_ = sy
         nh_ = _mod2pi(samples[s, 2])
         if not point_free(cd, nx_, ny_):
             continue

@@ -179,6 +179,18 @@ def _reparent(parent, cost, first_child, next_sibling, stack, m, node, new_cost)
     _propagate(cost, first_child, next_sibling, stack, m, delta)
 
 
+@leaf
+def _steer(X, nn, sx, sy, eta):
+    """Steer: (distance from node ``nn`` to the sample, the new point): the sample, or the point ``eta``
+    towards it when it lies farther."""
+    dx = sx - X[nn, 0]
+    dy = sy - X[nn, 1]
+    d = math.sqrt(dx * dx + dy * dy)
+    if d > eta:
+        return d, X[nn, 0] + eta * dx / d, X[nn, 1] + eta * dy / d
+    return d, sx, sy
+
+
 @njit(cache=True)
 def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
     """Run the RRT* core (Nearest, Steer, CollisionCheck, Near, ChooseParent, Insert, Rewire) once per
@@ -196,17 +208,9 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
         nn = _nearest(X, alive, cell_head, cell_next, tg, sx, sy)
         if nn < 0:
             continue
-        dx = sx - X[nn, 0]
-        dy = sy - X[nn, 1]
-        d = math.sqrt(dx * dx + dy * dy)
+        d, nx_, ny_ = _steer(X, nn, sx, sy, eta)
         if d < 1e-9:
             continue
-        if d > eta:
-            nx_ = X[nn, 0] + eta * dx / d
-            ny_ = X[nn, 1] + eta * dy / d
-        else:
-            nx_ = sx
-            ny_ = sy
         if not point_free(cd, nx_, ny_):
             continue
         n_alive = meta[1]
