@@ -113,6 +113,19 @@ def test_deliberate_overlap_is_reported_by_both_checks(tmp_path):
     assert seen["own_steps"] == 5
 
 
+def test_ego_moved_off_its_lanes_is_still_present(tmp_path):
+    """SUMO leaves an ego moved off its lanes out of its own context subscription (an A10KW run was
+    scored "removed" in a junction corner this way); the traffic view must not take it for gone."""
+    res = subprocess.run([sys.executable, str(ROOT / "tests" / "scripts" / "off_lane_probe.py"), str(tmp_path)],
+                         capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    steps = json.loads(res.stdout.strip().splitlines()[-1])
+    assert [s["lane_pos_m"] > -1e6 for s in steps] == [True, False, False, True]  # off its lanes in steps 2-3
+    assert not steps[1]["in_subscription"]  # the case that fooled the view
+    assert all(s["ego_present"] for s in steps)
+    assert all(s["others"] == ["other"] for s in steps)
+
+
 def bad(args, culprit, out: Path | None = None):
     res = adrrt(*args)
     assert res.returncode == 2, (args, res.stdout, res.stderr)

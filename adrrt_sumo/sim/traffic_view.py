@@ -29,10 +29,11 @@ class LiveTraffic:
         traci.vehicle.subscribeContext(ego_id, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, self._vars)
 
     def vehicles(self) -> tuple[VehicleState, ...]:
-        """The other vehicles now; sets ``ego_present`` (the subscription's results hold the ego itself
-        while it is in the network and nothing once it has left)."""
+        """The other vehicles now; sets ``ego_present``. The subscription's results usually hold the ego
+        itself, but not in the step after it was moved off its lanes (SUMO then reports the others
+        only), so a miss is confirmed against the vehicle list."""
         data = self._traci.vehicle.getContextSubscriptionResults(self.ego_id) or {}
-        self.ego_present = self.ego_id in data or (not data and self.ego_id in self._traci.vehicle.getIDList())
+        self.ego_present = self.ego_id in data or self.ego_id in self._traci.vehicle.getIDList()
         p, a, ln, w, v, lane, lpos = self._vars
         out = []
         for vid, d in data.items():
