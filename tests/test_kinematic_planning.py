@@ -126,6 +126,31 @@ def test_every_planner_drives_curves_the_ego_can_turn(runs):
         assert lengths.sum() <= r.cost_m <= lengths.sum() * 1.001, where
 
 
+def test_shortened_curves_widen_where_there_is_room_and_stay_free(runs):
+    """Each planner's lane change and turn, shortened with curves widened up to 60 m: never tighter than
+    the plan's radius, still inside the space (exact shapely check), and the lane change (which has room)
+    turns gentler than at the plan's radius."""
+    from adrrt_sumo.trajectory.path import LanePath
+    from adrrt_sumo.trajectory.smooth import shorten_curves
+    for world, seed, name, problem, r in runs:
+        checker = PolygonCollisionChecker.for_problem(problem)
+        args = (r.extras["poses"], checker, problem.min_turn_radius_m, r.extras["chord_step_m"])
+        tight, wide = shorten_curves(*args, step_m=0.25), shorten_curves(*args, step_m=0.25, relaxed_radius_m=60.0)
+        for path in (tight, wide):
+            assert np.allclose(path[0], problem.start) and np.allclose(path[-1], problem.goal, atol=1e-6)
+            line = shapely.LineString(path)
+            assert shapely.covers(problem.space, line) and not any(line.intersects(g) for g in problem.grown_obstacles)
+        cd = checker.kernel_data()
+        poses = np.ascontiguousarray(r.extras["poses"])
+        kept = np.ascontiguousarray(poses[kd.shortcut_poses(cd, poses, problem.min_turn_radius_m, r.extras["chord_step_m"])])
+        radii = kd.relax_radii(cd, kept, problem.min_turn_radius_m, 60.0, r.extras["chord_step_m"], 1.1)
+        assert len(radii) == len(kept) - 1 and radii.min() >= problem.min_turn_radius_m, (world, seed, name)
+        k_tight = LanePath.from_points(tight).curvature_per_m.max()
+        k_wide = LanePath.from_points(wide).curvature_per_m.max()
+        if world == "lane_change_problem":  # room to move over gently
+            assert radii.max() >= 30.0 and k_wide < k_tight, (world, seed, name, radii, k_wide, k_tight)
+
+
 def test_a_tighter_turn_than_the_street_allows_has_no_solution():
     problem = turn_problem(0)
     d = problem_to_dict(problem)

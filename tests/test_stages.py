@@ -10,6 +10,7 @@ import textwrap
 
 import numpy as np
 import pytest
+import shapely
 
 from adrrt_sumo.maneuver.corridor import RouteCorridor
 from adrrt_sumo.maneuver.local_problem import NoLocalProblem, build_local_problem
@@ -27,7 +28,7 @@ from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.sim.ego import centre_to_sumo, sumo_to_centre
 from adrrt_sumo.sumo_home import sumo_binary, sumo_environ
 from adrrt_sumo.trajectory.track import PathTracker, TrackerParams
-from adrrt_sumo.trajectory.path import LanePath
+from adrrt_sumo.trajectory.path import LanePath, fillet
 from adrrt_sumo.trajectory.speed import IDM, LongitudinalController
 from adrrt_sumo.trajectory.stitch import stitch
 
@@ -67,6 +68,30 @@ def test_lane_coordinates_on_a_circle(radius):
         qx, qy = p.position(s_q, d_q)
         s_back, d_back = p.local_coordinates(qx, qy)
         assert s_back == pytest.approx(s_q, abs=0.02 * radius) and d_back == pytest.approx(d_q, abs=0.01)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_fillet_rounds_every_corner_within_its_offset(seed):
+    """Random polylines (segments 0.5-40 m, turns up to 120 degrees): the rounded one keeps the ends,
+    stays within the offset of the polyline, passes within it of every corner, has no kink left, and
+    turns a lone small kink between long segments at a radius the offset allows (not Chaikin's 10-25 m)."""
+    rng = np.random.default_rng(seed)
+    h, pts = 0.0, [np.zeros(2)]
+    for _ in range(30):
+        h += rng.uniform(-1, 1) * (math.radians(120) if rng.random() < 0.2 else math.radians(12))
+        pts.append(pts[-1] + rng.uniform(0.5, 40.0) * np.array([math.cos(h), math.sin(h)]))
+    pts = np.array(pts)
+    out = fillet(pts, 0.3, step_m=0.05)
+    assert np.allclose(out[0], pts[0]) and np.allclose(out[-1], pts[-1])
+    line, rounded = shapely.LineString(pts), shapely.LineString(out)
+    assert max(line.distance(shapely.Point(p)) for p in out) <= 0.3 + 1e-6
+    assert max(rounded.distance(shapely.Point(p)) for p in pts) <= 0.3 + 0.01  # + the chords' sagitta
+    path = LanePath.from_points(out)
+    turns = np.abs((np.diff(path.heading_rad[:-1]) + math.pi) % (2 * math.pi) - math.pi)
+    assert turns.max() < math.radians(8)  # arcs in 5 cm chords: no kink left
+    kink = fillet(np.array([[0.0, 0.0], [40.0, 0.0], [80.0, 40.0 * math.tan(math.radians(8))]]), 0.3)
+    # the 8-degree kink: tangents of R tan(4 deg) fit, R = 0.3 cos(4) / (1 - cos(4)) = 123 m
+    assert 1.0 / LanePath.from_points(kink).driven_curvature_per_m.max() == pytest.approx(123.0, rel=0.02)
 
 
 def test_piece_and_offset():

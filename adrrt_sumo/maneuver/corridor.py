@@ -11,12 +11,13 @@ import shapely
 from adrrt_sumo.geometry import segments_distance
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.route.route import Route
-from adrrt_sumo.trajectory.path import LanePath, chaikin, resample
+from adrrt_sumo.trajectory.path import LanePath, chaikin, fillet, resample
 
 __all__ = ["RouteCorridor", "StopLine"]
 
 DEFAULT_SPEED_LIMIT_MPS = 13.89  # where the reference path is not on a lane of the graph
 DEFAULT_LANE_WIDTH_M = 3.2
+REFERENCE_CORNER_OFFSET_M = 0.3  # how far from a lane polyline's vertex the reference may round it
 
 
 @dataclass(frozen=True)
@@ -30,8 +31,8 @@ class StopLine:
 
 @dataclass(frozen=True, eq=False)
 class RouteCorridor:
-    """``reference``: the route's reference path with the corners where lanes meet internal lanes
-    rounded for driving (resampled at 2 m, three Chaikin passes, resampled at 1 m). ``junction_entries_m``:
+    """``reference``: the route's reference path rounded for driving (each vertex filleted within
+    ``REFERENCE_CORNER_OFFSET_M`` of it, resampled at 2 m, three Chaikin passes, resampled at 1 m). ``junction_entries_m``:
     arc length where each of the route's turns (one per junction) is entered. ``stop_lines``: the
     signalised ones among them."""
 
@@ -45,7 +46,10 @@ class RouteCorridor:
 
     @classmethod
     def from_route(cls, lane_graph: LaneGraph, route: Route) -> RouteCorridor:
-        ref = LanePath.from_points(resample(chaikin(resample(route.reference_path.xy, 2.0), 3), 1.0))
+        # lane polylines kink a few degrees at their vertices: rounded within REFERENCE_CORNER_OFFSET_M
+        # of the lane centre, they are driven at speed rather than at a 10-25 m radius
+        rounded = fillet(route.reference_path.xy, REFERENCE_CORNER_OFFSET_M)
+        ref = LanePath.from_points(resample(chaikin(resample(rounded, 2.0), 3), 1.0))
         entries = []
         for t in route.turns:  # near the route distance SUMO gives (the rounded reference is a little shorter)
             end = lane_graph.shape_of(t.from_lane)[-1]

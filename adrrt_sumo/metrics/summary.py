@@ -32,11 +32,12 @@ class RunSummary:
     min_gap_m: float | None = None
     min_ttc_s: float | None = None
     replans: int = 0
-    replans_failed: int = 0  # replans that kept the previous path, the sum of the four below
+    replans_failed: int = 0  # replans that kept the previous path, the sum of the five below
     replans_no_free_region: int = 0  # the ego's surroundings held no drivable region containing it
     replans_blocked_ends: int = 0  # no free start and goal (a vehicle right there)
     replans_no_solution: int = 0  # the planner found no path within its budget
     replans_too_sharp: int = 0  # the smoothed plan bends tighter than the ego's minimum turning radius
+    replans_too_late: int = 0  # the plan curves too soon for the ego to slow down comfortably (the old does not)
     plans_time_capped: int = 0  # plans ended by their time ceiling, not their sample cap: these depend on load
     planning_time_p50_ms: float | None = None
     planning_time_p95_ms: float | None = None

@@ -115,7 +115,8 @@ class SamplingPlanner(ABC):
             poses = np.vstack([tree.path_to(node, with_heading=True),
                                [[*problem.goal, problem.goal_heading_rad]]])
             self._poses = poses
-            return kd.path_points(np.ascontiguousarray(poses), problem.min_turn_radius_m, self._chord_m)[:, :2]
+            radii = np.full(len(poses) - 1, problem.min_turn_radius_m)
+            return kd.path_points(np.ascontiguousarray(poses), radii, self._chord_m)[:, :2]
         path = tree.path_to(node)
         if math.dist(path[-1], problem.goal) > 0:
             path = np.vstack([path, problem.goal])

@@ -477,17 +477,21 @@ class ClosedLoop:
                    if v.speed_mps > p.blocking_speed_mps and math.hypot(v.x_m - cx, v.y_m - cy) < p.blocking_radius_m)
 
     # planning --------------------------------------------------------------------------------------------
-    def _plan_radius(self, ego: PathTracker, s_start_m: float) -> float:
-        """The turning radius (m) a plan may use: the one at which the ego keeps its lateral acceleration
-        bound at the speed it may reach within ``plan_speed_margin_s`` (the plan starts ahead, and a
-        replan can come late), but no wider than the route's own sharpest curve over the plan's stretch
-        (the ego slows for that), and never below ``min_turn_radius_m``."""
+    def _comfortable_radius(self, ego: PathTracker) -> float:
+        """The turning radius (m) at which the ego keeps its lateral acceleration bound at the speed it
+        may reach within ``plan_speed_margin_s`` (the plan starts ahead, and a replan can come late),
+        never below ``min_turn_radius_m``."""
         e = self.sc.ego
         v = min(ego.speed_mps + e.max_accel_mps2 * self.p.plan_speed_margin_s, e.max_speed_mps)
-        comfortable = v ** 2 / e.max_lat_accel_mps2
+        return max(e.min_turn_radius_m, v ** 2 / e.max_lat_accel_mps2)
+
+    def _plan_radius(self, ego: PathTracker, s_start_m: float) -> float:
+        """The turning radius (m) a plan may use: the comfortable one, but no wider than the route's own
+        sharpest curve over the plan's stretch (the ego slows for that), and never below
+        ``min_turn_radius_m``. Its curves widen again where they can (``shorten_curves``)."""
         k_route = self.ref.max_curvature_between(s_start_m, s_start_m + self.sc.planner.lookahead_m + 10.0)
         lane = 1.0 / k_route if k_route > 1e-9 else math.inf
-        return max(e.min_turn_radius_m, min(comfortable, PLAN_RADIUS_LANE_SHARE * lane))
+        return max(self.sc.ego.min_turn_radius_m, min(self._comfortable_radius(ego), PLAN_RADIUS_LANE_SHARE * lane))
 
     def _replan(self, ego: PathTracker, obstacles: ObstacleSet, s_route: float) -> None:
         sc, ps, rec, p = self.sc, self.sc.planner, self.rec, self.p
@@ -521,11 +525,24 @@ class ClosedLoop:
         # a curvature-bounded plan is driven as planned (a shortcut would cut its curves)
         if problem.kinematic:
             smooth = shorten_curves(result.extras["poses"], checker, problem.min_turn_radius_m,
-                                    result.extras["chord_step_m"])
+                                    result.extras["chord_step_m"], relaxed_radius_m=self._comfortable_radius(ego))
         else:
             smooth = smooth_polyline(result.path, checker, step_m=1.0)
         bend = LanePath.from_points(smooth).curvature_per_m.max() if len(smooth) > 2 else 0.0
         if bend > TOO_SHARP_TOLERANCE / sc.ego.min_turn_radius_m:  # sharper than the ego can turn: keep the old path
             rec.replan_failed("too_sharp")
             return
-        ego.commit(stitch(ego.path, ego.s_m, s_stitch, smooth, problem.goal, target.path, self.ref))
+        new = stitch(ego.path, ego.s_m, s_stitch, smooth, problem.goal, target.path, self.ref)
+        if self._needs_hard_braking(new, ego):  # a curve too close to slow down for: keep the old path
+            rec.replan_failed("too_late")
+            return
+        ego.commit(new)
+
+    def _needs_hard_braking(self, path: LanePath, ego: PathTracker) -> bool:
+        """Whether ``path`` would make the ego brake harder than ``comfort_decel_mps2`` for a curve, when its
+        committed path does not."""
+        comfort = self.sc.ego.comfort_decel_mps2
+        s_new, _ = path.local_coordinates(ego.x_m, ego.y_m, s_hint=0.0, window_m=20.0)
+        if self.speed.curve_decel(path, s_new, ego.speed_mps) >= -comfort:
+            return False
+        return self.speed.curve_decel(ego.path, ego.s_m, ego.speed_mps) >= -comfort

@@ -66,7 +66,7 @@ def _print_summary(summary, out_dir, limits=None) -> None:
               f"{s.tightest_route_radius_m:g} m): driven at the ego's radius, off the lane's centre")
     if s.replans:
         kept = ", ".join(f"{getattr(s, 'replans_' + key)} {label}" for key, label in (
-            ("too_sharp", "too sharp to drive"), ("no_solution", "unsolved"), ("blocked_ends", "start/goal blocked"),
+            ("too_sharp", "too sharp to drive"), ("too_late", "curving too soon to brake for"), ("no_solution", "unsolved"), ("blocked_ends", "start/goal blocked"),
             ("no_free_region", "no free region")) if getattr(s, "replans_" + key))
         timing = ""
         if s.planning_time_p50_ms is not None:

@@ -15,7 +15,7 @@ from numba import njit
 
 from adrrt_sumo.geometry import cumulative_length, menger_curvature, points_at, segments_distance
 
-__all__ = ["LanePath", "chaikin", "resample", "CURVATURE_SPAN_M"]
+__all__ = ["LanePath", "chaikin", "fillet", "resample", "CURVATURE_SPAN_M"]
 
 CURVATURE_SPAN_M = 4.0  # Menger curvature is taken over points about this far apart
 
@@ -31,6 +31,58 @@ def resample(points: np.ndarray, step_m: float) -> np.ndarray:
     s = cumulative_length(pts)
     n = max(2, int(math.ceil(s[-1] / step_m)) + 1)
     return points_at(pts, s, np.linspace(0, s[-1], n))
+
+
+def fillet(points: np.ndarray, max_offset_m: float, step_m: float = 1.0) -> np.ndarray:
+    """Each corner of a polyline rounded by a circular arc, as wide as passes within ``max_offset_m`` of
+    the corner, narrower where the segments are too short: two neighbouring corners share a segment in
+    proportion to their turns (so that both arcs get the same curvature), unless one of them needs less.
+    Arcs are sampled at most ``step_m`` apart; the ends are kept.
+
+    A lane's polyline turns a few degrees at each vertex; Chaikin cutting spreads such a kink over a metre
+    or two (a radius of 10-25 m for 5-10 degrees), a fillet over what the lane's width allows.
+
+    >>> q = fillet(np.array([[0.0, 0.0], [50.0, 0.0], [100.0, 10.0]]), 0.3)
+    >>> bool(np.hypot(q[:, 0] - 50.0, q[:, 1]).min() > 0.29), bool(LanePath.from_points(q).driven_curvature_per_m.max() < 1 / 50)
+    (True, True)
+    """
+    p = np.asarray(points, dtype=float)
+    if len(p) >= 2:
+        p = p[np.concatenate([[True], np.hypot(*np.diff(p, axis=0).T) > 1e-9])]
+    if len(p) < 3:
+        return p.copy()
+    d = np.diff(p, axis=0)
+    seg = np.hypot(d[:, 0], d[:, 1])
+    u = d / seg[:, None]
+    turn = np.arctan2(u[:-1, 0] * u[1:, 1] - u[:-1, 1] * u[1:, 0], (u[:-1] * u[1:]).sum(axis=1))
+    half = 0.5 * np.abs(turn)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # the arc's middle lies max_offset from the corner: R (1 / cos h - 1) = e; tangent length R tan h
+        want = np.where(half > 1e-6, max_offset_m * np.sin(half) / np.maximum(1.0 - np.cos(half), 1e-300), 0.0)
+    want = np.concatenate([[0.0], want, [0.0]])  # per vertex, the ends asking nothing
+    ang = np.concatenate([[0.0], np.abs(turn), [0.0]])
+    a, b = ang[:-1], ang[1:]  # per segment, the turns at its two ends
+    first = seg * a / np.maximum(a + b, 1e-300)  # the first end's share
+    at_first = np.minimum(want[:-1], np.maximum(first, seg - want[1:]))
+    at_second = np.minimum(want[1:], np.maximum(seg - first, seg - want[:-1]))
+    tangent = np.minimum(at_second[:-1], at_first[1:])  # per inner vertex, the tighter of its two segments
+    out = [p[0]]
+    for i in range(1, len(p) - 1):
+        t, h = float(tangent[i - 1]), float(half[i - 1])
+        if t < 1e-6 or h < 1e-6:
+            out.append(p[i])
+            continue
+        radius = t / math.tan(h)
+        a_in = u[i - 1]
+        side = 1.0 if turn[i - 1] > 0 else -1.0
+        start = p[i] - a_in * t
+        centre = start + side * radius * np.array([-a_in[1], a_in[0]])
+        phi0 = math.atan2(start[1] - centre[1], start[0] - centre[0])
+        n = max(1, int(math.ceil(radius * abs(turn[i - 1]) / step_m)))
+        phis = phi0 + turn[i - 1] * np.arange(n + 1) / n
+        out.extend(centre + radius * np.c_[np.cos(phis), np.sin(phis)])
+    out.append(p[-1])
+    return np.asarray(out)
 
 
 def chaikin(points: np.ndarray, iterations: int = 3) -> np.ndarray:

@@ -29,11 +29,19 @@ def smooth_polyline(path: np.ndarray, checker: CollisionChecker | None, step_m: 
 
 
 def shorten_curves(poses: np.ndarray, checker: CollisionChecker, radius_m: float, chord_step_m: float,
-                   step_m: float = 1.0) -> np.ndarray:
-    """The points every ``step_m`` of a path of Dubins curves of ``radius_m`` through ``poses`` (k, 3:
-    x, y, heading), after greedy shortcuts by single free curves (``kernels.dubins.shortcut_poses``,
-    checked as chords ``chord_step_m`` apart, as the planner checks them)."""
+                   step_m: float = 1.0, relaxed_radius_m: float | None = None, stretch: float = 1.1) -> np.ndarray:
+    """The points every ``step_m`` of a path of Dubins curves through ``poses`` (k, 3: x, y, heading),
+    after greedy shortcuts by single free curves of ``radius_m`` (``kernels.dubins.shortcut_poses``,
+    checked as chords ``chord_step_m`` apart, as the planner checks them). With ``relaxed_radius_m``,
+    each curve then takes the widest free radius up to it (``kernels.dubins.relax_radii``, at most
+    ``stretch`` times longer), so the path turns at ``radius_m`` only where it has to."""
     p = np.ascontiguousarray(poses, dtype=float)
-    keep = kd.shortcut_poses(checker.kernel_data(), p, float(radius_m), float(chord_step_m))
-    pts = kd.path_points(np.ascontiguousarray(p[keep]), float(radius_m), float(chord_step_m))
+    cd = checker.kernel_data()
+    keep = kd.shortcut_poses(cd, p, float(radius_m), float(chord_step_m))
+    kept = np.ascontiguousarray(p[keep])
+    if relaxed_radius_m is not None and relaxed_radius_m > radius_m:
+        radii = kd.relax_radii(cd, kept, float(radius_m), float(relaxed_radius_m), float(chord_step_m), float(stretch))
+    else:
+        radii = np.full(len(kept) - 1, float(radius_m))
+    pts = kd.path_points(kept, radii, float(chord_step_m))
     return resample(pts[:, :2], step_m)

@@ -20,7 +20,7 @@ from adrrt_sumo.planner.kernels.collision import point_free, segment_free
 from adrrt_sumo.planner.kernels.tree import _gather_near, _insert, _nearest, _reparent, _steer
 
 __all__ = ["WORDS", "shortest", "pose_on", "chord_step", "curve_free", "curve_points", "extend_tree_dubins",
-           "best_goal_dubins", "path_points", "shortcut_poses"]
+           "best_goal_dubins", "path_points", "shortcut_poses", "relax_radii"]
 
 TWO_PI = 2.0 * math.pi
 # (first, middle, last) piece of each word: +1 left, 0 straight, -1 right
@@ -320,18 +320,41 @@ def shortcut_poses(cd, poses, rho, step):
 
 
 @njit(cache=True)
-def path_points(poses, rho, step):
-    """The chord points (x, y, heading) of the curves through ``poses`` (k, 3), first pose included."""
+def relax_radii(cd, poses, rho, rho_max, step, stretch):
+    """Per curve between consecutive poses (k, 3): the widest radius of ``rho_max``, ``rho_max`` / 2, ...
+    (never below ``rho``) whose shortest curve is free, turns through at most half a circle and is at
+    most ``stretch`` times as long as the curve of radius ``rho`` (which is returned when none is).
+    Dubins curves turn at their radius or not at all; a wider one turns gently where there is room."""
+    n = poses.shape[0]
+    out = np.full(max(n - 1, 0), rho)
+    for i in range(n - 1):
+        x0, y0, h0, x1, y1, h1 = poses[i, 0], poses[i, 1], poses[i, 2], poses[i + 1, 0], poses[i + 1, 1], poses[i + 1, 2]
+        tight, _, _, _, _ = shortest(x0, y0, h0, x1, y1, h1, rho)
+        r = rho_max
+        while r > rho * (1.0 + 1e-9):
+            length, w, t, p, q = shortest(x0, y0, h0, x1, y1, h1, r)
+            turn = t + q + (p if WORDS[w, 1] != 0 else 0.0)
+            if length <= stretch * tight + 1e-9 and turn <= math.pi and curve_free(cd, x0, y0, h0, r, w, t, p, q, step):
+                out[i] = r
+                break
+            r *= 0.5
+    return out
+
+
+@njit(cache=True)
+def path_points(poses, radii, step):
+    """The chord points (x, y, heading) of the curves through ``poses`` (k, 3), first pose included; curve
+    ``i`` has radius ``radii[i]``."""
     total = 1
     for i in range(poses.shape[0] - 1):
         _, w, t, p, q = shortest(poses[i, 0], poses[i, 1], poses[i, 2], poses[i + 1, 0], poses[i + 1, 1],
-                                 poses[i + 1, 2], rho)
-        total += _n_chords(w, t, p, q, rho, step)
+                                 poses[i + 1, 2], radii[i])
+        total += _n_chords(w, t, p, q, radii[i], step)
     out = np.empty((total, 3))
     out[0, 0], out[0, 1], out[0, 2] = poses[0, 0], poses[0, 1], poses[0, 2]
     k = 1
     for i in range(poses.shape[0] - 1):
         _, w, t, p, q = shortest(poses[i, 0], poses[i, 1], poses[i, 2], poses[i + 1, 0], poses[i + 1, 1],
-                                 poses[i + 1, 2], rho)
-        k = curve_points(out, k, poses[i, 0], poses[i, 1], poses[i, 2], rho, w, t, p, q, step)
+                                 poses[i + 1, 2], radii[i])
+        k = curve_points(out, k, poses[i, 0], poses[i, 1], poses[i, 2], radii[i], w, t, p, q, step)
     return out[:k]
