@@ -40,7 +40,8 @@ Format (every key but ``net``, ``ego.from`` and ``ego.to`` has a default)::
     [planner]
     name = "ad-rrt-star"             # or "rrt-star"
     replan_hz = 5.0
-    max_samples = 2000               # per plan: the cap that normally ends a plan (reproducible)
+    max_samples = 1000               # per plan: the cap that normally ends a plan (reproducible)
+    samples_after_first = 150        # per plan: refinement samples once a path is found
     time_budget_s = 0.05             # per plan: a ceiling in case the cap is slow to reach
     lookahead_m = 35.0
     perception_radius_m = 80.0
@@ -149,7 +150,8 @@ class PlannerSpec:
     name: str = "ad-rrt-star"
     replan_hz: float = 5.0
     time_budget_s: float = 0.05
-    max_samples: int = 2000
+    max_samples: int = 1000
+    samples_after_first: int = 150
     lookahead_m: float = 35.0
     perception_radius_m: float = 80.0
     prediction_horizon_s: float = 1.0
@@ -163,6 +165,9 @@ class PlannerSpec:
             raise ScenarioError(f"replan_hz must be at least 5, got {self.replan_hz:g}")
         if isinstance(self.max_samples, bool) or not isinstance(self.max_samples, int) or self.max_samples < 1:
             raise ScenarioError(f"max_samples must be an integer >= 1, got {self.max_samples!r}")
+        s = self.samples_after_first
+        if isinstance(s, bool) or not isinstance(s, int) or s < 0:
+            raise ScenarioError(f"samples_after_first must be an integer >= 0, got {s!r}")
 
 
 @dataclass(frozen=True)

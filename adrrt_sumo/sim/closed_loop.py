@@ -79,7 +79,7 @@ class LoopParams:
 speed the loop reports) grew by less than ``stall_progress_m`` in ``stall_s``; a light phase longer than
 ``long_phase_s`` on the route is said at the start. It has arrived within
     ``arrival_m`` of the reference's end with its front (in any lane, as SUMO arrives) (``missing_slack_m`` when SUMO removed it). Plans get ``cell_m``
-    checker cells and stop ``samples_after_first`` samples after their first solution; their turning radius
+    checker cells (they stop ``planner.samples_after_first`` samples after their first solution); their turning radius
     allows for the speed ``plan_speed_margin_s`` of full acceleration from now, and their drivable area
     is the route's from ``drivable_behind_m`` behind the start to ``drivable_ahead_m`` past the lookahead.
     """
@@ -102,7 +102,6 @@ speed the loop reports) grew by less than ``stall_progress_m`` in ``stall_s``; a
     plan_speed_margin_s: float = 1.0
     drivable_behind_m: float = 20.0
     drivable_ahead_m: float = 30.0
-    samples_after_first: int = 400
     seed_stride: int = 100003
 
 
@@ -516,7 +515,7 @@ class ClosedLoop:
         t0 = time.perf_counter()
         result = plan(problem, self.driver, checker=checker, seed=self.seed * p.seed_stride + replan_no,
                       termination=Termination(time_budget_s=ps.time_budget_s, max_samples=ps.max_samples,
-                                              samples_after_first=p.samples_after_first))
+                                              samples_after_first=ps.samples_after_first))
         rec.planned(time.perf_counter() - t0, result.nodes, result.stopped_by == "time")
         if not result.solved:
             rec.replan_failed("no_solution")
