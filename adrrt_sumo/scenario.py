@@ -60,7 +60,8 @@ from typing import Any
 from adrrt_sumo.errors import ScenarioError
 from adrrt_sumo.planner.names import PLANNER_NAMES
 
-__all__ = ["EgoSpec", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "Scenario", "load_scenario", "parse_override"]
+__all__ = ["EgoSpec", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "SumoInput", "Scenario", "load_scenario",
+           "scenario_from_dict", "parse_override"]
 
 
 SEED_MAX = 2 ** 31 - 1  # SUMO's --seed is a 32-bit integer
@@ -171,6 +172,23 @@ class PlannerSpec:
 
 
 @dataclass(frozen=True)
+class SumoInput:
+    """The user's own SUMO files (absolute paths) and options: ``config`` a ``.sumocfg`` (its network,
+    demand, additional files, times and options, as SUMO reads them), ``route_files`` and
+    ``additional_files`` loaded with it (or next to ``net``), and ``options`` (name without dashes,
+    value) given after it."""
+
+    config: str | None = None
+    route_files: tuple[str, ...] = ()
+    additional_files: tuple[str, ...] = ()
+    options: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def used(self) -> bool:
+        return bool(self.config or self.route_files or self.additional_files or self.options)
+
+
+@dataclass(frozen=True)
 class Scenario:
     name: str
     net: str
@@ -183,6 +201,8 @@ class Scenario:
     vehicles: tuple[ScriptedVehicle, ...] = ()
     planner: PlannerSpec = field(default_factory=PlannerSpec)
     source: str = ""
+    sumo: SumoInput = field(default_factory=SumoInput)
+    begin_s: float = 0.0
 
     def __post_init__(self) -> None:
         where = self.source or self.name
@@ -198,6 +218,9 @@ class Scenario:
             if self.ego.depart_s >= self.duration_s:
                 raise ScenarioError(f"ego.depart_s {self.ego.depart_s:g} is not before duration_s "
                                     f"{self.duration_s:g}")
+            if self.ego.depart_s < self.begin_s:
+                raise ScenarioError(f"ego.depart_s {self.ego.depart_s:g} is before the simulation begins "
+                                    f"({self.begin_s:g} s)")
             ids = [v.id for v in self.vehicles]
             dup = sorted({i for i in ids if ids.count(i) > 1})
             if dup:
@@ -284,6 +307,45 @@ def _apply_overrides(raw: dict, overrides: dict[str, Any], name: str) -> None:
         table[parts[-1]] = value
 
 
+def _paths(raw: dict, key: str, base: Path, where: str) -> tuple[str, ...]:
+    value = raw.get(key, [])
+    if isinstance(value, str):
+        value = [value]
+    if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
+        raise ScenarioError(f"{where}: {key} must be a list of file paths, got {value!r:.80}")
+    out = []
+    for v in value:
+        p = Path(v) if os.path.isabs(v) else base / v
+        if not p.is_file():
+            raise ScenarioError(f"{where}: {key} names {v!r}, which does not exist ({p})")
+        out.append(str(p.resolve()))
+    return tuple(out)
+
+
+def _sumo_input(raw: dict, base: Path, where: str) -> SumoInput:
+    config = raw.get("sumocfg")
+    if config is not None:
+        if not isinstance(config, str) or not config:
+            raise ScenarioError(f"{where}: sumocfg must be the path of a .sumocfg file, got {config!r}")
+        config = str((Path(config) if os.path.isabs(config) else base / config).resolve())
+    options = raw.get("sumo_options", {})
+    if not isinstance(options, dict):
+        raise ScenarioError(f"{where}: sumo_options must be a table of SUMO options, got {options!r:.80}")
+    from adrrt_sumo.sumo_config import SESSION_OPTIONS
+
+    pairs = []
+    for k, v in options.items():
+        if isinstance(v, dict) or isinstance(v, list):
+            raise ScenarioError(f"{where}: sumo_options.{k} must be a single value, got {v!r:.60}")
+        if k.lstrip("-") in SESSION_OPTIONS:
+            key = SESSION_OPTIONS[k.lstrip("-")]
+            raise ScenarioError(f"{where}: sumo_options.{k} is set by the run itself"
+                                + (f" (use {key})" if key else " (it is one of the run's outputs or checks)"))
+        pairs.append((k.lstrip("-"), str(v).lower() if isinstance(v, bool) else str(v)))
+    return SumoInput(config, _paths(raw, "route_files", base, where), _paths(raw, "additional_files", base, where),
+                     tuple(pairs))
+
+
 def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None = None) -> Scenario:
     """Read and validate a scenario file, with dotted-key ``overrides`` applied first (validated like the
     file). Raises ``ScenarioError`` naming the file and key at fault."""
@@ -303,13 +365,34 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
         raise ScenarioError(f"{name}: {exc.strerror}") from None
     if overrides:
         _apply_overrides(raw, overrides, name)
-    top_known = {"name", "description", "net", "step_length_s", "duration_s", "seed", "ego", "traffic", "vehicles",
-                 "planner"}
-    unknown = sorted(set(raw) - top_known)
+    return scenario_from_dict(raw, name, Path(name).resolve().parent)
+
+
+TOP_KEYS = {"name", "description", "net", "step_length_s", "duration_s", "seed", "ego", "traffic", "vehicles",
+            "planner", "sumocfg", "route_files", "additional_files", "sumo_options"}
+
+
+def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
+    """A scenario from a parsed TOML table; ``name`` says where it came from in errors, relative paths
+    resolve against ``base``. With ``sumocfg``, the network, begin, step length and end come from the
+    configuration unless the table gives them."""
+    from adrrt_sumo.sumo_config import read_sumocfg
+
+    unknown = sorted(set(raw) - TOP_KEYS)
     if unknown:
         raise ScenarioError(f"{name}: unknown key(s) {', '.join(unknown)}")
+    sumo = _sumo_input(raw, base, name)
+    cfg = read_sumocfg(sumo.config) if sumo.config else None
+    raw = dict(raw)
+    if cfg is not None:
+        if "net" in raw and isinstance(raw["net"], str) and raw["net"] and \
+                Path(raw["net"] if os.path.isabs(raw["net"]) else base / raw["net"]).resolve() != cfg.net_path:
+            raise ScenarioError(f"{name}: net {raw['net']!r} is not the net-file of sumocfg ({cfg.net_path})")
+        raw["net"] = str(cfg.net_path)
+        raw.setdefault("step_length_s", cfg.step_length_s)
+        raw.setdefault("duration_s", cfg.end_s if cfg.end_s is not None else cfg.begin_s + 3600.0)
     if "net" not in raw or not isinstance(raw["net"], str):
-        raise ScenarioError(f"{name}: missing key 'net' (a network name or .net.xml path)")
+        raise ScenarioError(f"{name}: missing key 'net' (a network name or .net.xml path) or 'sumocfg'")
     if "ego" not in raw or not isinstance(raw["ego"], dict):
         raise ScenarioError(f"{name}: missing table [ego]")
     ego = _take(raw["ego"], EgoSpec, f"{name}: ego", {"origin": "from", "destination": "to"}, ("from", "to"))
@@ -322,7 +405,7 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
     planner = _take(raw.get("planner", {}), PlannerSpec, f"{name}: planner")
     net = raw["net"]
     if net.endswith((".net.xml", ".net.xml.gz")) and not os.path.isabs(net):
-        net = str(Path(name).resolve().parent / net)
+        net = str(base / net)
     scalars = {}
     for key, kind in (("step_length_s", float), ("duration_s", float), ("seed", int)):
         if key in raw:
@@ -334,4 +417,4 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
             scalars[key] = kind(v)
     return Scenario(name=str(raw.get("name", Path(name).stem)), net=net, ego=ego,
                     description=str(raw.get("description", "")), traffic=traffic, vehicles=scripted,
-                    planner=planner, source=name, **scalars)
+                    planner=planner, source=name, sumo=sumo, begin_s=cfg.begin_s if cfg else 0.0, **scalars)

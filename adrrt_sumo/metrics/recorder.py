@@ -174,8 +174,9 @@ class RunRecorder:
         if self._poses:
             for name, value in driven_metrics(*np.asarray(self._poses).T).as_dict().items():
                 setattr(s, name, value)
-        s.min_gap_m = None if math.isinf(self._min_gap_m) else round(self._min_gap_m, 3)
-        s.min_ttc_s = None if math.isinf(self._min_ttc_s) else round(self._min_ttc_s, 3)
+        s.own_min_gap_m = None if math.isinf(self._min_gap_m) else round(self._min_gap_m, 3)
+        s.own_min_ttc_s = None if math.isinf(self._min_ttc_s) else round(self._min_ttc_s, 3)
+        s.min_gap_m, s.min_ttc_s = s.own_min_gap_m, s.own_min_ttc_s  # until SUMO's SSM output is read
         if self._plan_times_s:
             pt = np.asarray(self._plan_times_s) * 1000
             s.planning_time_p50_ms = round(float(np.percentile(pt, 50)), 3)

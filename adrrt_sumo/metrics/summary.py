@@ -29,8 +29,19 @@ class RunSummary:
     collisions: int = 0  # distinct crashes: one seen by both checks counts once
     collisions_sumo: int = 0
     collisions_own: int = 0
+    # gap to the leader and time to collision: SUMO's SSM device on the ego (the same for every driver;
+    # TTC is recorded below SSM_TTC_S), and beside it our own per-step measure (leader on the path)
     min_gap_m: float | None = None
     min_ttc_s: float | None = None
+    own_min_gap_m: float | None = None
+    own_min_ttc_s: float | None = None
+    ssm_conflicts: int | None = None
+    ssm_max_drac_mps2: float | None = None
+    ssm_min_pet_s: float | None = None
+    # SUMO's tripinfo of the ego: whether it arrived (not vaporized), its routeLength and timeLoss
+    sumo_arrived: bool | None = None
+    sumo_route_length_m: float | None = None
+    sumo_time_loss_s: float | None = None
     replans: int = 0
     replans_failed: int = 0  # replans that kept the previous path, the sum of the five below
     replans_no_free_region: int = 0  # the ego's surroundings held no drivable region containing it

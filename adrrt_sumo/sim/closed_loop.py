@@ -43,7 +43,10 @@ from adrrt_sumo.planner.result import Termination
 from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.route.route import Route, plan_route, u_turn_note
 from adrrt_sumo.route.snapping import parse_place
+from adrrt_sumo.metrics.sumo_outputs import read_ssm, read_tripinfo
 from adrrt_sumo.scenario import Scenario
+from adrrt_sumo.sumo_config import (LOOP_NEEDS, SumoConfig, loop_options, output_options, read_demand, read_sumocfg,
+                                    redirect_additional_outputs)
 from adrrt_sumo.sim.ego import EGO_ID, SumoEgo, sumo_to_centre
 from adrrt_sumo.sim.routes_xml import write_scripted_routes
 from adrrt_sumo.sim.session import SumoSession
@@ -65,7 +68,8 @@ TOO_SHARP_TOLERANCE = 1.02  # a plan's curvature may exceed 1 / min_turn_radius_
 
 # the files a run writes into its folder (an earlier run's are replaced only when asked)
 RUN_OUTPUTS = ("summary.json", "trajectory.csv", "fcd.xml", "path.png", "scripted.rou.xml", "background.rou.xml",
-               "background.trips.xml", "background.rou.alt.xml")
+               "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
+               "statistics.xml")
 
 
 @dataclass(frozen=True)
@@ -111,6 +115,10 @@ class PreparedRun:
     net_path: Path
     lane_graph: LaneGraph
     route: Route
+    sumo_config: SumoConfig | None = None
+    route_files: tuple[Path, ...] = ()  # the user's demand (the .sumocfg's, then the scenario's)
+    additional_files: tuple[Path, ...] = ()
+    sumo_options: tuple[tuple[str, str], ...] = ()  # the .sumocfg's and the scenario's, by name
 
 
 def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
@@ -133,7 +141,30 @@ def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
         log.warning("%s", note)
     for v in scenario.vehicles:
         _check_scripted_vehicle(scenario, lane_graph, v)
-    return PreparedRun(scenario, net_path, lane_graph, route)
+    cfg = read_sumocfg(scenario.sumo.config) if scenario.sumo.config else None
+    route_files = (cfg.route_files if cfg else ()) + tuple(Path(p) for p in scenario.sumo.route_files)
+    additional = (cfg.additional_files if cfg else ()) + tuple(Path(p) for p in scenario.sumo.additional_files)
+    options = {**(cfg.options if cfg else {}), **dict(scenario.sumo.options)}
+    where = scenario.source or scenario.name
+    loop_options(options, Path("."), where)  # a user option the loop cannot work with fails here
+    if route_files:
+        _check_demand(read_demand(route_files), lane_graph, options, where)
+    return PreparedRun(scenario, net_path, lane_graph, route, cfg, route_files, additional, tuple(options.items()))
+
+
+def _check_demand(demand, lane_graph: LaneGraph, options: dict[str, str], where: str) -> None:
+    """An edge of the user's demand that the network lacks is an error (SUMO would stop on it), or a
+    warning when the options say ``ignore-route-errors`` (SUMO then drops those vehicles)."""
+    known = {e.getID() for e in lane_graph.net.getEdges()}
+    bad = [(e, what) for e, what in demand.edges.items() if e not in known]
+    if not bad:
+        return
+    e, what = bad[0]
+    msg = f"{what} uses edge {e!r}, which is not in the network ({len(bad)} unknown edge(s) in all)"
+    if options.get("ignore-route-errors", "false").lower() in ("true", "1", "yes", "on"):
+        log.warning("%s: %s; SUMO drops those vehicles (ignore-route-errors)", where, msg)
+    else:
+        raise ScenarioError(f"{where}: {msg}")
 
 
 def _check_scripted_vehicle(scenario: Scenario, lane_graph: LaneGraph, v) -> None:
@@ -186,10 +217,13 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
                                          end_s=scenario.traffic.end_s)
         if bg is not None:
             routes.append(bg)
-        with SumoSession(prepared.net_path, route_files=routes, step_length_s=scenario.step_length_s, seed=seed,
+        session_args = _user_sumo_args(prepared, out_dir)
+        with SumoSession(prepared.net_path, route_files=[*prepared.route_files, *routes],
+                         step_length_s=scenario.step_length_s, seed=seed,
                          fcd_path=out_dir / "fcd.xml" if write_outputs else None, fcd_vehicles=(EGO_ID,),
-                         fcd_radius_m=fcd_radius_m,
-                         end_s=scenario.duration_s + 1) as session:
+                         fcd_radius_m=fcd_radius_m, end_s=scenario.duration_s + 1,
+                         outputs_dir=out_dir if write_outputs else None, ssm_vehicles=(EGO_ID,),
+                         **session_args) as session:
             ClosedLoop(session, prepared, driver, seed, recorder).run()
     except (AdrrtError, OSError) as exc:
         summary.outcome, summary.reason = "error", str(exc)
@@ -199,8 +233,49 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
             raise
     summary.wall_time_s = round(time.perf_counter() - t_wall, 3)
     if write_outputs:
+        _read_sumo_outputs(out_dir, summary)
         _write_outputs(out_dir, summary, recorder.rows, prepared)
     return summary
+
+
+def _user_sumo_args(prepared: PreparedRun, out_dir: Path) -> dict:
+    """The SumoSession arguments for the user's own SUMO files and options (none for our own scenarios):
+    the .sumocfg, the additional files (a copy in ``out_dir`` for those that write outputs), the loop's
+    options and the user's, each change said once."""
+    if not (prepared.sumo_config or prepared.additional_files or prepared.sumo_options):
+        return {}
+    where = prepared.scenario.source or prepared.scenario.name
+    options = dict(prepared.sumo_options)
+    extra, notes = loop_options(options, out_dir, where)
+    given = dict(prepared.scenario.sumo.options)
+    for name, value in given.items():  # the scenario's own options, after the loop's (they do not clash)
+        if name not in LOOP_NEEDS and name not in output_options(given):
+            extra += [f"--{name}", value]
+    additional, moved = redirect_additional_outputs(prepared.additional_files, out_dir)
+    if moved:
+        notes.append(f"the additional files' outputs ({', '.join(moved)}) in the run folder")
+    lateral = None if "lateral-resolution" in options else 0.8
+    if lateral is not None:
+        notes.append("--lateral-resolution 0.8 (the sublane model, so that other drivers see a lane change)")
+    if notes:
+        log.warning("%s: SUMO runs with %s", where, "; ".join(notes))
+    return {"config_path": prepared.sumo_config.path if prepared.sumo_config else None,
+            "additional_files": additional, "extra_args": extra, "lateral_resolution_m": lateral}
+
+
+def _read_sumo_outputs(out_dir: Path, summary: RunSummary) -> None:
+    """The summary's gap and TTC from SUMO's SSM device (one definition for every driver), and SUMO's
+    tripinfo of the ego."""
+    ssm = read_ssm(out_dir / "ssm.xml")
+    if ssm is not None:
+        summary.min_gap_m, summary.min_ttc_s = ssm.min_gap_m, ssm.min_ttc_s
+        summary.ssm_conflicts, summary.ssm_max_drac_mps2, summary.ssm_min_pet_s = \
+            ssm.conflicts, ssm.max_drac_mps2, ssm.min_pet_s
+    trip = read_tripinfo(out_dir / "tripinfo.xml", EGO_ID)
+    if trip is not None:
+        summary.sumo_arrived = trip.arrived
+        summary.sumo_route_length_m = round(trip.route_length_m, 2)
+        summary.sumo_time_loss_s = round(trip.time_loss_s, 2)
 
 
 def _write_outputs(out_dir: Path, summary: RunSummary, rows: list[dict], prepared: PreparedRun) -> None:
@@ -284,7 +359,7 @@ class ClosedLoop:
                     mark_t, mark_s = t, self._s_route
                 if done:
                     self._arrived(t, depart_s)
-                    self.ego.remove()
+                    self.ego.remove(arrived=True)
                     break
                 if t >= sc.duration_s:
                     rec.summary.outcome = "timeout"

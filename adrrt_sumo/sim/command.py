@@ -17,7 +17,15 @@ RUN_DESCRIPTION = "Exit code 0: arrived without collision; 1: not; 2: bad input.
 
 
 def add_run_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("scenario", metavar="SCENARIO.toml")
+    p.add_argument("scenario", metavar="SCENARIO.toml", nargs="?",
+                   help="our scenario file (or give --sumocfg, --from and --to instead)")
+    p.add_argument("--sumocfg", metavar="FILE", help="run in your own SUMO configuration (its network, demand, "
+                   "additional files and options) without a scenario file")
+    p.add_argument("--from", dest="origin", metavar="EDGE", help="with --sumocfg: where the ego starts "
+                   "(an id that starts with '-': --from=-ID)")
+    p.add_argument("--to", dest="destination", metavar="EDGE", help="with --sumocfg: the ego's destination")
+    p.add_argument("--depart", type=float, metavar="S", help="with --sumocfg: when the ego enters (s; default: "
+                   "the configuration's begin + 2 s)")
     p.add_argument("--planner", help="ad-rrt-star, rrt-star, or sumo (SUMO's own driver)")
     p.add_argument("--seed", type=int)
     p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME-PLANNER-seedK)")
@@ -47,6 +55,10 @@ def _print_summary(summary, out_dir, limits=None) -> None:
         print(f"travel time {s.travel_time_s:.1f} s, distance {s.distance_m:.1f} m of {s.route_length_m:.1f} m")
     gap = "-" if s.min_gap_m is None else f"{s.min_gap_m:g} m"
     ttc = "-" if s.min_ttc_s is None else f"{s.min_ttc_s:g} s"
+    if s.ssm_conflicts is not None:
+        own_gap = "-" if s.own_min_gap_m is None else f"{s.own_min_gap_m:g} m"
+        own_ttc = "-" if s.own_min_ttc_s is None else f"{s.own_min_ttc_s:g} s"
+        ttc += f" (SUMO's SSM, {s.ssm_conflicts} conflict(s); our own per-step measure: gap {own_gap}, TTC {own_ttc})"
     print(f"{_count(s.lane_changes, 'lane change')}, turns {s.turns_made}/{s.turns_on_route}, "
           f"{_count(s.collisions, 'collision')} (SUMO saw {s.collisions_sumo}, our overlap check {s.collisions_own}), "
           f"min gap {gap}, min TTC {ttc}")
@@ -88,11 +100,11 @@ def run_command(args: argparse.Namespace) -> int:
     from adrrt_sumo.planner.names import SUMO_DRIVER
     from adrrt_sumo.sim.closed_loop import RUN_OUTPUTS
     from adrrt_sumo.errors import ScenarioError
-    from adrrt_sumo.scenario import SEED_MAX, load_scenario, parse_override
+    from adrrt_sumo.scenario import SEED_MAX, parse_override
     from adrrt_sumo.sim.closed_loop import prepare_run, run_scenario
 
     overrides = dict(parse_override(o) for o in (getattr(args, "set", None) or []))
-    scenario = load_scenario(args.scenario, overrides)
+    scenario = _scenario_of(args, overrides)
     planner = args.planner or scenario.planner.name
     prepared = prepare_run(scenario, planner)  # bad input fails here, before anything is written
     seed = scenario.seed if args.seed is None else args.seed
@@ -114,9 +126,47 @@ def run_command(args: argparse.Namespace) -> int:
 
         base_out = out / "baseline-sumo"
         sets = [x for o in (getattr(args, "set", None) or []) for x in ("--set", o)]
-        subprocess.run([sys.executable, "-m", "adrrt_sumo.sim.command", str(args.scenario), "--planner", SUMO_DRIVER,
-                        "--seed", str(seed), "--out", str(base_out), "--force", *sets], check=False)
+        subprocess.run([sys.executable, "-m", "adrrt_sumo.sim.command", *_scenario_args(args), "--planner",
+                        SUMO_DRIVER, "--seed", str(seed), "--out", str(base_out), "--force", *sets], check=False)
     return 0 if summary.outcome == "arrived" else 1  # a run with a collision has outcome "collision"
+
+
+def _scenario_of(args: argparse.Namespace, overrides: dict):
+    """The scenario the arguments name: a scenario file, or a .sumocfg with --from and --to."""
+    from pathlib import Path
+
+    from adrrt_sumo.errors import ScenarioError
+    from adrrt_sumo.scenario import _apply_overrides, load_scenario, scenario_from_dict
+    from adrrt_sumo.sumo_config import read_sumocfg
+
+    cfg_path = getattr(args, "sumocfg", None)
+    if args.scenario and cfg_path:
+        raise ScenarioError("give a scenario file or --sumocfg, not both (a scenario file may name its sumocfg)")
+    if args.scenario:
+        for flag in ("origin", "destination", "depart"):
+            if getattr(args, flag, None) is not None:
+                raise ScenarioError(f"--{ {'origin': 'from', 'destination': 'to'}.get(flag, flag)} goes with --sumocfg; "
+                                    "a scenario file says it in [ego]")
+        return load_scenario(args.scenario, overrides)
+    if not cfg_path:
+        raise ScenarioError("give a scenario file (SCENARIO.toml) or --sumocfg FILE --from EDGE --to EDGE")
+    if not (args.origin and args.destination):
+        raise ScenarioError("--sumocfg needs --from EDGE and --to EDGE (where the ego starts and ends)")
+    cfg = read_sumocfg(cfg_path)
+    depart = cfg.begin_s + 2.0 if args.depart is None else args.depart
+    raw = {"name": Path(cfg_path).stem.replace(".sumocfg", ""), "sumocfg": str(Path(cfg_path).resolve()),
+           "ego": {"from": args.origin, "to": args.destination, "depart_s": depart}}
+    if overrides:
+        _apply_overrides(raw, overrides, cfg_path)
+    return scenario_from_dict(raw, cfg_path, Path.cwd())
+
+
+def _scenario_args(args: argparse.Namespace) -> list[str]:
+    """The arguments that name the same scenario again (for the baseline's own process)."""
+    if args.scenario:
+        return [str(args.scenario)]
+    out = ["--sumocfg", str(args.sumocfg), "--from", args.origin, "--to", args.destination]
+    return out + (["--depart", repr(args.depart)] if args.depart is not None else [])
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -132,9 +132,11 @@ class SumoEgo:
                 return True
         return False
 
-    def remove(self) -> None:
+    def remove(self, arrived: bool = False) -> None:
+        """Take the ego out; ``arrived``: as an arrival (its tripinfo then says so, not "vaporized")."""
         if self.present():
-            self._traci.vehicle.remove(self.id)
+            reason = self._traci.constants.REMOVE_ARRIVED if arrived else self._traci.constants.REMOVE_VAPORIZED
+            self._traci.vehicle.remove(self.id, reason)
 
     def observe_sumo_driver(self, leader_range_m: float = 100.0) -> BaselineObservation:
         """What SUMO's own driver did this step (the baseline)."""
@@ -144,7 +146,7 @@ class SumoEgo:
         leader = v.getLeader(self.id, leader_range_m)
         gap, ttc = math.inf, math.inf
         if leader:
-            gap = leader[1]
+            gap = leader[1] + v.getMinGap(self.id)  # SUMO leaves the follower's minGap out of it
             closing = speed - v.getSpeed(leader[0])
             ttc = gap / closing if closing > 1e-6 else math.inf
         return BaselineObservation(fx, fy, v.getAngle(self.id), speed, v.getAcceleration(self.id), gap, ttc,

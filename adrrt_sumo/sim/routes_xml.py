@@ -7,6 +7,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from adrrt_sumo.scenario import Scenario
+from adrrt_sumo.trajectory.speed import IDM
 
 __all__ = ["write_scripted_routes"]
 
@@ -18,8 +19,13 @@ def write_scripted_routes(scenario: Scenario, path: Path) -> None:
     never changes lanes on its own), in departure order, with its stop when it has one."""
     ego = scenario.ego
     root = ET.Element("routes")
+    # SUMO's driver (the baseline) follows with the same IDM as our controller: a fair comparison
+    idm = IDM(max_accel_mps2=ego.max_accel_mps2, comfort_decel_mps2=ego.comfort_decel_mps2)
     ET.SubElement(root, "vType", id="ego_type", vClass="passenger", length=f"{ego.length_m:g}",
-                  width=f"{ego.width_m:g}", maxSpeed=f"{ego.max_speed_mps:g}", color="1,0,0")
+                  width=f"{ego.width_m:g}", maxSpeed=f"{ego.max_speed_mps:g}", color="1,0,0",
+                  carFollowModel="IDM", accel=f"{idm.max_accel_mps2:g}", decel=f"{idm.comfort_decel_mps2:g}",
+                  emergencyDecel=f"{idm.max_decel_mps2:g}", minGap=f"{idm.min_gap_m:g}",
+                  tau=f"{idm.time_headway_s:g}", delta=f"{idm.delta:g}", speedFactor="1", sigma="0")
     for v in scenario.vehicles:
         ET.SubElement(root, "vType", id=f"scripted_{v.id}", vClass="passenger", color="0,0,1",
                       maxSpeed=f"{v.max_speed_mps:g}", **SCRIPTED_LC)

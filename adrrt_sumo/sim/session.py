@@ -15,6 +15,8 @@ __all__ = ["SumoSession"]
 
 log = logging.getLogger(__name__)
 
+SSM_TTC_S = 10.0  # SSM conflicts are recorded below this time to collision (SUMO's default 3 s misses most)
+
 
 class SumoSession:
     """``with SumoSession(...) as session:`` starts SUMO through libsumo with the options the closed
@@ -28,14 +30,40 @@ class SumoSession:
 
     def __init__(self, net_path: Path, *, route_files: list[Path] = (), step_length_s: float = 0.1, seed: int = 1,
                  fcd_path: Path | None = None, fcd_vehicles: tuple[str, ...] = (), fcd_radius_m: float = 0.0,
-                 lateral_resolution_m: float = 0.8, end_s: float | None = None) -> None:
-        self.args = [str(sumo_binary("sumo")), "-n", str(net_path), "--step-length", f"{step_length_s:g}",
-                     "--seed", str(seed), "--no-step-log", "true", "--no-warnings", "true",
-                     "--collision.action", "warn", "--collision.check-junctions", "true",
-                     "--collision.mingap-factor", "0", "--lateral-resolution", f"{lateral_resolution_m:g}",
-                     "--time-to-teleport", "-1", "--default.action-step-length", f"{step_length_s:g}"]
+                 lateral_resolution_m: float | None = 0.8, end_s: float | None = None,
+                 config_path: Path | None = None, additional_files: list[Path] = (), extra_args: list[str] = (),
+                 outputs_dir: Path | None = None, ssm_vehicles: tuple[str, ...] = ()) -> None:
+        """Without ``config_path``: our own scenario, with the loop's defaults for all traffic (no
+        teleports, no warnings, actions every step). With it: the user's ``.sumocfg`` as SUMO reads it,
+        ``extra_args`` (``sumo_config.loop_options``) after it. ``outputs_dir``: SUMO's tripinfo,
+        collision and statistics outputs there, and the SSM device on ``ssm_vehicles``."""
+        self.args = [str(sumo_binary("sumo"))]
+        if config_path is not None:
+            self.args += ["-c", str(config_path)]
+        self.args += ["-n", str(net_path), "--step-length", f"{step_length_s:g}", "--seed", str(seed),
+                      "--no-step-log", "true", "--collision.action", "warn", "--collision.check-junctions", "true",
+                      "--collision.mingap-factor", "0"]
+        if config_path is None:
+            self.args += ["--no-warnings", "true", "--time-to-teleport", "-1",
+                          "--default.action-step-length", f"{step_length_s:g}"]
+        if lateral_resolution_m is not None:
+            self.args += ["--lateral-resolution", f"{lateral_resolution_m:g}"]
+        self.args += list(extra_args)
         if route_files:
             self.args += ["-r", ",".join(str(p) for p in route_files)]
+        if additional_files:
+            self.args += ["-a", ",".join(str(p) for p in additional_files)]
+        if outputs_dir is not None:
+            self.args += ["--tripinfo-output", str(outputs_dir / "tripinfo.xml"),
+                          "--tripinfo-output.write-unfinished", "true",
+                          "--collision-output", str(outputs_dir / "collisions.xml"),
+                          "--statistic-output", str(outputs_dir / "statistics.xml")]
+            if ssm_vehicles:
+                self.args += ["--device.ssm.explicit", ",".join(ssm_vehicles),
+                              "--device.ssm.file", str(outputs_dir / "ssm.xml"),
+                              "--device.ssm.measures", "TTC DRAC PET SGAP TGAP",
+                              "--device.ssm.thresholds", f"{SSM_TTC_S:g} 3.0 2.0 100 10",
+                              "--device.ssm.range", "100"]
         if fcd_path is not None:
             self.args += ["--fcd-output", str(fcd_path)]
             if fcd_vehicles:  # only these vehicles (and, with a radius, the ones around them)

@@ -1,0 +1,292 @@
+"""A user's own SUMO scenario: a ``.sumocfg`` read as SUMO reads it, and the options the closed loop
+adds to it.
+
+SUMO is started with ``-c FILE`` and the loop's options after it (the command line wins over the file),
+so everything the file says that the loop does not need to change (demand, additional files, routing,
+junction and lane-change models) runs exactly as the user set it. Paths in the file resolve against the
+file's folder, as in SUMO.
+"""
+
+from __future__ import annotations
+
+import os
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from adrrt_sumo.errors import ScenarioError
+
+__all__ = ["SumoConfig", "read_sumocfg", "loop_options", "LOOP_NEEDS", "SESSION_OPTIONS", "output_options",
+           "redirect_additional_outputs", "Demand", "DemandVehicle", "read_demand"]
+
+# what the loop cannot run without: SUMO must report collisions and leave the vehicles where they are,
+# and check them inside junctions too (an option the user set to anything else is an error)
+LOOP_NEEDS = {"collision.action": "warn", "collision.check-junctions": "true"}
+# options the session sets itself (from the scenario, or as the run's outputs): a scenario's sumo_options
+# may not set them, a .sumocfg's value is replaced
+SESSION_OPTIONS = {"net-file": "net", "step-length": "step_length_s", "seed": "--seed", "end": "duration_s",
+                   "route-files": "route_files", "additional-files": "additional_files", "no-step-log": None,
+                   "collision.mingap-factor": None, "tripinfo-output": None, "tripinfo-output.write-unfinished": None,
+                   "collision-output": None, "statistic-output": None, "fcd-output": None,
+                   "device.fcd.explicit": None, "device.fcd.radius": None, "device.ssm.explicit": None,
+                   "device.ssm.file": None, "device.ssm.measures": None, "device.ssm.thresholds": None,
+                   "device.ssm.range": None}
+# options whose value is a file SUMO writes: redirected into the run folder
+_OUTPUT_SUFFIXES = ("-output", "-output.file", "-log", ".file")
+_OUTPUT_NAMES = {"log", "message-log", "error-log", "log-file"}
+# additional-file elements whose attribute names a file SUMO writes (detectors, edge/lane data, probes)
+_ADDITIONAL_OUTPUTS = {
+    "file": {"e1Detector", "inductionLoop", "e2Detector", "laneAreaDetector", "e3Detector", "entryExitDetector",
+             "instantInductionLoop", "edgeData", "laneData", "edgeRelations", "tazRelations", "routeProbe",
+             "vTypeProbe", "multiEntryExitDetector"},
+    "dest": {"timedEvent"},
+    "output": {"calibrator", "routeProbe"},
+}
+_PATH_LIST_OPTIONS = ("route-files", "additional-files")
+
+
+@dataclass(frozen=True)
+class SumoConfig:
+    """What a ``.sumocfg`` says: ``net_path`` (absolute), the route and additional files (absolute,
+    in order), ``begin_s`` / ``end_s`` (None when not set), ``step_length_s`` and every option by name
+    (``options``: name -> value as written)."""
+
+    path: Path
+    net_path: Path
+    route_files: tuple[Path, ...] = ()
+    additional_files: tuple[Path, ...] = ()
+    begin_s: float = 0.0
+    end_s: float | None = None
+    step_length_s: float = 1.0
+    options: dict[str, str] = field(default_factory=dict)
+
+
+def _time(value: str, name: str, where: str) -> float:
+    try:
+        if ":" in value:  # SUMO also takes [[D:]H:]M:S
+            total = 0.0
+            for part in value.split(":"):
+                total = total * 60.0 + float(part)
+            return total
+        return float(value)
+    except ValueError:
+        raise ScenarioError(f"{where}: {name} {value!r} is not a time in seconds") from None
+
+
+def read_sumocfg(path: str | os.PathLike[str]) -> SumoConfig:
+    """Read a SUMO configuration; raises ``ScenarioError`` naming the file (and the option) at fault:
+    missing or unreadable file, not XML, no net-file, a listed file that does not exist."""
+    p = Path(path)
+    if not p.is_file():
+        raise ScenarioError(f"SUMO configuration not found: {p}" if not p.exists() else f"{p} is not a file")
+    try:
+        root = ET.parse(p).getroot()
+    except ET.ParseError as exc:
+        raise ScenarioError(f"{p} is not valid XML: {exc}") from None
+    except OSError as exc:
+        raise ScenarioError(f"{p}: {exc.strerror}") from None
+    if root.tag not in ("configuration", "sumoConfiguration"):
+        raise ScenarioError(f"{p} is not a SUMO configuration (its root element is <{root.tag}>)")
+    options: dict[str, str] = {}
+    for section in root:
+        for opt in section:
+            if not isinstance(opt.tag, str):
+                continue
+            value = opt.get("value", opt.get("v"))
+            if value is None:
+                raise ScenarioError(f"{p}: option <{opt.tag}> has no value attribute")
+            options[opt.tag] = value
+    here = p.resolve().parent
+    net = options.get("net-file")
+    if not net:
+        raise ScenarioError(f"{p}: no net-file (the closed loop needs the network)")
+    net_path = (here / net).resolve()
+    if not net_path.is_file():
+        raise ScenarioError(f"{p}: net-file {net!r} not found ({net_path})")
+    lists = {}
+    for name in _PATH_LIST_OPTIONS:
+        files = []
+        for item in (s.strip() for s in options.get(name, "").split(",")):
+            if not item:
+                continue
+            f = (here / item).resolve()
+            if not f.is_file():
+                raise ScenarioError(f"{p}: {name} names {item!r}, which does not exist ({f})")
+            files.append(f)
+        lists[name] = tuple(files)
+    step = _time(options.get("step-length", "1"), "step-length", str(p))
+    begin = _time(options.get("begin", "0"), "begin", str(p))
+    end = _time(options["end"], "end", str(p)) if options.get("end") else None
+    if end is not None and end < 0:  # SUMO's "no end"
+        end = None
+    return SumoConfig(p.resolve(), net_path, lists["route-files"], lists["additional-files"], begin, end, step,
+                      options)
+
+
+def output_options(options: dict[str, str]) -> list[str]:
+    """The names among ``options`` that make SUMO write a file."""
+    out = []
+    for name, value in options.items():
+        if not value or value.lower() in ("false", "true"):
+            continue
+        if name in _OUTPUT_NAMES or name.endswith(_OUTPUT_SUFFIXES):
+            out.append(name)
+    return out
+
+
+def redirect_additional_outputs(files: tuple[Path, ...], out_dir: Path) -> tuple[list[Path], list[str]]:
+    """The additional files to load, with every one that writes outputs (detectors, edgeData, a
+    timedEvent's dest...) replaced by a copy in ``out_dir`` whose outputs go to ``out_dir`` (file name
+    kept) and whose other relative paths point back to the original's folder; and the outputs moved."""
+    loaded, moved = [], []
+    for k, f in enumerate(files):
+        try:
+            tree = ET.parse(f)
+        except ET.ParseError as exc:
+            raise ScenarioError(f"additional file {f} is not valid XML: {exc}") from None
+        changed = False
+        for el in tree.getroot().iter():
+            if not isinstance(el.tag, str):
+                continue
+            for attr, value in list(el.attrib.items()):
+                if attr in _ADDITIONAL_OUTPUTS and el.tag in _ADDITIONAL_OUTPUTS[attr] and value:
+                    el.set(attr, str(out_dir / Path(value).name))
+                    moved.append(Path(value).name)
+                    changed = True
+                elif value and "," not in value and not os.path.isabs(value) and (f.parent / value).is_file():
+                    el.set(attr, str((f.parent / value).resolve()))
+        if changed:
+            copy = out_dir / f"additional{k}.{f.name}"
+            tree.write(copy, encoding="UTF-8", xml_declaration=True)
+            loaded.append(copy)
+        else:
+            loaded.append(f)
+    return loaded, sorted(set(moved))
+
+
+def loop_options(options: dict[str, str], out_dir: Path, where: str) -> tuple[list[str], list[str]]:
+    """(command-line options to add after ``-c``, notes to say) for a user's options: the loop's needs
+    added (a user value that contradicts one is a ``ScenarioError``), and every output the user asked
+    for written into ``out_dir`` under its own file name instead of next to the configuration."""
+    args, notes = [], []
+    for name, need in LOOP_NEEDS.items():
+        have = options.get(name)
+        if have is not None and have.lower() != need:
+            raise ScenarioError(f"{where}: option {name}={have!r} cannot be used with the closed loop, which needs "
+                                f"{name}={need} (SUMO must report collisions and keep the vehicles)")
+        if have is None:  # the session sets it
+            notes.append(f"--{name} {need}")
+    for name in output_options(options):
+        if name in SESSION_OPTIONS:  # the run's own output of that kind replaces it
+            continue
+        target = out_dir / Path(options[name]).name
+        args += [f"--{name}", str(target)]
+        notes.append(f"--{name} {target.name} (in the run folder)")
+    if options.get("output-prefix"):  # it would be put before the run folder's paths
+        args += ["--output-prefix", ""]
+        notes.append("--output-prefix '' (outputs go to the run folder)")
+    return args, notes
+
+
+@dataclass(frozen=True)
+class DemandVehicle:
+    """One vehicle (or trip) of a route file: its id, file, departure (s; None for "triggered" and the
+    like), vType id, and its route's edges (a trip: its from, via and to edges)."""
+
+    id: str
+    file: Path
+    depart_s: float | None
+    type_id: str
+    edges: tuple[str, ...]
+    is_trip: bool = False
+
+
+@dataclass(frozen=True)
+class Demand:
+    """What a set of route files holds: vehicles and trips by id, vTypes by id (their attributes), and
+    each edge they name with the first place that names it."""
+
+    vehicles: dict[str, DemandVehicle]
+    vtypes: dict[str, dict[str, str]]
+    edges: dict[str, str]
+
+
+def read_demand(files) -> Demand:
+    """Scan route files (vehicles, trips, flows, routes, vTypes); raises ``ScenarioError`` naming a file
+    that is not XML."""
+    vehicles: dict[str, DemandVehicle] = {}
+    vtypes: dict[str, dict[str, str]] = {}
+    edges: dict[str, str] = {}
+    routes: dict[str, tuple[str, ...]] = {}
+    pending: list[tuple[str, Path, float | None, str, str]] = []  # vehicles naming a route by id
+
+    def used(es, what):
+        for e in es:
+            edges.setdefault(e, what)
+
+    for f in files:
+        f = Path(f)
+        current = None  # the vehicle whose <route> child comes next
+        try:
+            for event, el in ET.iterparse(f, events=("start", "end")):
+                tag = el.tag
+                if event == "start":
+                    if tag in ("vehicle", "trip"):
+                        dep = el.get("depart", "0")
+                        try:
+                            depart = float(dep)
+                        except ValueError:
+                            depart = None
+                        current = (el.get("id", ""), depart, el.get("type", "DEFAULT_VEHTYPE"), tag == "trip")
+                        ends = tuple(x for x in (el.get("from"), *(el.get("via") or "").split(), el.get("to")) if x)
+                        if ends:
+                            used(ends, f"{f.name}: {tag} {current[0]!r}")
+                            vehicles[current[0]] = DemandVehicle(current[0], f, depart, current[2], ends, True)
+                        elif el.get("route"):
+                            pending.append((current[0], f, depart, current[2], el.get("route")))
+                    elif tag == "flow":
+                        ends = tuple(x for x in (el.get("from"), *(el.get("via") or "").split(), el.get("to")) if x)
+                        used(ends, f"{f.name}: flow {el.get('id', '')!r}")
+                    continue
+                if tag == "vType":
+                    vtypes[el.get("id", "")] = dict(el.attrib)
+                elif tag == "route":
+                    es = tuple((el.get("edges") or "").split())
+                    if current is not None and el.get("id") is None:
+                        used(es, f"{f.name}: vehicle {current[0]!r}")
+                        vid, depart, vtype, _ = current
+                        vehicles[vid] = DemandVehicle(vid, f, depart, vtype, es)
+                    else:
+                        used(es, f"{f.name}: route {el.get('id', '')!r}")
+                        routes[el.get("id", "")] = es
+                elif tag in ("vehicle", "trip"):
+                    current = None
+                    el.clear()
+        except ET.ParseError as exc:
+            raise ScenarioError(f"route file {f} is not valid XML: {exc}") from None
+    for vid, f, depart, vtype, rid in pending:
+        vehicles[vid] = DemandVehicle(vid, f, depart, vtype, routes.get(rid, ()))
+    return Demand(vehicles, vtypes, edges)
+
+
+def write_fixed_time_lights(net_path: Path, out_path: Path, max_phase_s: float = 30.0) -> int:
+    """An additional file that gives every traffic light of the network a fixed-time copy of its own
+    program, each phase at most ``max_phase_s`` long (the SUMO wheel's game scenarios hold one phase for
+    1,000-10,000 s). SUMO runs the program loaded last, so loading it replaces the network's. Returns the
+    number of lights written."""
+    root = ET.Element("additional")
+    n = 0
+    for _, el in ET.iterparse(net_path):
+        if el.tag != "tlLogic":
+            if el.tag in ("edge", "junction", "connection"):
+                el.clear()
+            continue
+        logic = ET.SubElement(root, "tlLogic", id=el.get("id", ""), type="static", programID="adrrt_fixed",
+                              offset=el.get("offset", "0"))
+        for phase in el.iter("phase"):
+            dur = min(float(phase.get("duration", "0")), max_phase_s)
+            ET.SubElement(logic, "phase", duration=f"{dur:g}", state=phase.get("state", ""))
+        n += 1
+    ET.indent(root, space="    ")
+    ET.ElementTree(root).write(out_path, encoding="UTF-8", xml_declaration=True)
+    return n

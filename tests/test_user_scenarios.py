@@ -1,0 +1,121 @@
+"""The user's own SUMO scenario in real SUMO: the SUMO wheel's game scenarios (A10KW's calibrated demand,
+DRT's .sumocfg with its rides and stops) with the ego joining them, SUMO's own outputs in every run
+folder, and bad input refused before anything is written."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+import sumolib
+
+from adrrt_sumo.sumo_config import read_demand, read_sumocfg, write_fixed_time_lights
+from adrrt_sumo.sumo_home import sumo_home
+from tests.helpers import adrrt
+
+GAME = Path(sumo_home()) / "tools" / "game"
+SAMPLES_ONLY = ("--set", "planner.time_budget_s=10.0")  # plans end by their sample caps: load cannot change a run
+
+
+def game_files_untouched(before: dict[Path, float]) -> bool:
+    return {p: p.stat().st_mtime for p in GAME.rglob("*") if p.is_file()} == before
+
+
+@pytest.fixture(scope="module")
+def game_snapshot():
+    return {p: p.stat().st_mtime for p in GAME.rglob("*") if p.is_file()}
+
+
+def check_sumo_outputs(out: Path, ego_id: str = "ego") -> dict:
+    """The run folder's SUMO outputs, read with SUMO's own parser: the ego's tripinfo says it arrived
+    (not vaporized), and the SSM, collision and statistics files are SUMO's."""
+    trips = {t.id: t for t in sumolib.xml.parse(str(out / "tripinfo.xml"), "tripinfo")}
+    ego = trips[ego_id]
+    assert float(ego.arrival) > 0 and not ego.vaporized, (ego.arrival, ego.vaporized)
+    assert list(sumolib.xml.parse(str(out / "ssm.xml"), "globalMeasures"))[0].ego == ego_id
+    stats = list(sumolib.xml.parse(str(out / "statistics.xml"), "vehicles"))[0]
+    assert int(stats.inserted) >= 1
+    assert ET.parse(out / "collisions.xml").getroot().tag == "collisions"
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["sumo_arrived"] is True and summary["ssm_conflicts"] is not None
+    return trips
+
+
+def test_a10kw_with_its_own_demand_and_fixed_time_lights(tmp_path, game_snapshot):
+    """A trip through A10KW among its calibrated passenger demand (osm.passenger.rou.xml), its lights
+    given fixed-time programs (the game's hold a phase for 10,000 s): the ego arrives without a
+    collision, the demand's cars have their tripinfo beside it, nothing is written into the wheel."""
+    lights = tmp_path / "fixed.add.xml"
+    assert write_fixed_time_lights(GAME / "A10KW" / "osm.net.xml", lights, max_phase_s=30.0) > 0
+    scenario = tmp_path / "a10kw_demand.toml"
+    scenario.write_text(f"""
+name = "a10kw-demand"
+net = "a10kw"
+route_files = ["{GAME / 'A10KW' / 'osm.passenger.rou.xml'}"]
+additional_files = ["fixed.add.xml"]
+duration_s = 400.0
+[ego]
+from = "256366921#0"
+to = "256366928#0"
+depart_s = 60.0
+""")
+    out = tmp_path / "run"
+    res = adrrt("run", str(scenario), "--out", str(out), *SAMPLES_ONLY)
+    assert res.returncode == 0, res.stdout + res.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["outcome"] == "arrived" and summary["collisions"] == 0
+    trips = check_sumo_outputs(out)
+    demand = read_demand([GAME / "A10KW" / "osm.passenger.rou.xml"]).vehicles
+    assert sum(1 for t in trips if t in demand) >= 50  # the user's cars drove beside the ego
+    assert game_files_untouched(game_snapshot)
+
+
+def test_drt_sumocfg_from_the_command_line(tmp_path, game_snapshot):
+    """``adrrt run --sumocfg DRT.sumocfg --from --to``: DRT's own configuration (its rides, stops,
+    tripinfo output and lights switched off) as SUMO reads it; the configuration's tripinfo goes into
+    the run folder, not next to the .sumocfg."""
+    out = tmp_path / "drt"
+    res = adrrt("run", "--sumocfg", str(GAME / "DRT.sumocfg"), "--from", "143308527#1", "--to", "142575677#3",
+                "--out", str(out), *SAMPLES_ONLY)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "collision.check-junctions" in res.stderr  # the options the loop adds are said
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["outcome"] == "arrived" and summary["collisions"] == 0
+    check_sumo_outputs(out)
+    cfg = read_sumocfg(GAME / "DRT.sumocfg")
+    assert cfg.step_length_s == 0.2 and summary["scenario"] == "DRT"
+    assert game_files_untouched(game_snapshot)
+
+
+def bad(args, culprit: str, out: Path):
+    res = adrrt(*args, "--out", str(out))
+    assert res.returncode == 2, (args, res.stdout, res.stderr)
+    errors = [line for line in res.stderr.strip().splitlines() if not line.startswith("adrrt: warning:")]
+    assert len(errors) == 1 and culprit in errors[0] and "Traceback" not in res.stderr, res.stderr
+    assert not out.exists()
+
+
+def test_bad_user_scenarios_are_refused_before_anything_is_written(tmp_path):
+    out = tmp_path / "out"
+    bad(["run", "--sumocfg", str(tmp_path / "missing.sumocfg"), "--from", "a", "--to", "b"], "missing.sumocfg", out)
+    broken = tmp_path / "broken.sumocfg"
+    broken.write_text("<configuration><input><net-file value='x.net.xml'/>")
+    bad(["run", "--sumocfg", str(broken), "--from", "a", "--to", "b"], "broken.sumocfg", out)
+    # a route file with an edge the network does not have
+    routes = tmp_path / "bad.rou.xml"
+    routes.write_text('<routes><vehicle id="v1" depart="0"><route edges="W_J1 no_such_edge"/></vehicle></routes>')
+    scen = tmp_path / "s.toml"
+    scen.write_text('net = "arterial"\nroute_files = ["bad.rou.xml"]\n[ego]\nfrom = "W_J1"\nto = "J2_E"\n')
+    bad(["run", str(scen)], "no_such_edge", out)
+    # an option the loop cannot work with
+    cfg = tmp_path / "teleport.sumocfg"
+    cfg.write_text(f"""<configuration><input><net-file value="{GAME / 'DRT' / 'osm.net.xml'}"/></input>
+<processing><collision.action value="teleport"/></processing></configuration>""")
+    bad(["run", "--sumocfg", str(cfg), "--from", "143308527#1", "--to", "142575677#3"], "collision.action", out)
+    # an option the run sets itself
+    scen.write_text('net = "arterial"\n[sumo_options]\nstep-length = 0.5\n[ego]\nfrom = "W_J1"\nto = "J2_E"\n')
+    bad(["run", str(scen)], "step_length_s", out)
+    # --sumocfg without --from / --to
+    bad(["run", "--sumocfg", str(GAME / "DRT.sumocfg")], "--from", out)
