@@ -162,7 +162,7 @@ DEMO_SCENARIO = "grid_three_turns"  # on the shipped default network (sumo_nets/
 def _cmd_demo(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    args.scenario = str(Path(__file__).resolve().parents[1] / "scenarios" / f"{DEMO_SCENARIO}.toml")
+    args.scenario = str(Path(__file__).resolve().parent / "_data" / "scenarios" / f"{DEMO_SCENARIO}.toml")
     args.set = None
     args.planner = None
     args.seed = None

@@ -27,9 +27,10 @@ class NetworkEntry:
 
 
 def nets_dir() -> Path:
-    """The ``sumo_nets`` folder: ``$ADRRT_NETS_DIR`` or the one beside the package."""
+    """The ``sumo_nets`` folder: ``$ADRRT_NETS_DIR``, or the one the package ships (``adrrt_sumo/_data``,
+    a link to the repository's ``sumo_nets/`` in a checkout)."""
     env = os.environ.get("ADRRT_NETS_DIR")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "sumo_nets"
+    return Path(env) if env else (Path(__file__).resolve().parents[1] / "_data" / "sumo_nets").resolve()
 
 
 @lru_cache(maxsize=4)
