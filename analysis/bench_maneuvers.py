@@ -35,7 +35,7 @@ from analysis.machine import describe  # noqa: E402
 SHIPPED = ["grid_three_turns", "grid_dense", "arterial_overtake", "arterial_left_turn", "drt_trip"]
 TRIPS_DIR = ROOT / "analysis" / "maneuvers" / "trips"
 OUT = ROOT / "analysis" / "maneuvers"
-REASONS = ("too_sharp", "no_solution", "blocked_ends", "no_free_region")
+REASONS = ("too_sharp", "too_late", "no_solution", "blocked_ends", "no_free_region")
 
 
 def scenario_files() -> list[tuple[str, Path]]:
@@ -71,8 +71,8 @@ def _fmt(v, digits=2):
 
 def table(rows: list[dict], limits: dict[str, tuple[float, float]]) -> list[str]:
     lines = ["| trip | driver | arrived | collisions SUMO / ours | lat. accel max (p95 median) m/s2 | limit | "
-             "min radius m | limit | jerk p95 m/s3 | travel s (x SUMO's) | kept: too sharp / unsolved / blocked "
-             "ends / no region | planning p95 ms (median, max) | off path max m | tight turns |",
+             "min radius m | limit | jerk p95 m/s3 | travel s (x SUMO's) | kept: too sharp / too late / unsolved / "
+             "blocked ends / no region | planning p95 ms (median, max) | off path max m | tight turns |",
              "|" + "---|" * 14]
     trips = list(dict.fromkeys(r["trip"] for r in rows))
     drivers = list(dict.fromkeys(r["driver"] for r in rows))
@@ -89,8 +89,8 @@ def table(rows: list[dict], limits: dict[str, tuple[float, float]]) -> list[str]
             ratio = f" ({tt / sumo_tt:.2f})" if tt is not None and sumo_tt else ""
             replans = sum(r.get("replans", 0) for r in rs)
             kept = " / ".join(f"{sum(r.get('replans_' + k, 0) for r in rs)}" for k in REASONS)
-            kept += f" of {replans}" + (f" ({sum(r.get('replans_too_sharp', 0) for r in rs) / replans:.1%} too sharp)"
-                                         if replans else "")
+            sharp = sum(r.get("replans_too_sharp", 0) + r.get("replans_too_late", 0) for r in rs)
+            kept += f" of {replans}" + (f" ({sharp / replans:.1%} too sharp or too late)" if replans else "")
             p95 = [r.get("planning_time_p95_ms") for r in rs if r.get("planning_time_p95_ms") is not None]
             off = max((r["max_tracking_error_m"] for r in rs if r.get("max_tracking_error_m") is not None), default=None)
             lat_limit, radius_limit = limits[trip]

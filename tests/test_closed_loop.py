@@ -271,7 +271,7 @@ def test_left_turn_and_lane_changes_drive_within_the_ego_limits_in_sumo(tmp_path
     assert summary["outcome"] == "arrived" and summary["collisions"] == 0, summary["reason"]
     assert summary["lane_changes"] >= 2 and summary["turns_made"] == 1
     assert summary["max_lat_accel_mps2"] <= 2.5 * 1.05 and summary["min_turn_radius_m"] >= 5.0 * 0.95
-    assert summary["replans_too_sharp"] <= 0.05 * summary["replans"]
+    assert summary["replans_too_sharp"] + summary["replans_too_late"] <= 0.05 * summary["replans"]
     poses = fcd_centre_poses(tmp_path / "fcd.xml", "ego", 5.0)
     t, x, y, h = (list(c) for c in zip(*[p[:4] for p in poses]))
     seen = driven_metrics(t, x, y, h)  # FCD rounds positions to 0.01 m: a little noisier than our own

@@ -47,7 +47,8 @@ def test_demo_runs_the_main_job_on_the_default_network(tmp_path):
     assert ours["turns_made"] == ours["turns_on_route"] == 3 and ours["lane_changes"] >= 1
     assert base["driver"] == "sumo" and base["outcome"] == "arrived"
     # every replan that kept the previous path is counted under exactly one reason
-    reasons = ("replans_no_free_region", "replans_blocked_ends", "replans_no_solution", "replans_too_sharp")
+    reasons = ("replans_no_free_region", "replans_blocked_ends", "replans_no_solution", "replans_too_sharp",
+               "replans_too_late")
     assert ours["replans_failed"] == sum(ours[k] for k in reasons) and ours["replans_failed"] < ours["replans"]
     # both drivers write the same outputs, with the same columns (centres, math headings, empty cells)
     import pandas as pd
