@@ -99,6 +99,7 @@ class EgoSpec:
     comfort_decel_mps2: float = 3.0
     max_lat_accel_mps2: float = 2.5
     min_turn_radius_m: float = 5.0
+    vehicle_id: str | None = None  # a vehicle of the user's demand taken over at its departure
 
     def __post_init__(self) -> None:
         _positive(self, "length_m", "width_m", "max_speed_mps", "max_accel_mps2", "comfort_decel_mps2",
@@ -273,6 +274,10 @@ def _check(value: Any, f, where: str) -> Any:
         if value is not None and (isinstance(value, bool) or not isinstance(value, _NUMBER) or value < 0):
             raise ScenarioError(f"{where} must be a number >= 0, got {value!r}")
         return None if value is None else float(value)
+    if t == "str | None":
+        if value is not None and (not isinstance(value, str) or not value):
+            raise ScenarioError(f"{where} must be a non-empty string, got {value!r}")
+        return value
     if t == "str":
         if not isinstance(value, str) or not value:
             raise ScenarioError(f"{where} must be a non-empty string, got {value!r}")
@@ -333,9 +338,16 @@ def _sumo_input(raw: dict, base: Path, where: str) -> SumoInput:
         raise ScenarioError(f"{where}: sumo_options must be a table of SUMO options, got {options!r:.80}")
     from adrrt_sumo.sumo_config import SESSION_OPTIONS
 
+    def flat(table, prefix=""):  # TOML reads device.rerouting.probability = 0.5 as nested tables
+        for k, v in table.items():
+            if isinstance(v, dict):
+                yield from flat(v, f"{prefix}{k}.")
+            else:
+                yield f"{prefix}{k}", v
+
     pairs = []
-    for k, v in options.items():
-        if isinstance(v, dict) or isinstance(v, list):
+    for k, v in flat(options):
+        if isinstance(v, list):
             raise ScenarioError(f"{where}: sumo_options.{k} must be a single value, got {v!r:.60}")
         if k.lstrip("-") in SESSION_OPTIONS:
             key = SESSION_OPTIONS[k.lstrip("-")]
@@ -395,7 +407,12 @@ def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
         raise ScenarioError(f"{name}: missing key 'net' (a network name or .net.xml path) or 'sumocfg'")
     if "ego" not in raw or not isinstance(raw["ego"], dict):
         raise ScenarioError(f"{name}: missing table [ego]")
-    ego = _take(raw["ego"], EgoSpec, f"{name}: ego", {"origin": "from", "destination": "to"}, ("from", "to"))
+    ego_table = dict(raw["ego"])
+    if ego_table.get("id") is not None:  # a vehicle of the demand: its route and departure unless given
+        ego_table.setdefault("from", "(its route)")
+        ego_table.setdefault("to", "(its route)")
+    ego = _take(ego_table, EgoSpec, f"{name}: ego", {"origin": "from", "destination": "to", "vehicle_id": "id"},
+                ("from", "to"))
     traffic = _take(raw.get("traffic", {}), TrafficSpec, f"{name}: traffic")
     vehicles = raw.get("vehicles", [])
     if not isinstance(vehicles, list):

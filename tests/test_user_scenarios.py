@@ -89,6 +89,30 @@ def test_drt_sumocfg_from_the_command_line(tmp_path, game_snapshot):
     assert game_files_untouched(game_snapshot)
 
 
+def test_a_vehicle_of_the_demand_taken_over(tmp_path):
+    """``--ego-id``: veh269 of A10KW's demand (an urban trip) is driven by our planner from its departure,
+    with its vType's size and limits, on its own route; SUMO's tripinfo says it arrived."""
+    lights = tmp_path / "fixed.add.xml"
+    write_fixed_time_lights(GAME / "A10KW" / "osm.net.xml", lights)
+    out = tmp_path / "veh269"
+    res = adrrt("run", "--sumocfg", str(GAME / "A10KW.sumocfg"), "--ego-id", "veh269", "--out", str(out),
+                "--set", f'additional_files=["{lights}"]', "--set", "sumo_options.verbose=false", *SAMPLES_ONLY)
+    assert res.returncode == 0, res.stdout + res.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["outcome"] == "arrived" and summary["collisions"] == 0
+    check_sumo_outputs(out, ego_id="veh269")
+    demand = read_demand(read_sumocfg(GAME / "A10KW.sumocfg").route_files)
+    veh = demand.vehicles["veh269"]
+    rows = (out / "trajectory.csv").read_text().splitlines()
+    edges = {line.split(",")[7] for line in rows[1:]}
+    assert {e for e in edges if not e.startswith(":")} <= set(veh.edges)  # its own route, nothing else
+    assert float(rows[1].split(",")[0]) >= veh.depart_s  # from its own departure
+    fcd = {v.id for v in sumolib.xml.parse(str(out / "fcd.xml"), "vehicle")}
+    assert fcd == {"veh269"}
+    bad(["run", "--sumocfg", str(GAME / "A10KW.sumocfg"), "--ego-id", "no_such_vehicle"], "no_such_vehicle",
+        tmp_path / "nobody")
+
+
 def bad(args, culprit: str, out: Path):
     res = adrrt(*args, "--out", str(out))
     assert res.returncode == 2, (args, res.stdout, res.stderr)

@@ -18,7 +18,7 @@ import logging
 import math
 import os
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import shapely
@@ -129,27 +129,69 @@ def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
         raise ScenarioError(f"unknown planner {name!r}; choose from {', '.join(DRIVERS)}")
     net_path = resolve_network(scenario.net)
     lane_graph = load_lane_graph(net_path)
+    where = scenario.source or scenario.name
+    cfg = read_sumocfg(scenario.sumo.config) if scenario.sumo.config else None
+    route_files = (cfg.route_files if cfg else ()) + tuple(Path(p) for p in scenario.sumo.route_files)
+    additional = (cfg.additional_files if cfg else ()) + tuple(Path(p) for p in scenario.sumo.additional_files)
+    options = {**(cfg.options if cfg else {}), **dict(scenario.sumo.options)}
+    loop_options(options, Path("."), where)  # a user option the loop cannot work with fails here
+    demand = read_demand(route_files) if route_files else None
+    if demand is not None:
+        _check_demand(demand, lane_graph, options, where)
+    taken = None
+    if scenario.ego.vehicle_id is not None:
+        scenario, taken = _take_over(scenario, demand, route_files, where)
     origin, destination = parse_place(scenario.ego.origin), parse_place(scenario.ego.destination)
     r_min = scenario.ego.min_turn_radius_m
+    forbidden = ()
+    if taken is not None and not taken.is_trip:  # its own route: every other edge closed to the search
+        forbidden = [e.getID() for e in lane_graph.net.getEdges() if e.getID() not in set(taken.edges)]
     try:  # U-turns are left out: a turnaround is far tighter than a car turns (1.5-5 m on real networks)
-        route = plan_route(lane_graph, origin, destination)
+        route = plan_route(lane_graph, origin, destination, forbidden_edges=forbidden)
     except NoRoute as exc:
         note = u_turn_note(lane_graph, origin, destination, None, r_min)
         raise NoRoute(f"{exc}; {note}, which the closed loop does not drive" if note else str(exc)) from None
     note = u_turn_note(lane_graph, origin, destination, route, r_min)
     if note:
         log.warning("%s", note)
+    if taken is not None and not taken.is_trip and tuple(route.edges) != tuple(taken.edges):
+        raise ScenarioError(f"{where}: vehicle {taken.id!r}'s route cannot be driven as one path on the lanes "
+                            f"(it goes {' '.join(taken.edges[:6])}{' ...' if len(taken.edges) > 6 else ''})")
     for v in scenario.vehicles:
         _check_scripted_vehicle(scenario, lane_graph, v)
-    cfg = read_sumocfg(scenario.sumo.config) if scenario.sumo.config else None
-    route_files = (cfg.route_files if cfg else ()) + tuple(Path(p) for p in scenario.sumo.route_files)
-    additional = (cfg.additional_files if cfg else ()) + tuple(Path(p) for p in scenario.sumo.additional_files)
-    options = {**(cfg.options if cfg else {}), **dict(scenario.sumo.options)}
-    where = scenario.source or scenario.name
-    loop_options(options, Path("."), where)  # a user option the loop cannot work with fails here
-    if route_files:
-        _check_demand(read_demand(route_files), lane_graph, options, where)
     return PreparedRun(scenario, net_path, lane_graph, route, cfg, route_files, additional, tuple(options.items()))
+
+
+def _take_over(scenario: Scenario, demand, route_files, where: str):
+    """The scenario with its ego made the demand's vehicle ``ego.vehicle_id``: its departure, its route's
+    ends (unless the scenario gives them) and its vType's length, width, acceleration, deceleration and
+    top speed (SUMO's defaults where the vType leaves them out); and that vehicle."""
+    vid = scenario.ego.vehicle_id
+    v = demand.vehicles.get(vid) if demand is not None else None
+    if v is None:
+        files = ", ".join(Path(f).name for f in route_files) or "no route files"
+        raise ScenarioError(f"{where}: ego id {vid!r} is not a vehicle or trip of the demand ({files})")
+    if v.depart_s is None or not v.edges:
+        raise ScenarioError(f"{where}: vehicle {vid!r} has no fixed departure time or no route to take over")
+    vt = demand.vtypes.get(v.type_id, {})
+
+    def num(key: str, default: float) -> float:
+        try:
+            return float(vt.get(key, default))
+        except ValueError:
+            raise ScenarioError(f"{where}: vType {v.type_id!r} has {key}={vt[key]!r}, not a number") from None
+
+    e = scenario.ego
+    top = num("maxSpeed", 55.56)
+    try:
+        ego = replace(e, origin=v.edges[0] if e.origin == "(its route)" else e.origin,
+                      destination=v.edges[-1] if e.destination == "(its route)" else e.destination,
+                      depart_s=v.depart_s, length_m=num("length", 5.0), width_m=num("width", 1.8),
+                      max_accel_mps2=num("accel", 2.6), comfort_decel_mps2=num("decel", 4.5), max_speed_mps=top,
+                      depart_speed_mps=min(e.depart_speed_mps, top))
+        return replace(scenario, ego=ego), v
+    except ScenarioError as exc:
+        raise ScenarioError(f"{where}: taking over {vid!r}: {exc.message}") from None
 
 
 def _check_demand(demand, lane_graph: LaneGraph, options: dict[str, str], where: str) -> None:
@@ -199,6 +241,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
     the ego, and the vehicles within ``fcd_radius_m`` of it when that is > 0 (SUMO's radius search costs
     up to ~3 ms a step at 1,000 vehicles)."""
     prepared = prepared or prepare_run(scenario, planner)
+    scenario = prepared.scenario  # with a taken-over vehicle's route, departure and size filled in
+    ego_id = scenario.ego.vehicle_id or EGO_ID
     driver = planner or scenario.planner.name
     seed = scenario.seed if seed is None else seed
     out_dir = Path(out_dir)
@@ -206,7 +250,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
     summary = RunSummary(scenario=scenario.name, driver=driver, seed=seed,
                          route_length_m=prepared.route.reference_path.length_m,
                          turns_on_route=sum(1 for t in prepared.route.turns if t.kind != "straight"))
-    recorder = RunRecorder(summary, EGO_ID, scenario.step_length_s)
+    recorder = RunRecorder(summary, ego_id, scenario.step_length_s)
     t_wall = time.perf_counter()
     try:
         scripted = out_dir / "scripted.rou.xml"
@@ -220,9 +264,9 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
         session_args = _user_sumo_args(prepared, out_dir)
         with SumoSession(prepared.net_path, route_files=[*prepared.route_files, *routes],
                          step_length_s=scenario.step_length_s, seed=seed,
-                         fcd_path=out_dir / "fcd.xml" if write_outputs else None, fcd_vehicles=(EGO_ID,),
+                         fcd_path=out_dir / "fcd.xml" if write_outputs else None, fcd_vehicles=(ego_id,),
                          fcd_radius_m=fcd_radius_m, end_s=scenario.duration_s + 1,
-                         outputs_dir=out_dir if write_outputs else None, ssm_vehicles=(EGO_ID,),
+                         outputs_dir=out_dir if write_outputs else None, ssm_vehicles=(ego_id,),
                          **session_args) as session:
             ClosedLoop(session, prepared, driver, seed, recorder).run()
     except (AdrrtError, OSError) as exc:
@@ -233,7 +277,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
             raise
     summary.wall_time_s = round(time.perf_counter() - t_wall, 3)
     if write_outputs:
-        _read_sumo_outputs(out_dir, summary)
+        _read_sumo_outputs(out_dir, summary, ego_id)
         _write_outputs(out_dir, summary, recorder.rows, prepared)
     return summary
 
@@ -263,7 +307,7 @@ def _user_sumo_args(prepared: PreparedRun, out_dir: Path) -> dict:
             "additional_files": additional, "extra_args": extra, "lateral_resolution_m": lateral}
 
 
-def _read_sumo_outputs(out_dir: Path, summary: RunSummary) -> None:
+def _read_sumo_outputs(out_dir: Path, summary: RunSummary, ego_id: str) -> None:
     """The summary's gap and TTC from SUMO's SSM device (one definition for every driver), and SUMO's
     tripinfo of the ego."""
     ssm = read_ssm(out_dir / "ssm.xml")
@@ -271,7 +315,7 @@ def _read_sumo_outputs(out_dir: Path, summary: RunSummary) -> None:
         summary.min_gap_m, summary.min_ttc_s = ssm.min_gap_m, ssm.min_ttc_s
         summary.ssm_conflicts, summary.ssm_max_drac_mps2, summary.ssm_min_pet_s = \
             ssm.conflicts, ssm.max_drac_mps2, ssm.min_pet_s
-    trip = read_tripinfo(out_dir / "tripinfo.xml", EGO_ID)
+    trip = read_tripinfo(out_dir / "tripinfo.xml", ego_id)
     if trip is not None:
         summary.sumo_arrived = trip.arrived
         summary.sumo_route_length_m = round(trip.route_length_m, 2)
@@ -314,7 +358,7 @@ class ClosedLoop:
         self.corridor = RouteCorridor.from_route(self.lg, self.route)
         self.ref = self.corridor.reference
         self.ego = SumoEgo(session.traci, length_m=sc.ego.length_m, max_speed_mps=sc.ego.max_speed_mps,
-                           step_length_s=self.dt)
+                           step_length_s=self.dt, ego_id=sc.ego.vehicle_id or EGO_ID)
         self.speed = LongitudinalController(length_m=sc.ego.length_m, width_m=sc.ego.width_m,
                                             max_accel_mps2=sc.ego.max_accel_mps2,
                                             comfort_decel_mps2=sc.ego.comfort_decel_mps2,
@@ -331,8 +375,9 @@ class ClosedLoop:
     def run(self) -> None:
         sc, rec = self.sc, self.rec
         first_lane = self.lg.graph.nodes[self.route.lanes[0]]["index"]
-        self.ego.insert(self.route.edges, type_id="ego_type", depart_s=sc.ego.depart_s, depart_lane=first_lane,
-                        depart_pos_m=self.route.origin.pos_m or 0.0, depart_speed_mps=sc.ego.depart_speed_mps)
+        if sc.ego.vehicle_id is None:  # ours; a vehicle of the user's demand enters as the demand says
+            self.ego.insert(self.route.edges, type_id="ego_type", depart_s=sc.ego.depart_s, depart_lane=first_lane,
+                            depart_pos_m=self.route.origin.pos_m or 0.0, depart_speed_mps=sc.ego.depart_speed_mps)
         try:
             depart_s, traffic, follower = self._depart()
             mark_t, mark_s = depart_s, self._s_route  # the last time the ego made progress on its route
@@ -359,7 +404,7 @@ class ClosedLoop:
                     mark_t, mark_s = t, self._s_route
                 if done:
                     self._arrived(t, depart_s)
-                    self.ego.remove(arrived=True)
+                    self._drive_out(follower)
                     break
                 if t >= sc.duration_s:
                     rec.summary.outcome = "timeout"
@@ -378,6 +423,23 @@ class ClosedLoop:
                 now = rec.summary.sim_time_s
             rec.finish(now)
 
+    def _drive_out(self, follower: PathTracker | None, limit_s: float = 3.0) -> None:
+        """After arrival (its front within ``arrival_m`` of the route's end): SUMO drives the ego its last
+        metre, so that SUMO arrives it and its tripinfo is an arrival (a TraCI removal is written as
+        "vaporized"); after ``limit_s``, it is removed."""
+        if follower is not None:  # this step's pose, which may lie past the end, kept on the route
+            nx, ny, nh = follower.pose()
+            fx = nx + self.sc.ego.length_m / 2 * math.cos(nh)
+            fy = ny + self.sc.ego.length_m / 2 * math.sin(nh)
+            _, hint, _ = self.corridor.place(fx, fy, self.ref.length_m)
+            self.ego.write_pose(nx, ny, nh, *hint, self.session.time_s(), on_route=True)
+            self.ego.release()
+        for _ in range(int(round(limit_s / self.dt))):
+            self.session.step()
+            if not self.ego.present():
+                return
+        self.ego.remove()
+
     def _depart(self) -> tuple[float, LiveTraffic, PathTracker | None]:
         """Step until the ego is in the network; then perception starts and, for our planners, control
         is taken from SUMO."""
@@ -389,7 +451,7 @@ class ClosedLoop:
             if t > self.sc.duration_s:
                 raise SimulationError("the ego was never inserted")
         self.rec.departed(t)
-        traffic = LiveTraffic(self.session.traci, EGO_ID, self.sc.planner.perception_radius_m,
+        traffic = LiveTraffic(self.session.traci, self.ego.id, self.sc.planner.perception_radius_m,
                               drivable=self.drivable, tls_ids=[s.tls_id for s in self.corridor.stop_lines])
         follower = None
         if self.plans:
@@ -524,7 +586,9 @@ class ClosedLoop:
         fx, fy = nx + sc.ego.length_m / 2 * math.cos(nh), ny + sc.ego.length_m / 2 * math.sin(nh)
         s_front = s_new + sc.ego.length_m / 2
         (edge, lane_index), hint, step = self.corridor.place(fx, fy, s_front)
-        self.ego.write_pose(nx, ny, nh, *hint, t)
+        # at the route's end a pose past it would be mapped onto whatever edge lies there (and SUMO would
+        # give the ego that edge as its route): mapped onto the route instead
+        self.ego.write_pose(nx, ny, nh, *hint, t, on_route=s_front > self.ref.length_m - self.p.arrival_m)
         self.ego.keep_route(self.route.edges, step)
         rec.pose(t, nx, ny, nh)
         clock.lap("write_back")

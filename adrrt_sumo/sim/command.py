@@ -26,6 +26,8 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--to", dest="destination", metavar="EDGE", help="with --sumocfg: the ego's destination")
     p.add_argument("--depart", type=float, metavar="S", help="with --sumocfg: when the ego enters (s; default: "
                    "the configuration's begin + 2 s)")
+    p.add_argument("--ego-id", metavar="VEH", help="take over this vehicle of the demand at its departure: it keeps "
+                   "its vType's size and limits and drives its own route (--from / --to not needed)")
     p.add_argument("--planner", help="ad-rrt-star, rrt-star, or sumo (SUMO's own driver)")
     p.add_argument("--seed", type=int)
     p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME-PLANNER-seedK)")
@@ -140,6 +142,9 @@ def _scenario_of(args: argparse.Namespace, overrides: dict):
     from adrrt_sumo.sumo_config import read_sumocfg
 
     cfg_path = getattr(args, "sumocfg", None)
+    ego_id = getattr(args, "ego_id", None)
+    if ego_id is not None:
+        overrides = {**overrides, "ego.id": ego_id}
     if args.scenario and cfg_path:
         raise ScenarioError("give a scenario file or --sumocfg, not both (a scenario file may name its sumocfg)")
     if args.scenario:
@@ -150,12 +155,14 @@ def _scenario_of(args: argparse.Namespace, overrides: dict):
         return load_scenario(args.scenario, overrides)
     if not cfg_path:
         raise ScenarioError("give a scenario file (SCENARIO.toml) or --sumocfg FILE --from EDGE --to EDGE")
-    if not (args.origin and args.destination):
-        raise ScenarioError("--sumocfg needs --from EDGE and --to EDGE (where the ego starts and ends)")
+    if not (args.origin and args.destination) and ego_id is None:
+        raise ScenarioError("--sumocfg needs --from EDGE and --to EDGE (where the ego starts and ends), "
+                            "or --ego-id VEH")
     cfg = read_sumocfg(cfg_path)
     depart = cfg.begin_s + 2.0 if args.depart is None else args.depart
-    raw = {"name": Path(cfg_path).stem.replace(".sumocfg", ""), "sumocfg": str(Path(cfg_path).resolve()),
-           "ego": {"from": args.origin, "to": args.destination, "depart_s": depart}}
+    ego = {"depart_s": depart, **({"from": args.origin} if args.origin else {}),
+           **({"to": args.destination} if args.destination else {})}
+    raw = {"name": Path(cfg_path).stem.replace(".sumocfg", ""), "sumocfg": str(Path(cfg_path).resolve()), "ego": ego}
     if overrides:
         _apply_overrides(raw, overrides, cfg_path)
     return scenario_from_dict(raw, cfg_path, Path.cwd())
@@ -164,8 +171,11 @@ def _scenario_of(args: argparse.Namespace, overrides: dict):
 def _scenario_args(args: argparse.Namespace) -> list[str]:
     """The arguments that name the same scenario again (for the baseline's own process)."""
     if args.scenario:
-        return [str(args.scenario)]
-    out = ["--sumocfg", str(args.sumocfg), "--from", args.origin, "--to", args.destination]
+        return [str(args.scenario)] + (["--ego-id", args.ego_id] if getattr(args, "ego_id", None) else [])
+    out = ["--sumocfg", str(args.sumocfg)]
+    out += ["--from", args.origin] if args.origin else []
+    out += ["--to", args.destination] if args.destination else []
+    out += ["--ego-id", args.ego_id] if getattr(args, "ego_id", None) else []
     return out + (["--depart", repr(args.depart)] if args.depart is not None else [])
 
 

@@ -98,9 +98,11 @@ class SumoEgo:
     def speed_mps(self) -> float:
         return self._traci.vehicle.getSpeed(self.id)
 
-    def write_pose(self, cx: float, cy: float, heading_rad: float, edge: str, lane_index: int, time_s: float) -> None:
+    def write_pose(self, cx: float, cy: float, heading_rad: float, edge: str, lane_index: int, time_s: float,
+                   on_route: bool = False) -> None:
         """Move the ego to a centre pose (takes effect at the next step; keepRoute=2 keeps the exact
-        pose). Raises ``SimulationError`` for a non-finite pose or one that jumps farther than the ego
+        pose; ``on_route``: keepRoute=1, mapped onto its route's lanes, so a pose past the route's end
+        stays on its last edge). Raises ``SimulationError`` for a non-finite pose or one that jumps farther than the ego
         could drive in a step."""
         fx, fy, angle = centre_to_sumo(cx, cy, heading_rad, self.length_m)
         if not all(math.isfinite(v) for v in (fx, fy, angle)):
@@ -108,7 +110,7 @@ class SumoEgo:
         if self._last_front is not None and math.dist(self._last_front, (fx, fy)) > self._max_step_m:
             raise SimulationError(f"ego pose jumped {math.dist(self._last_front, (fx, fy)):.2f} m at t={time_s:g} s")
         self._last_front = (fx, fy)
-        self._traci.vehicle.moveToXY(self.id, edge, lane_index, fx, fy, angle, 2)
+        self._traci.vehicle.moveToXY(self.id, edge, lane_index, fx, fy, angle, 1 if on_route else 2)
 
     def keep_route(self, route_edges, step_index: int) -> bool:
         """Give SUMO back the ego's remaining route when its mapping of a moved pose replaced it (SUMO
@@ -132,11 +134,15 @@ class SumoEgo:
                 return True
         return False
 
-    def remove(self, arrived: bool = False) -> None:
-        """Take the ego out; ``arrived``: as an arrival (its tripinfo then says so, not "vaporized")."""
+    def release(self) -> None:
+        """Hand the ego back to SUMO's own driver (its default speed and lane-change modes)."""
+        self._traci.vehicle.setSpeedMode(self.id, 31)
+        self._traci.vehicle.setLaneChangeMode(self.id, 1621)
+
+    def remove(self) -> None:
+        """Take the ego out (SUMO's tripinfo then says "vaporized")."""
         if self.present():
-            reason = self._traci.constants.REMOVE_ARRIVED if arrived else self._traci.constants.REMOVE_VAPORIZED
-            self._traci.vehicle.remove(self.id, reason)
+            self._traci.vehicle.remove(self.id)
 
     def observe_sumo_driver(self, leader_range_m: float = 100.0) -> BaselineObservation:
         """What SUMO's own driver did this step (the baseline)."""
