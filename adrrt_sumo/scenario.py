@@ -204,6 +204,7 @@ class Scenario:
     source: str = ""
     sumo: SumoInput = field(default_factory=SumoInput)
     begin_s: float = 0.0
+    demand_scale: float = 1.0  # SUMO's --scale on every route file (the user's demand, any background traffic)
 
     def __post_init__(self) -> None:
         where = self.source or self.name
@@ -222,6 +223,10 @@ class Scenario:
             if self.ego.depart_s < self.begin_s:
                 raise ScenarioError(f"ego.depart_s {self.ego.depart_s:g} is before the simulation begins "
                                     f"({self.begin_s:g} s)")
+            _positive(self, "demand_scale")
+            if self.demand_scale != 1.0 and self.vehicles:
+                raise ScenarioError("demand_scale scales every route file, the scripted [[vehicles]] too; "
+                                    "use it with the user's own demand only")
             ids = [v.id for v in self.vehicles]
             dup = sorted({i for i in ids if ids.count(i) > 1})
             if dup:
@@ -381,7 +386,7 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
 
 
 TOP_KEYS = {"name", "description", "net", "step_length_s", "duration_s", "seed", "ego", "traffic", "vehicles",
-            "planner", "sumocfg", "route_files", "additional_files", "sumo_options"}
+            "planner", "sumocfg", "route_files", "additional_files", "sumo_options", "demand_scale"}
 
 
 def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
@@ -424,7 +429,7 @@ def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
     if net.endswith((".net.xml", ".net.xml.gz")) and not os.path.isabs(net):
         net = str(base / net)
     scalars = {}
-    for key, kind in (("step_length_s", float), ("duration_s", float), ("seed", int)):
+    for key, kind in (("step_length_s", float), ("duration_s", float), ("seed", int), ("demand_scale", float)):
         if key in raw:
             v = raw[key]
             if isinstance(v, bool) or not isinstance(v, (int, float) if kind is float else int) or \

@@ -30,7 +30,7 @@ SESSION_OPTIONS = {"net-file": "net", "step-length": "step_length_s", "seed": "-
                    "collision-output": None, "statistic-output": None, "fcd-output": None,
                    "device.fcd.explicit": None, "device.fcd.radius": None, "device.ssm.explicit": None,
                    "device.ssm.file": None, "device.ssm.measures": None, "device.ssm.thresholds": None,
-                   "device.ssm.range": None}
+                   "device.ssm.range": None, "scale": "demand_scale"}
 # options whose value is a file SUMO writes: redirected into the run folder
 _OUTPUT_SUFFIXES = ("-output", "-output.file", "-log", ".file")
 _OUTPUT_NAMES = {"log", "message-log", "error-log", "log-file"}

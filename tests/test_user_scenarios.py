@@ -13,6 +13,7 @@ import sumolib
 
 from adrrt_sumo.sumo_config import read_demand, read_sumocfg, write_fixed_time_lights
 from adrrt_sumo.sumo_home import sumo_home
+from adrrt_sumo.sweep.runner import load_results
 from tests.helpers import adrrt
 
 GAME = Path(sumo_home()) / "tools" / "game"
@@ -143,3 +144,41 @@ def test_bad_user_scenarios_are_refused_before_anything_is_written(tmp_path):
     bad(["run", str(scen)], "step_length_s", out)
     # --sumocfg without --from / --to
     bad(["run", "--sumocfg", str(GAME / "DRT.sumocfg")], "--from", out)
+
+
+def test_sweep_over_a_users_demand_at_two_scales(tmp_path):
+    """A sweep whose scenario brings its own demand (A10KW's passenger routes) at SUMO's --scale 0.5 and
+    1: both runs arrive, SUMO's statistics show the demand scaled, and the report's axis is the scale."""
+    import pandas as pd
+
+    lights = tmp_path / "fixed.add.xml"
+    write_fixed_time_lights(GAME / "A10KW" / "osm.net.xml", lights)
+    (tmp_path / "a10kw.toml").write_text(f"""
+name = "a10kw-demand"
+net = "a10kw"
+route_files = ["{GAME / 'A10KW' / 'osm.passenger.rou.xml'}"]
+additional_files = ["fixed.add.xml"]
+duration_s = 300.0
+[ego]
+from = "256366921#0"
+to = "256366928#0"
+depart_s = 30.0
+[planner]
+time_budget_s = 10.0
+""")
+    (tmp_path / "sweep.toml").write_text('name = "scales"\nscenarios = ["a10kw.toml"]\nscales = [0.5, 1.0]\n'
+                                         'seeds = 1\nplanners = ["ad-rrt-star"]\n')
+    out = tmp_path / "sweep"
+    res = adrrt("sweep", str(tmp_path / "sweep.toml"), "--out", str(out), "--workers", "2")
+    assert res.returncode == 0, res.stdout + res.stderr
+    df = load_results(out)
+    assert sorted(df.demand_scale) == [0.5, 1.0] and (df.status == "ok").all() and df.arrived.all()
+    inserted = {}  # SUMO's own count of the vehicles it inserted, per scale
+    for stats in out.rglob("statistics.xml"):
+        scale = 0.5 if "-x0.5-" in stats.parent.name else 1.0
+        inserted[scale] = int(list(sumolib.xml.parse(str(stats), "vehicles"))[0].inserted)
+    assert set(inserted) == {0.5, 1.0} and inserted[0.5] < 0.7 * inserted[1.0], inserted  # about half at 0.5
+    rep = adrrt("report", str(out), "--out", str(tmp_path / "report"))
+    assert rep.returncode == 0, rep.stderr
+    table = pd.read_csv(tmp_path / "report" / "summary.csv")
+    assert sorted(table.demand_scale) == [0.5, 1.0]

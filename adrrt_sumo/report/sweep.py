@@ -57,13 +57,16 @@ def summary_table(df: pd.DataFrame) -> pd.DataFrame:
     95 % interval (Student's t, clipped at 0; none from one seed), the same aggregation the plots show;
     also the worst minimum gap and TTC over the seeds."""
     rows = []
-    for (scenario, planner, density), g in df.groupby(["scenario", "planner", "density_veh_per_h_per_km"]):
+    df = _with_axes(df)
+    for (scenario, planner, density, scale), g in df.groupby(
+            ["scenario", "planner", "density_veh_per_h_per_km", "demand_scale"], dropna=False):
         ok = g[g.status == "ok"]
         won = _succeeded(g)
         rate, rate_lo, rate_hi = wilson95(int(won.sum()), len(g))
         coll = ok["collisions"].fillna(0).sum() if "collisions" in ok else \
             ok.get("collisions_sumo", pd.Series(dtype=float)).fillna(0).sum()
-        row = {"scenario": scenario, "planner": planner, "density_veh_per_h_per_km": density, "runs": len(g),
+        row = {"scenario": scenario, "planner": planner, "density_veh_per_h_per_km": density,
+               "demand_scale": scale, "runs": len(g),
                "failed_runs": int((g.status != "ok").sum()), "success_rate": round(rate, 3),
                "success_ci95_low": round(rate_lo, 3), "success_ci95_high": round(rate_hi, 3),
                "collisions": int(coll)}
@@ -81,7 +84,24 @@ def summary_table(df: pd.DataFrame) -> pd.DataFrame:
         if "path_cost_mean_m" in ok:
             row["path_cost_mean_m"] = round(float(ok["path_cost_mean_m"].mean()), 2)
         rows.append(row)
-    return pd.DataFrame(rows).sort_values(["scenario", "planner", "density_veh_per_h_per_km"]).reset_index(drop=True)
+    table = pd.DataFrame(rows).sort_values(["scenario", "planner", "density_veh_per_h_per_km", "demand_scale"])
+    if table["demand_scale"].isna().all():  # a density sweep: the column it never used stays out
+        table = table.drop(columns="demand_scale")
+    return table.reset_index(drop=True)
+
+
+def _with_axes(df: pd.DataFrame) -> pd.DataFrame:
+    """``df`` with both traffic axes as columns (runs of density sweeps have no demand scale)."""
+    if "demand_scale" not in df:
+        df = df.assign(demand_scale=np.nan)
+    return df
+
+
+def _traffic_axis(df: pd.DataFrame) -> tuple[str, str]:
+    """(column, axis label) of the sweep's traffic axis: SUMO's demand scale where it varies, else density."""
+    if "demand_scale" in df and (df["demand_scale"].nunique() > 1 or df["density_veh_per_h_per_km"].isna().all()):
+        return "demand_scale", "demand scale (SUMO --scale)"
+    return "density_veh_per_h_per_km", "background traffic [veh/h/km]"
 
 
 def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
@@ -92,6 +112,7 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
 
     plt = pyplot()
     paths = []
+    axis, axis_label = _traffic_axis(df)
     for scenario, g_all in df.groupby("scenario"):
         g = g_all[g_all.status == "ok"]
         rows = math.ceil((1 + len(METRICS)) / 3)
@@ -99,7 +120,7 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
         axes = axes.ravel()
         ax = axes[0]
         for planner, gp in g_all.groupby("planner"):
-            pts = [(d, *wilson95(int(_succeeded(gd).sum()), len(gd))) for d, gd in gp.groupby("density_veh_per_h_per_km")]
+            pts = [(d, *wilson95(int(_succeeded(gd).sum()), len(gd))) for d, gd in gp.groupby(axis)]
             d, m, lo, hi = (np.array(x, dtype=float) for x in zip(*pts))
             ax.plot(d, m, marker="o", label=planner)
             ax.fill_between(d, lo, hi, alpha=0.2)
@@ -111,7 +132,7 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
                 source = gp[gp["arrived"].astype("boolean").fillna(False).astype(bool)] if col == "travel_time_s" else gp
                 if col not in source or source[col].isna().all():
                     continue
-                pts = [(d, *_mean_ci(gd[col])) for d, gd in source.groupby("density_veh_per_h_per_km")]
+                pts = [(d, *_mean_ci(gd[col])) for d, gd in source.groupby(axis)]
                 d, m, lo, hi = (np.array(x, dtype=float) for x in zip(*pts))
                 ax.plot(d, m, marker="o", label=planner)
                 if np.isfinite(lo).any():
@@ -121,7 +142,7 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
         for ax in axes[1 + len(METRICS):]:
             ax.set_visible(False)
         for ax in axes[:1 + len(METRICS)]:
-            ax.set_xlabel("background traffic [veh/h/km]")
+            ax.set_xlabel(axis_label)
             ax.grid(alpha=0.3)
         axes[0].legend(fontsize=8)
         fig.suptitle(scenario)

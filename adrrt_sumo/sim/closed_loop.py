@@ -267,6 +267,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
                          fcd_path=out_dir / "fcd.xml" if write_outputs else None, fcd_vehicles=(ego_id,),
                          fcd_radius_m=fcd_radius_m, end_s=scenario.duration_s + 1,
                          outputs_dir=out_dir if write_outputs else None, ssm_vehicles=(ego_id,),
+                         demand_scale=scenario.demand_scale,
                          **session_args) as session:
             ClosedLoop(session, prepared, driver, seed, recorder).run()
     except (AdrrtError, OSError) as exc:

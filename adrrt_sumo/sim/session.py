@@ -32,7 +32,7 @@ class SumoSession:
                  fcd_path: Path | None = None, fcd_vehicles: tuple[str, ...] = (), fcd_radius_m: float = 0.0,
                  lateral_resolution_m: float | None = 0.8, end_s: float | None = None,
                  config_path: Path | None = None, additional_files: list[Path] = (), extra_args: list[str] = (),
-                 outputs_dir: Path | None = None, ssm_vehicles: tuple[str, ...] = ()) -> None:
+                 outputs_dir: Path | None = None, ssm_vehicles: tuple[str, ...] = (), demand_scale: float = 1.0) -> None:
         """Without ``config_path``: our own scenario, with the loop's defaults for all traffic (no
         teleports, no warnings, actions every step). With it: the user's ``.sumocfg`` as SUMO reads it,
         ``extra_args`` (``sumo_config.loop_options``) after it. ``outputs_dir``: SUMO's tripinfo,
@@ -49,6 +49,8 @@ class SumoSession:
         if lateral_resolution_m is not None:
             self.args += ["--lateral-resolution", f"{lateral_resolution_m:g}"]
         self.args += list(extra_args)
+        if demand_scale != 1.0:
+            self.args += ["--scale", f"{demand_scale:g}"]
         if route_files:
             self.args += ["-r", ",".join(str(p) for p in route_files)]
         if additional_files:

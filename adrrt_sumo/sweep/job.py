@@ -43,13 +43,16 @@ VERSIONED = ("adrrt-sumo", "eclipse-sumo", "libsumo", "numba", "numpy", "shapely
 @dataclass(frozen=True)
 class ShippedFile:
     """A file the scenario names, for the scenario key ``key``: its content, or (for a file of the SUMO
-    wheel, present on every worker) its path relative to SUMO_HOME; ``sha256`` either way."""
+    wheel, present on every worker) its path relative to SUMO_HOME; ``sha256`` either way. A user's
+    ``.sumocfg`` outside the wheel names its files relative to itself, so it goes by ``absolute_path``
+    (the workers must see the client's files, as on the local pool or a shared file system)."""
 
     key: str
     name: str
     sha256: str
     content: bytes | None = None
     sumo_relative: str | None = None
+    absolute_path: str | None = None
 
 
 @dataclass(frozen=True)
@@ -92,6 +95,10 @@ def _sha256(path: Path) -> str:
     return h.hexdigest()
 
 
+# scenario keys whose value is a list of files
+LIST_KEYS = ("route_files", "additional_files")
+
+
 def _ship(key: str, path: Path) -> ShippedFile:
     from adrrt_sumo.sumo_home import sumo_home
 
@@ -100,6 +107,8 @@ def _ship(key: str, path: Path) -> ShippedFile:
         rel = path.resolve().relative_to(sumo_home().resolve())
         return ShippedFile(key, path.name, digest, sumo_relative=rel.as_posix())
     except ValueError:
+        if key == "sumocfg":
+            return ShippedFile(key, path.name, digest, absolute_path=str(path.resolve()))
         return ShippedFile(key, path.name, digest, content=path.read_bytes())
 
 
@@ -111,6 +120,7 @@ def make_jobs(runs: list[RunSpec], timeout_s: float, artifacts: ArtifactTarget) 
     contents: dict[str, bytes] = {}
     nets: dict[str, str] = {}  # (scenario, overrides) -> its network's path
     shipped: dict[str, ShippedFile] = {}
+    user_files: dict[str, Any] = {}  # (scenario, overrides) -> its SumoInput
     jobs = []
     for run in runs:
         if run.scenario not in contents:
@@ -121,7 +131,15 @@ def make_jobs(runs: list[RunSpec], timeout_s: float, artifacts: ArtifactTarget) 
         net = nets[key]
         if net not in shipped:
             shipped[net] = _ship("net", Path(net))
-        jobs.append(RunJob(run, run.scenario, contents[run.scenario], (shipped[net],), timeout_s, artifacts))
+        files = [shipped[net]]
+        sumo = user_files[key] if key in user_files else \
+            user_files.setdefault(key, load_scenario(run.scenario, dict(run.overrides)).sumo)
+        if sumo.config:
+            files = [_ship("sumocfg", Path(sumo.config))]  # its network comes with it
+        for list_key in LIST_KEYS:
+            for p in getattr(sumo, list_key):
+                files.append(shipped.setdefault(f"{list_key}:{p}", _ship(list_key, Path(p))))
+        jobs.append(RunJob(run, run.scenario, contents[run.scenario], tuple(files), timeout_s, artifacts))
     return jobs
 
 
@@ -170,22 +188,36 @@ def _materialise(job: RunJob, folder: Path) -> list[str]:
     scenario.parent.mkdir(parents=True, exist_ok=True)
     scenario.write_bytes(job.scenario_content)
     argv = [str(scenario)]
+    lists: dict[str, list[str]] = {}
     for f in job.files:
         if f.content is not None:
             path = folder / "files" / f"{f.sha256[:16]}-{f.name}"
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_bytes(f.content)
             where = str(path)
+        elif f.absolute_path is not None:
+            if not Path(f.absolute_path).is_file() or _sha256(Path(f.absolute_path)) != f.sha256:
+                raise SweepError(f"this worker does not see the client's {f.absolute_path} (a .sumocfg names its "
+                                 "files relative to itself: run on a shared file system)")
+            where = f.absolute_path
         else:
             where = _sumo_file(f.sumo_relative, f.sha256)
-        argv += ["--set", f"{f.key}={json.dumps(where)}"]
+        if f.key in LIST_KEYS:
+            lists.setdefault(f.key, []).append(where)
+        else:
+            argv += ["--set", f"{f.key}={json.dumps(where)}"]
+    for key, paths in lists.items():
+        argv += ["--set", f"{key}={json.dumps(paths)}"]
     return argv
 
 
 def _run_argv(job: RunJob, files_argv: list[str], run_dir: Path) -> list[str]:
     run = job.run
-    argv = [files_argv[0], "--planner", run.planner, "--seed", str(run.seed), "--out", str(run_dir), "--force",
-            "--set", f"traffic.density_veh_per_h_per_km={run.density_veh_per_h_per_km!r}"]
+    argv = [files_argv[0], "--planner", run.planner, "--seed", str(run.seed), "--out", str(run_dir), "--force"]
+    if run.density_veh_per_h_per_km is not None:
+        argv += ["--set", f"traffic.density_veh_per_h_per_km={run.density_veh_per_h_per_km!r}"]
+    if run.demand_scale is not None:
+        argv += ["--set", f"demand_scale={run.demand_scale!r}"]
     for key, value in run.overrides:
         argv += ["--set", f"{key}={json.dumps(value)}"]
     return argv + files_argv[1:]  # the shipped files last: they replace what the scenario names

@@ -53,7 +53,8 @@ def _column_types() -> dict[str, str]:
     from adrrt_sumo.metrics.summary import RunSummary
 
     kinds = {"str": "string", "bool": "bool_", "int": "int64"}
-    types = {"run_id": "string", "scenario": "string", "density_veh_per_h_per_km": "float64", "seed": "int64",
+    types = {"run_id": "string", "scenario": "string", "density_veh_per_h_per_km": "float64",
+             "demand_scale": "float64", "seed": "int64",
              "planner": "string", "overrides": "string"}
     for f in fields(RunSummary):
         kind = str(f.type).split(" | ")[0]

@@ -5,6 +5,7 @@ Format::
     name = "density-sweep"
     scenarios = ["../scenarios/grid_three_turns.toml"]   # relative to the sweep file
     densities_veh_per_h_per_km = [10.0, 40.0]              # overrides each scenario's traffic density
+    scales = [0.5, 1.0]                                    # or (and) SUMO's --scale on the user's demand
     seeds = 5                                              # seeds 1..5 (or a list: [1, 7, 9])
     planners = ["ad-rrt-star", "rrt-star", "sumo"]         # "sumo": SUMO's own driver (the baseline)
     timeout_s = 600.0                                      # per run
@@ -13,8 +14,10 @@ Format::
     duration_s = 200.0
     "planner.lookahead_m" = 30.0
 
-The matrix is the product scenarios x densities x seeds x planners, in that nesting order; each run's id
-is a hash of its parameters, so a changed parameter is a different run.
+The matrix is the product scenarios x densities x scales x seeds x planners, in that nesting order; each
+run's id is a hash of its parameters, so a changed parameter is a different run. A sweep over scenarios
+with their own demand (a ``sumocfg`` or ``route_files``) names ``scales`` and may leave out the densities
+(each scenario then keeps its own background traffic, usually none).
 """
 
 from __future__ import annotations
@@ -49,28 +52,31 @@ class RunSpec:
     run_id: str
     scenario: str  # path of the scenario file
     scenario_name: str
-    density_veh_per_h_per_km: float
+    density_veh_per_h_per_km: float | None  # None: the scenario's own
     seed: int
     planner: str
     overrides: tuple[tuple[str, Any], ...]
+    demand_scale: float | None = None  # None: the scenario's own
 
     @property
     def params(self) -> dict[str, Any]:
         return {"scenario": self.scenario_name, "density_veh_per_h_per_km": self.density_veh_per_h_per_km,
-                "seed": self.seed, "planner": self.planner, "overrides": dict(self.overrides)}
+                "demand_scale": self.demand_scale, "seed": self.seed, "planner": self.planner,
+                "overrides": dict(self.overrides)}
 
 
 @dataclass(frozen=True)
 class SweepSpec:
     name: str
     scenarios: tuple[str, ...]
-    densities_veh_per_h_per_km: tuple[float, ...]
+    densities_veh_per_h_per_km: tuple[float | None, ...]
     seeds: tuple[int, ...]
     planners: tuple[str, ...]
     overrides: tuple[tuple[str, Any], ...] = ()
     timeout_s: float = 600.0
     source: str = ""
     raw: dict = field(default_factory=dict, compare=False, repr=False)
+    scales: tuple[float | None, ...] = (None,)
 
     def runs(self) -> list[RunSpec]:
         """The run matrix, deterministic: scenarios x densities x seeds x planners."""
@@ -81,14 +87,19 @@ class SweepSpec:
             name = load_scenario(path).name
             content = _file_digest(path)
             for density in self.densities_veh_per_h_per_km:
-                for seed in self.seeds:
-                    for planner in self.planners:
-                        # the scenario file's content, not its name or path: an edited file gets new ids
-                        params = {"scenario": name, "scenario_sha256": content, "density": density, "seed": seed,
-                                  "planner": planner, "overrides": [list(kv) for kv in self.overrides]}
-                        digest = hashlib.sha256(json.dumps(params, sort_keys=True).encode()).hexdigest()[:12]
-                        run_id = safe_name(f"{name}-d{density:g}-s{seed}-{planner}-{digest}")
-                        out.append(RunSpec(run_id, path, name, density, seed, planner, self.overrides))
+                for scale in self.scales:
+                    for seed in self.seeds:
+                        for planner in self.planners:
+                            # the scenario file's content, not its name or path: an edited file gets new ids
+                            params = {"scenario": name, "scenario_sha256": content, "density": density, "seed": seed,
+                                      "planner": planner, "overrides": [list(kv) for kv in self.overrides]}
+                            if scale is not None:  # (absent from the ids of density sweeps, which stay as they were)
+                                params["scale"] = scale
+                            digest = hashlib.sha256(json.dumps(params, sort_keys=True).encode()).hexdigest()[:12]
+                            axis = (f"-d{density:g}" if density is not None else "") + \
+                                (f"-x{scale:g}" if scale is not None else "")
+                            run_id = safe_name(f"{name}{axis}-s{seed}-{planner}-{digest}")
+                            out.append(RunSpec(run_id, path, name, density, seed, planner, self.overrides, scale))
         return out
 
 
@@ -118,7 +129,8 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
         raise SweepError(f"sweep file not found: {name}") from None
     except tomllib.TOMLDecodeError as exc:
         raise SweepError(f"{name} is not valid TOML: {exc}") from None
-    known = {"name", "scenarios", "densities_veh_per_h_per_km", "seeds", "planners", "overrides", "timeout_s"}
+    known = {"name", "scenarios", "densities_veh_per_h_per_km", "scales", "seeds", "planners", "overrides",
+             "timeout_s"}
     unknown = sorted(set(raw) - known)
     if unknown:
         raise SweepError(f"{name}: unknown key(s) {', '.join(unknown)}")
@@ -134,18 +146,30 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
         load_scenario(p)  # validates it now
         paths.append(str(p))
     _no_repeats(name, "scenarios", [_file_digest(p) for p in paths], scen)
+    scales = raw.get("scales")
+    if scales is not None:
+        if not isinstance(scales, list) or not scales or not all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) and x > 0 for x in scales):
+            raise SweepError(f"{name}: scales must be a non-empty list of numbers > 0 (SUMO's --scale), got {scales!r}")
+        _no_repeats(name, "scales", [float(x) for x in scales])
+        for p in paths:
+            if not load_scenario(p).sumo.route_files and not load_scenario(p).sumo.config:
+                raise SweepError(f"{name}: scales scale a scenario's own demand, and {p} has none (no sumocfg "
+                                 "or route_files)")
     dens = raw.get("densities_veh_per_h_per_km")
-    if not isinstance(dens, list) or not dens:
+    if dens is None and scales is not None:
+        dens = [None]
+    elif not isinstance(dens, list) or not dens:
         raise SweepError(f"{name}: densities_veh_per_h_per_km must be a non-empty list of numbers")
-    if not all(isinstance(d, (int, float)) and not isinstance(d, bool) and math.isfinite(d) and d >= 0
-               for d in dens):
+    elif not all(isinstance(d, (int, float)) and not isinstance(d, bool) and math.isfinite(d) and d >= 0
+                 for d in dens):
         raise SweepError(f"{name}: densities_veh_per_h_per_km must hold numbers >= 0, got {dens!r}")
     seeds = raw.get("seeds", 1)
     if isinstance(seeds, int) and not isinstance(seeds, bool) and seeds >= 1:
         seeds = list(range(1, seeds + 1))
     elif not (isinstance(seeds, list) and seeds and all(isinstance(x, int) and x >= 0 for x in seeds)):
         raise SweepError(f"{name}: seeds must be a count >= 1 or a list of seeds, got {seeds!r}")
-    _no_repeats(name, "densities_veh_per_h_per_km", [float(d) for d in dens])
+    _no_repeats(name, "densities_veh_per_h_per_km", [None if d is None else float(d) for d in dens])
     _no_repeats(name, "seeds", seeds)
     if any(x > SEED_MAX for x in seeds):
         raise SweepError(f"{name}: seeds must be at most {SEED_MAX} (SUMO's seed is a 32-bit integer), got {max(seeds)}")
@@ -163,5 +187,7 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
     if not isinstance(timeout, (int, float)) or isinstance(timeout, bool) or not math.isfinite(timeout) \
             or timeout <= 0:
         raise SweepError(f"{name}: timeout_s must be a positive finite number of seconds, got {timeout!r}")
-    return SweepSpec(str(raw.get("name", Path(name).stem)), tuple(paths), tuple(float(d) for d in dens),
-                     tuple(seeds), tuple(planners), tuple(sorted(overrides.items())), float(timeout), name, raw)
+    return SweepSpec(str(raw.get("name", Path(name).stem)), tuple(paths),
+                     tuple(None if d is None else float(d) for d in dens), tuple(seeds), tuple(planners),
+                     tuple(sorted(overrides.items())), float(timeout), name, raw,
+                     tuple(float(x) for x in scales) if scales is not None else (None,))
