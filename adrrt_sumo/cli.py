@@ -159,6 +159,17 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 DEMO_SCENARIO = "grid_three_turns"  # on the shipped default network (sumo_nets/index.toml)
 
 
+def _cmd_replay(args: argparse.Namespace) -> int:
+    from adrrt_sumo.sim.replay import replay_run
+
+    from pathlib import Path
+
+    out = Path(args.out) if args.out else Path(args.run_dir) / "replay"
+    fcd = replay_run(Path(args.run_dir), out, gui=not args.headless)
+    print(f"replayed {args.run_dir}; its FCD in {fcd}")
+    return 0
+
+
 def _cmd_demo(args: argparse.Namespace) -> int:
     from pathlib import Path
 
@@ -321,6 +332,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("results", metavar="RESULTS_DIR")
     p.add_argument("--out", required=True, metavar="REPORT_DIR")
     p.set_defaults(func=_cmd_report)
+
+    p = sub.add_parser("replay", help="replay a finished run in sumo-gui (its run.sumocfg, the ego's written poses)",
+                       description="Exit code 0: replayed; 2: bad input.")
+    p.add_argument("run_dir", metavar="RUN_DIR", help="a run's output folder")
+    p.add_argument("--headless", action="store_true", help="SUMO without its GUI (no display needed)")
+    p.add_argument("--out", metavar="DIR", help="where the replay's fcd.xml goes (default RUN_DIR/replay)")
+    p.set_defaults(func=_cmd_replay)
 
     p = sub.add_parser("demo", help="the default scenario end to end (three turns through traffic on the default "
                                     "grid), with the SUMO-driver baseline")

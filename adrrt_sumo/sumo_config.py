@@ -290,3 +290,53 @@ def write_fixed_time_lights(net_path: Path, out_path: Path, max_phase_s: float =
     ET.indent(root, space="    ")
     ET.ElementTree(root).write(out_path, encoding="UTF-8", xml_declaration=True)
     return n
+
+
+_SHORT = {"-n": "net-file", "-r": "route-files", "-a": "additional-files", "-c": "configuration-file"}
+# not part of a replay's configuration: the run's outputs (a replay writes its own) and GUI switches
+_NOT_REPLAYED = ("tripinfo-output", "tripinfo-output.write-unfinished", "collision-output", "statistic-output",
+                 "fcd-output", "device.fcd.explicit", "device.fcd.radius", "device.ssm.explicit", "device.ssm.file",
+                 "device.ssm.measures", "device.ssm.thresholds", "device.ssm.range", "start", "quit-on-end")
+
+
+def write_run_config(args: list[str], path: Path) -> dict[str, str]:
+    """A ``.sumocfg`` of the simulation a run's SUMO command line (``args``, binary first) describes: a
+    user's configuration's options merged in (the command line's win, as in SUMO), files in the run
+    folder named relative to it, the run's own outputs left out. Returns the options written."""
+    options: dict[str, str] = {}
+    i = 1
+    pairs = []
+    while i < len(args):
+        name = _SHORT.get(args[i], args[i].lstrip("-"))
+        pairs.append((name, args[i + 1]))
+        i += 2
+    for name, value in pairs:
+        if name == "configuration-file":
+            options.update({k: v for k, v in read_sumocfg(value).options.items()})
+            cfg = read_sumocfg(value)
+            options["net-file"] = str(cfg.net_path)
+            options["route-files"] = ",".join(str(p) for p in cfg.route_files)
+            options["additional-files"] = ",".join(str(p) for p in cfg.additional_files)
+    for name, value in pairs:
+        if name != "configuration-file":
+            options[name] = value
+    for name in _NOT_REPLAYED:
+        options.pop(name, None)
+    for name in output_options(options):  # anything else the user asked to be written: the replay's own
+        options.pop(name, None)
+    here = path.parent.resolve()
+    for name in ("net-file", "route-files", "additional-files"):
+        if options.get(name):
+            files = []
+            for item in options[name].split(","):
+                p = Path(item)
+                files.append(str(p.relative_to(here)) if p.is_absolute() and p.is_relative_to(here) else item)
+            options[name] = ",".join(files)
+        else:
+            options.pop(name, None)
+    root = ET.Element("configuration")
+    for name, value in options.items():
+        ET.SubElement(root, name, value=value)
+    ET.indent(root, space="    ")
+    ET.ElementTree(root).write(path, encoding="UTF-8", xml_declaration=True)
+    return options

@@ -46,7 +46,7 @@ from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.metrics.sumo_outputs import read_ssm, read_tripinfo
 from adrrt_sumo.scenario import Scenario
 from adrrt_sumo.sumo_config import (LOOP_NEEDS, SumoConfig, loop_options, output_options, read_demand, read_sumocfg,
-                                    redirect_additional_outputs)
+                                    redirect_additional_outputs, write_run_config)
 from adrrt_sumo.sim.ego import EGO_ID, SumoEgo, sumo_to_centre
 from adrrt_sumo.sim.routes_xml import write_scripted_routes
 from adrrt_sumo.sim.session import SumoSession
@@ -69,7 +69,7 @@ TOO_SHARP_TOLERANCE = 1.02  # a plan's curvature may exceed 1 / min_turn_radius_
 # the files a run writes into its folder (an earlier run's are replaced only when asked)
 RUN_OUTPUTS = ("summary.json", "trajectory.csv", "fcd.xml", "path.png", "scripted.rou.xml", "background.rou.xml",
                "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
-               "statistics.xml")
+               "statistics.xml", "run.sumocfg", "replay.json")
 
 
 @dataclass(frozen=True)
@@ -234,7 +234,7 @@ def _check_scripted_vehicle(scenario: Scenario, lane_graph: LaneGraph, v) -> Non
 
 def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = None, seed: int | None = None,
                  prepared: PreparedRun | None = None, write_outputs: bool = True,
-                 fcd_radius_m: float = 0.0) -> RunSummary:
+                 fcd_radius_m: float = 0.0, interface: str = "libsumo") -> RunSummary:
     """Run one scenario into ``out_dir`` with ``planner`` (default: the scenario's; ``"sumo"`` lets SUMO's
     own driver models drive the ego as the baseline). Always writes ``summary.json``; a SUMO error mid-run
     ends the run with outcome ``error`` and its reason, with the outputs so far flushed. ``fcd.xml`` holds
@@ -267,8 +267,10 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
                          fcd_path=out_dir / "fcd.xml" if write_outputs else None, fcd_vehicles=(ego_id,),
                          fcd_radius_m=fcd_radius_m, end_s=scenario.duration_s + 1,
                          outputs_dir=out_dir if write_outputs else None, ssm_vehicles=(ego_id,),
-                         demand_scale=scenario.demand_scale,
+                         demand_scale=scenario.demand_scale, interface=interface,
                          **session_args) as session:
+            if write_outputs:
+                _write_replay_files(out_dir, session.args, prepared, driver, fcd_radius_m)
             ClosedLoop(session, prepared, driver, seed, recorder).run()
     except (AdrrtError, OSError) as exc:
         summary.outcome, summary.reason = "error", str(exc)
@@ -306,6 +308,24 @@ def _user_sumo_args(prepared: PreparedRun, out_dir: Path) -> dict:
         log.warning("%s: SUMO runs with %s", where, "; ".join(notes))
     return {"config_path": prepared.sumo_config.path if prepared.sumo_config else None,
             "additional_files": additional, "extra_args": extra, "lateral_resolution_m": lateral}
+
+
+def _write_replay_files(out_dir: Path, args: list[str], prepared: PreparedRun, driver: str,
+                        fcd_radius_m: float) -> None:
+    """``run.sumocfg`` (the simulation as this run set it up) and ``replay.json`` (how the ego enters
+    and whether its poses were written), for ``adrrt replay``."""
+    import json
+
+    sc = prepared.scenario
+    write_run_config(args, out_dir / "run.sumocfg")
+    first_lane = prepared.lane_graph.graph.nodes[prepared.route.lanes[0]]["index"]
+    insert = None if sc.ego.vehicle_id else {
+        "edges": list(prepared.route.edges), "type_id": "ego_type", "depart_s": sc.ego.depart_s,
+        "depart_lane": first_lane, "depart_pos_m": prepared.route.origin.pos_m or 0.0,
+        "depart_speed_mps": sc.ego.depart_speed_mps}
+    meta = {"ego_id": sc.ego.vehicle_id or EGO_ID, "length_m": sc.ego.length_m, "moved": driver != SUMO_DRIVER,
+            "insert": insert, "fcd_radius_m": fcd_radius_m, "end_s": sc.duration_s}
+    write_text_atomic(out_dir / "replay.json", json.dumps(meta, indent=1) + "\n")
 
 
 def _read_sumo_outputs(out_dir: Path, summary: RunSummary, ego_id: str) -> None:

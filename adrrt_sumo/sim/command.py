@@ -35,6 +35,10 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--force", action="store_true", help="replace an earlier run's outputs in --out")
     p.add_argument("--fcd-radius", type=float, default=0.0, metavar="M",
                    help="fcd.xml also holds the vehicles within M metres of the ego (default 0: the ego only)")
+    how = p.add_mutually_exclusive_group()
+    how.add_argument("--gui", action="store_true", help="the same loop in sumo-gui, over TraCI (needs a display)")
+    how.add_argument("--traci", action="store_true", help="the same loop over TraCI with a headless SUMO process "
+                     "(libsumo is the default: in process, faster)")
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="override a scenario key (dotted, value as TOML), e.g. --set planner.lookahead_m=30")
 
@@ -116,10 +120,14 @@ def run_command(args: argparse.Namespace) -> int:
     if not (math.isfinite(fcd_radius) and fcd_radius >= 0):
         raise ScenarioError(f"--fcd-radius must be a finite number of metres >= 0, got {fcd_radius:g}")
     out = Path(args.out) if args.out else Path("results") / safe_name(f"{scenario.name}-{planner}-seed{seed}")
+    if "--" in str(out.resolve()):  # SUMO echoes its options into an XML comment in every output
+        raise ScenarioError(f"--out {out}: SUMO cannot write outputs under a path that contains '--'")
     # an earlier run's outputs in a folder the user named are kept unless --force; our default folder's
     # are replaced
     prepare_out_dir(out, owned=RUN_OUTPUTS, force=getattr(args, "force", False) or not args.out)
-    summary = run_scenario(scenario, out, planner=planner, seed=seed, prepared=prepared, fcd_radius_m=fcd_radius)
+    interface = "gui" if getattr(args, "gui", False) else "traci" if getattr(args, "traci", False) else "libsumo"
+    summary = run_scenario(scenario, out, planner=planner, seed=seed, prepared=prepared, fcd_radius_m=fcd_radius,
+                           interface=interface)
     _print_summary(summary, out, scenario.ego)
     if args.baseline and planner != SUMO_DRIVER:
         # libsumo runs one simulation per process (a second start in the same process can crash), so the

@@ -1,4 +1,5 @@
-"""One libsumo simulation (one per process), always closed, also on errors."""
+"""One SUMO simulation, always closed, also on errors: through libsumo (in process, one per process), or
+through TraCI (a SUMO or sumo-gui process), the same loop either way."""
 
 from __future__ import annotations
 
@@ -23,7 +24,9 @@ class SumoSession:
     loop needs (collisions reported and not teleported, junction collisions checked, minGap not counted,
     the sublane model so a lateral offset survives) and closes it on exit.
 
-    ``session.traci`` is the libsumo module itself, for the other objects of ``adrrt_sumo.sim``.
+    ``session.traci`` is the libsumo module itself, or with ``interface="traci"`` / ``"gui"`` the TraCI
+    client driving a ``sumo`` / ``sumo-gui`` process (the same API), for the other objects of
+    ``adrrt_sumo.sim``.
     """
 
     traci = libsumo
@@ -32,12 +35,22 @@ class SumoSession:
                  fcd_path: Path | None = None, fcd_vehicles: tuple[str, ...] = (), fcd_radius_m: float = 0.0,
                  lateral_resolution_m: float | None = 0.8, end_s: float | None = None,
                  config_path: Path | None = None, additional_files: list[Path] = (), extra_args: list[str] = (),
-                 outputs_dir: Path | None = None, ssm_vehicles: tuple[str, ...] = (), demand_scale: float = 1.0) -> None:
+                 outputs_dir: Path | None = None, ssm_vehicles: tuple[str, ...] = (), demand_scale: float = 1.0,
+                 interface: str = "libsumo") -> None:
         """Without ``config_path``: our own scenario, with the loop's defaults for all traffic (no
         teleports, no warnings, actions every step). With it: the user's ``.sumocfg`` as SUMO reads it,
         ``extra_args`` (``sumo_config.loop_options``) after it. ``outputs_dir``: SUMO's tripinfo,
         collision and statistics outputs there, and the SSM device on ``ssm_vehicles``."""
-        self.args = [str(sumo_binary("sumo"))]
+        if interface not in ("libsumo", "traci", "gui"):
+            raise ValueError(f"interface {interface!r}")
+        self.interface = interface
+        if interface != "libsumo":
+            import traci
+
+            self.traci = traci
+        self.args = [str(sumo_binary("sumo-gui" if interface == "gui" else "sumo"))]
+        if interface == "gui":
+            self.args += ["--start", "true", "--quit-on-end", "true"]
         if config_path is not None:
             self.args += ["-c", str(config_path)]
         self.args += ["-n", str(net_path), "--step-length", f"{step_length_s:g}", "--seed", str(seed),
@@ -81,8 +94,8 @@ class SumoSession:
             os.environ.setdefault(key, value)
         log.info("starting SUMO: %s", " ".join(self.args))
         try:
-            libsumo.start(self.args)
-        except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
+            self.traci.start(self.args)
+        except (self.traci.TraCIException, self.traci.FatalTraCIError) as exc:
             raise SimulationError(f"SUMO did not start: {exc}") from None
         self._open = True
         return self
@@ -90,25 +103,25 @@ class SumoSession:
     def __exit__(self, *exc) -> None:
         if self._open:
             try:
-                libsumo.close()
-            except (libsumo.TraCIException, libsumo.FatalTraCIError):
+                self.traci.close()
+            except (self.traci.TraCIException, self.traci.FatalTraCIError):
                 pass
             self._open = False
 
     def step(self) -> float:
         """Advance one step; the simulation time (s) after it."""
-        libsumo.simulationStep()
-        return libsumo.simulation.getTime()
+        self.traci.simulationStep()
+        return self.traci.simulation.getTime()
 
     def time_s(self) -> float:
-        return libsumo.simulation.getTime()
+        return self.traci.simulation.getTime()
 
     def collisions(self):
         """This step's collisions (SUMO repeats one every step while the overlap lasts)."""
-        return libsumo.simulation.getCollisions()
+        return self.traci.simulation.getCollisions()
 
     def vehicle_count(self) -> int:
-        return libsumo.vehicle.getIDCount()
+        return self.traci.vehicle.getIDCount()
 
     def long_light_phases(self, tls_ids, longer_than_s: float) -> list[tuple[str, int, float, str]]:
         """(light, phase index, duration s, state) of each phase of the lights' running programs that lasts
@@ -116,9 +129,9 @@ class SumoSession:
         out = []
         for tls in dict.fromkeys(tls_ids):
             try:
-                program = libsumo.trafficlight.getProgram(tls)
-                logics = libsumo.trafficlight.getAllProgramLogics(tls)
-            except libsumo.TraCIException:
+                program = self.traci.trafficlight.getProgram(tls)
+                logics = self.traci.trafficlight.getAllProgramLogics(tls)
+            except self.traci.TraCIException:
                 continue
             for logic in logics:
                 if logic.programID != program:
