@@ -29,9 +29,20 @@ def game_snapshot():
     return {p: p.stat().st_mtime for p in GAME.rglob("*") if p.is_file()}
 
 
+def validate(path: Path, xsd: str) -> None:
+    from lxml import etree
+
+    schema = etree.XMLSchema(etree.parse(str(Path(sumo_home()) / "data" / "xsd" / xsd)))
+    assert schema.validate(etree.parse(str(path))), (path.name, schema.error_log.last_error)
+
+
 def check_sumo_outputs(out: Path, ego_id: str = "ego") -> dict:
     """The run folder's SUMO outputs, read with SUMO's own parser: the ego's tripinfo says it arrived
-    (not vaporized), and the SSM, collision and statistics files are SUMO's."""
+    (not vaporized), and the SSM, collision and statistics files are SUMO's; the FCD and tripinfo
+    validate against SUMO's XSDs (its statistics output does not match its own XSD in SUMO 1.28:
+    rideStatistics carries a waitingTime the schema lacks, so it is parsed, not validated)."""
+    validate(out / "fcd.xml", "fcd_file.xsd")
+    validate(out / "tripinfo.xml", "tripinfo_file.xsd")
     trips = {t.id: t for t in sumolib.xml.parse(str(out / "tripinfo.xml"), "tripinfo")}
     ego = trips[ego_id]
     assert float(ego.arrival) > 0 and not ego.vaporized, (ego.arrival, ego.vaporized)
