@@ -38,10 +38,13 @@ class RunSummary:
     ssm_conflicts: int | None = None
     ssm_max_drac_mps2: float | None = None
     ssm_min_pet_s: float | None = None
-    # SUMO's tripinfo of the ego: whether it arrived (not vaporized), its routeLength and timeLoss
+    # SUMO's tripinfo of the ego: whether it arrived (not vaporized), its routeLength and timeLoss; SUMO
+    # 1.28 adds a lane's whole length to routeLength each time moveToXY puts the ego on another lane, so
+    # for our planners sumo_distance_m (SUMO's odometer of the ego) is the distance SUMO saw it drive
     sumo_arrived: bool | None = None
     sumo_route_length_m: float | None = None
     sumo_time_loss_s: float | None = None
+    sumo_distance_m: float | None = None
     replans: int = 0
     replans_failed: int = 0  # replans that kept the previous path, the sum of the five below
     replans_no_free_region: int = 0  # the ego's surroundings held no drivable region containing it

@@ -448,6 +448,10 @@ class ClosedLoop:
         """After arrival (its front within ``arrival_m`` of the route's end): SUMO drives the ego its last
         metre, so that SUMO arrives it and its tripinfo is an arrival (a TraCI removal is written as
         "vaporized"); after ``limit_s``, it is removed."""
+        try:
+            self.rec.summary.sumo_distance_m = round(self.session.traci.vehicle.getDistance(self.ego.id), 2)
+        except self.session.traci.TraCIException:
+            pass
         if follower is not None:  # this step's pose, which may lie past the end, kept on the route
             nx, ny, nh = follower.pose()
             fx = nx + self.sc.ego.length_m / 2 * math.cos(nh)
