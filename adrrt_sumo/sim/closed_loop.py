@@ -48,7 +48,7 @@ from adrrt_sumo.scenario import Scenario
 from adrrt_sumo.sumo_config import (LOOP_NEEDS, SumoConfig, loop_options, output_options, read_demand, read_sumocfg,
                                     redirect_additional_outputs, write_run_config)
 from adrrt_sumo.sim.ego import EGO_ID, SumoEgo, sumo_to_centre
-from adrrt_sumo.sim.routes_xml import write_scripted_routes
+from adrrt_sumo.sim.routes_xml import EGO_IDM_TYPE, write_scripted_routes
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.sim.traffic import generate_background_traffic
 from adrrt_sumo.sim.traffic_view import LiveTraffic
@@ -479,6 +479,8 @@ class ClosedLoop:
         traffic = LiveTraffic(self.session.traci, self.ego.id, self.sc.planner.perception_radius_m,
                               drivable=self.drivable, tls_ids=[s.tls_id for s in self.corridor.stop_lines])
         follower = None
+        if not self.plans and self.sc.ego.vehicle_id is None:  # SUMO's driver, with our controller's IDM
+            self.session.traci.vehicle.setType(self.ego.id, EGO_IDM_TYPE)
         if self.plans:
             self.ego.take_control()
             e = self.sc.ego
@@ -493,9 +495,11 @@ class ClosedLoop:
 
     def _progress(self, x: float, y: float, s_before_m: float) -> float:
         """Route progress (m) at a position: its projection on the reference within ``route_back_m``
-        behind and ``route_search_m`` ahead of the progress before (a route that comes back past itself
-        must not pull the progress back onto its earlier pass)."""
-        back, ahead = self.p.route_back_m, self.p.route_search_m
+        behind the progress before and no farther ahead than the ego can drive in two steps (and at most
+        ``route_search_m``): a route that comes back past itself must pull the progress neither back onto
+        its earlier pass nor forward onto its later one (A10KW's loop crosses itself 60 m on)."""
+        back = self.p.route_back_m
+        ahead = min(self.p.route_search_m, back + 2.0 * self.sc.ego.max_speed_mps * self.dt + 2.0)
         s, _ = self.ref.local_coordinates(x, y, s_hint=s_before_m + (ahead - back) / 2, window_m=(ahead + back) / 2)
         return s
 

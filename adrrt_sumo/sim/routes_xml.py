@@ -9,9 +9,12 @@ from pathlib import Path
 from adrrt_sumo.scenario import Scenario
 from adrrt_sumo.trajectory.speed import IDM
 
-__all__ = ["write_scripted_routes"]
+__all__ = ["write_scripted_routes", "EGO_IDM_TYPE"]
 
 SCRIPTED_LC = {"lcStrategic": "-1", "lcSpeedGain": "0", "lcKeepRight": "0", "lcCooperative": "0"}
+
+
+EGO_IDM_TYPE = "ego_idm"  # the baseline's ego once inserted: our controller's IDM
 
 
 def write_scripted_routes(scenario: Scenario, path: Path) -> None:
@@ -19,9 +22,12 @@ def write_scripted_routes(scenario: Scenario, path: Path) -> None:
     never changes lanes on its own), in departure order, with its stop when it has one."""
     ego = scenario.ego
     root = ET.Element("routes")
-    # SUMO's driver (the baseline) follows with the same IDM as our controller: a fair comparison
-    idm = IDM(max_accel_mps2=ego.max_accel_mps2, comfort_decel_mps2=ego.comfort_decel_mps2)
     ET.SubElement(root, "vType", id="ego_type", vClass="passenger", length=f"{ego.length_m:g}",
+                  width=f"{ego.width_m:g}", maxSpeed=f"{ego.max_speed_mps:g}", color="1,0,0")
+    # SUMO's driver (the baseline) follows with the same IDM as our controller, a fair comparison: the ego
+    # takes this type once it is in (SUMO's IDM refuses some insertions at speed that its default allows)
+    idm = IDM(max_accel_mps2=ego.max_accel_mps2, comfort_decel_mps2=ego.comfort_decel_mps2)
+    ET.SubElement(root, "vType", id=EGO_IDM_TYPE, vClass="passenger", length=f"{ego.length_m:g}",
                   width=f"{ego.width_m:g}", maxSpeed=f"{ego.max_speed_mps:g}", color="1,0,0",
                   carFollowModel="IDM", accel=f"{idm.max_accel_mps2:g}", decel=f"{idm.comfort_decel_mps2:g}",
                   emergencyDecel=f"{idm.max_decel_mps2:g}", minGap=f"{idm.min_gap_m:g}",
