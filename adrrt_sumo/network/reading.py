@@ -24,7 +24,8 @@ def read_network(name_or_path: str | os.PathLike[str], *, with_internal: bool = 
         net = sumolib.net.readNet(str(path), withInternal=with_internal)
     except FileNotFoundError as exc:
         raise NetworkFileNotFound(f"network file not found: {path}") from exc
-    except (xml.sax.SAXException, ValueError, KeyError, OSError, EOFError) as exc:
+    # sumolib parses with lxml when it is installed: its XMLSyntaxError is a SyntaxError
+    except (xml.sax.SAXException, SyntaxError, ValueError, KeyError, OSError, EOFError) as exc:
         raise NotASumoNetwork(f"{path} is not a SUMO network: {str(exc).splitlines()[0][:120]}") from exc
     if not net.getEdges(withInternal=False):
         raise NotASumoNetwork(f"{path} is not a SUMO network: it has no edges")
