@@ -388,7 +388,9 @@ def test_scripted_routes_are_xml_whatever_the_ids(tmp_path):
     veh = root.find("vehicle")
     assert veh.get("id") == 'a&b"<c>' and veh.get("type") == 'scripted_a&b"<c>'
     assert veh.find("route").get("edges") == "E1 E2" and veh.find("stop").get("lane") == "E1_1"
-    assert [t.get("id") for t in root.findall("vType")] == ["ego_type", 'scripted_a&b"<c>']
+    assert [t.get("id") for t in root.findall("vType")] == ["ego_type", "ego_idm", 'scripted_a&b"<c>']
+    idm = root.find("vType[@id='ego_idm']")  # the baseline's ego follows with our controller's IDM
+    assert idm.get("carFollowModel") == "IDM" and float(idm.get("decel")) == EgoSpec("A", "B").comfort_decel_mps2
 
 
 # metrics: how the ego was driven, from its poses ------------------------------------------------------------
