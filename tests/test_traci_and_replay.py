@@ -13,7 +13,7 @@ import sumolib
 from tests.helpers import adrrt
 
 SCENARIO = str(Path(__file__).resolve().parents[1] / "scenarios" / "grid_dense.toml")
-SHORT = ("--set", "duration_s=45.0", "--set", "planner.time_budget_s=10.0", "--fcd-radius", "80")
+SHORT = ("--set", "duration_s=40.0", "--set", "planner.time_budget_s=10.0", "--fcd-radius", "80")
 
 
 def positions(fcd) -> dict[tuple[float, str], tuple[float, float]]:
@@ -33,7 +33,7 @@ def test_traci_and_libsumo_give_the_same_run(tmp_path):
         out = tmp_path / how
         res = adrrt("run", SCENARIO, "--out", str(out), *SHORT,
                     *(["--traci"] if how == "traci" else []))
-        assert res.returncode in (0, 1), res.stdout + res.stderr  # 15 s after its departure: a timeout, not an error
+        assert res.returncode in (0, 1), res.stdout + res.stderr  # 10 s after its departure: a timeout, not an error
         runs[how] = out
     a, b = runs["libsumo"], runs["traci"]
     assert body(a / "fcd.xml") == body(b / "fcd.xml")

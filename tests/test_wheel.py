@@ -52,7 +52,8 @@ def test_wheel_installs_and_runs_outside_the_checkout(tmp_path):
     assert route.returncode == 0, route.stderr
     assert json.loads(route.stdout)["edges"][0] == "W_J1"
     scenario = Path(where).parent / "_data" / "scenarios" / "arterial_left_turn.toml"
-    run = adrrt("run", str(scenario), "--out", str(work / "run"), "--set", "duration_s=8.0")
+    # SUMO's driver: the wheel's packaging is under test, not the planner (whose first run compiles)
+    run = adrrt("run", str(scenario), "--planner", "sumo", "--out", str(work / "run"), "--set", "duration_s=8.0")
     assert run.returncode in (0, 1), run.stdout + run.stderr  # 8 s is too short to arrive: 1, not a crash
     summary = json.loads((work / "run" / "summary.json").read_text())
     assert summary["outcome"] == "timeout" and (work / "run" / "tripinfo.xml").is_file()
