@@ -340,3 +340,28 @@ def write_run_config(args: list[str], path: Path) -> dict[str, str]:
     ET.indent(root, space="    ")
     ET.ElementTree(root).write(path, encoding="UTF-8", xml_declaration=True)
     return options
+
+
+def runnable_config(cfg: SumoConfig, out_dir: Path, gui: bool) -> Path:
+    """The user's configuration as the loop starts it: without a GUI, a copy in ``out_dir`` without its
+    ``gui_only`` section (``sumo`` refuses some of its options, e.g. bs3d's ``osg-view``), every relative
+    path in it pointing back to the original's folder; with one, the file itself."""
+    if gui:
+        return cfg.path
+    tree = ET.parse(cfg.path)
+    root = tree.getroot()
+    for section in list(root):
+        if section.tag == "gui_only":
+            root.remove(section)
+    here = cfg.path.parent
+    for section in root:
+        for opt in section:
+            value = opt.get("value")
+            if not value or opt.tag.endswith(("-output", "-log")) or opt.tag in _OUTPUT_NAMES:
+                continue
+            items = [s.strip() for s in value.split(",")]
+            if items and all(s and not os.path.isabs(s) and (here / s).exists() for s in items):
+                opt.set("value", ",".join(str((here / s).resolve()) for s in items))
+    copy = out_dir / "user.sumocfg"
+    tree.write(copy, encoding="UTF-8", xml_declaration=True)
+    return copy

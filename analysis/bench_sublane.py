@@ -25,7 +25,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from adrrt_sumo.sumo_config import write_fixed_time_lights  # noqa: E402
+from adrrt_sumo.sumo_config import read_sumocfg, runnable_config, write_fixed_time_lights  # noqa: E402
 from adrrt_sumo.sumo_home import sumo_binary, sumo_home  # noqa: E402
 from analysis.machine import describe  # noqa: E402
 
@@ -34,11 +34,11 @@ SCENARIOS = {"A10KW": ("A10KW.sumocfg", "A10KW/osm.net.xml"), "DRT": ("DRT.sumoc
              "bs3d": ("bs3d.sumocfg", "bs3d/bs.net.xml")}
 
 
-def one(cfg: Path, lights: Path, end_s: float, sublane: bool, out: Path) -> tuple[float, int]:
+def one(cfg: Path, lights: Path, end_s: float, sublane: bool, out: Path, original: Path) -> tuple[float, int]:
     stats = out / f"stats-{cfg.stem}-{int(sublane)}.xml"
     args = [str(sumo_binary("sumo")), "-c", str(cfg), "--end", f"{end_s:g}", "--no-step-log", "true",
             "--no-warnings", "true", "--verbose", "false", "--duration-log.statistics", "false",
-            "-a", ",".join([str(lights)] + [str((cfg.parent / a).resolve()) for a in _additional(cfg)
+            "-a", ",".join([str(lights)] + [str((original.parent / a).resolve()) for a in _additional(original)
                                               if not a.endswith("input_additional.add.xml")]),
             "--tripinfo-output", str(out / "tripinfo.xml"), "--statistic-output", str(stats)]
     if sublane:
@@ -72,11 +72,13 @@ def main() -> None:
         for name, (cfg_name, net) in SCENARIOS.items():
             lights = out / f"{name}.lights.add.xml"
             write_fixed_time_lights(GAME / net, lights)
+            cfg = runnable_config(read_sumocfg(GAME / cfg_name), out, gui=False)  # without its gui_only options
+            cfg = cfg.rename(out / f"{name}.sumocfg")
             walls = {False: [], True: []}
             inserted = 0
             for _ in range(args.repeats):
                 for sublane in (False, True):
-                    wall, inserted = one(GAME / cfg_name, lights, args.end, sublane, out)
+                    wall, inserted = one(cfg, lights, args.end, sublane, out, GAME / cfg_name)
                     walls[sublane].append(wall)
             w0, w1 = statistics.median(walls[False]), statistics.median(walls[True])
             print(f"| {name} | {inserted} | {w0:.2f} ({args.end / w0:.0f}x) | {w1:.2f} ({args.end / w1:.0f}x) | "

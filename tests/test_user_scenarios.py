@@ -193,3 +193,17 @@ time_budget_s = 10.0
     assert rep.returncode == 0, rep.stderr
     table = pd.read_csv(tmp_path / "report" / "summary.csv")
     assert sorted(table.demand_scale) == [0.5, 1.0]
+
+
+def test_a_configuration_with_gui_only_options_runs_headless(tmp_path):
+    """bs3d.sumocfg names ``osg-view`` among its gui_only options, which the ``sumo`` binary refuses: the
+    loop runs a copy without them, its paths pointing back to the wheel's folder."""
+    out = tmp_path / "bs3d"
+    res = adrrt("run", "--sumocfg", str(GAME / "bs3d.sumocfg"), "--from=-38167738#4", "--to", "4304448#1",
+                "--out", str(out), *SAMPLES_ONLY)
+    assert res.returncode == 0, res.stdout + res.stderr
+    copy = ET.parse(out / "user.sumocfg").getroot()
+    assert copy.find("gui_only") is None
+    net = copy.find("input/net-file").get("value")
+    assert Path(net).is_absolute() and Path(net).is_file()
+    check_sumo_outputs(out)

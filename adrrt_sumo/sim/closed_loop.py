@@ -46,7 +46,7 @@ from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.metrics.sumo_outputs import read_ssm, read_tripinfo
 from adrrt_sumo.scenario import Scenario
 from adrrt_sumo.sumo_config import (LOOP_NEEDS, SumoConfig, loop_options, output_options, read_demand, read_sumocfg,
-                                    redirect_additional_outputs, write_run_config)
+                                    redirect_additional_outputs, runnable_config, write_run_config)
 from adrrt_sumo.sim.ego import EGO_ID, SumoEgo, sumo_to_centre
 from adrrt_sumo.sim.routes_xml import EGO_IDM_TYPE, write_scripted_routes
 from adrrt_sumo.sim.session import SumoSession
@@ -69,7 +69,7 @@ TOO_SHARP_TOLERANCE = 1.02  # a plan's curvature may exceed 1 / min_turn_radius_
 # the files a run writes into its folder (an earlier run's are replaced only when asked)
 RUN_OUTPUTS = ("summary.json", "trajectory.csv", "fcd.xml", "path.png", "scripted.rou.xml", "background.rou.xml",
                "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
-               "statistics.xml", "run.sumocfg", "replay.json")
+               "statistics.xml", "run.sumocfg", "replay.json", "user.sumocfg")
 
 
 @dataclass(frozen=True)
@@ -261,7 +261,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
                                          end_s=scenario.traffic.end_s)
         if bg is not None:
             routes.append(bg)
-        session_args = _user_sumo_args(prepared, out_dir)
+        session_args = _user_sumo_args(prepared, out_dir, interface)
         with SumoSession(prepared.net_path, route_files=[*prepared.route_files, *routes],
                          step_length_s=scenario.step_length_s, seed=seed,
                          fcd_path=out_dir / "fcd.xml" if write_outputs else None, fcd_vehicles=(ego_id,),
@@ -285,7 +285,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
     return summary
 
 
-def _user_sumo_args(prepared: PreparedRun, out_dir: Path) -> dict:
+def _user_sumo_args(prepared: PreparedRun, out_dir: Path, interface: str) -> dict:
     """The SumoSession arguments for the user's own SUMO files and options (none for our own scenarios):
     the .sumocfg, the additional files (a copy in ``out_dir`` for those that write outputs), the loop's
     options and the user's, each change said once."""
@@ -306,7 +306,8 @@ def _user_sumo_args(prepared: PreparedRun, out_dir: Path) -> dict:
         notes.append("--lateral-resolution 0.8 (the sublane model, so that other drivers see a lane change)")
     if notes:
         log.warning("%s: SUMO runs with %s", where, "; ".join(notes))
-    return {"config_path": prepared.sumo_config.path if prepared.sumo_config else None,
+    config = runnable_config(prepared.sumo_config, out_dir, gui=interface == "gui") if prepared.sumo_config else None
+    return {"config_path": config,
             "additional_files": additional, "extra_args": extra, "lateral_resolution_m": lateral}
 
 
