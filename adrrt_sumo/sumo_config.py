@@ -276,11 +276,15 @@ def write_fixed_time_lights(net_path: Path, out_path: Path, max_phase_s: float =
     number of lights written."""
     root = ET.Element("additional")
     n = 0
+    seen: set[str] = set()
     for _, el in ET.iterparse(net_path):
         if el.tag != "tlLogic":
             if el.tag in ("edge", "junction", "connection"):
                 el.clear()
             continue
+        if el.get("id", "") in seen:  # a light with several programs: a copy of its first one
+            continue
+        seen.add(el.get("id", ""))
         logic = ET.SubElement(root, "tlLogic", id=el.get("id", ""), type="static", programID="adrrt_fixed",
                               offset=el.get("offset", "0"))
         for phase in el.iter("phase"):
