@@ -316,8 +316,8 @@ def write_run_config(args: list[str], path: Path) -> dict[str, str]:
         i += 2
     for name, value in pairs:
         if name == "configuration-file":
-            options.update({k: v for k, v in read_sumocfg(value).options.items()})
             cfg = read_sumocfg(value)
+            options.update(cfg.options)
             options["net-file"] = str(cfg.net_path)
             options["route-files"] = ",".join(str(p) for p in cfg.route_files)
             options["additional-files"] = ",".join(str(p) for p in cfg.additional_files)

@@ -445,6 +445,11 @@ class ClosedLoop:
                 now = rec.summary.sim_time_s
             rec.finish(now)
 
+    def _front(self, cx: float, cy: float, heading_rad: float) -> tuple[float, float]:
+        """The ego's front bumper centre (m) for a centre pose."""
+        half = self.sc.ego.length_m / 2
+        return cx + half * math.cos(heading_rad), cy + half * math.sin(heading_rad)
+
     def _drive_out(self, follower: PathTracker | None, limit_s: float = 3.0) -> None:
         """After arrival (its front within ``arrival_m`` of the route's end): SUMO drives the ego its last
         metre, so that SUMO arrives it and its tripinfo is an arrival (a TraCI removal is written as
@@ -455,9 +460,7 @@ class ClosedLoop:
             pass
         if follower is not None:  # this step's pose, which may lie past the end, kept on the route
             nx, ny, nh = follower.pose()
-            fx = nx + self.sc.ego.length_m / 2 * math.cos(nh)
-            fy = ny + self.sc.ego.length_m / 2 * math.sin(nh)
-            _, hint, _ = self.corridor.place(fx, fy, self.ref.length_m)
+            _, hint, _ = self.corridor.place(*self._front(nx, ny, nh), self.ref.length_m)
             self.ego.write_pose(nx, ny, nh, *hint, self.session.time_s(), on_route=True)
             self.ego.release()
         for _ in range(int(round(limit_s / self.dt))):
@@ -613,7 +616,7 @@ class ClosedLoop:
         nx, ny, nh = ego.pose()
         # where its front is, as SUMO names a vehicle's lane
         s_new = self._progress(nx, ny, s_route)
-        fx, fy = nx + sc.ego.length_m / 2 * math.cos(nh), ny + sc.ego.length_m / 2 * math.sin(nh)
+        fx, fy = self._front(nx, ny, nh)
         s_front = s_new + sc.ego.length_m / 2
         (edge, lane_index), hint, step = self.corridor.place(fx, fy, s_front)
         # at the route's end a pose past it would be mapped onto whatever edge lies there (and SUMO would

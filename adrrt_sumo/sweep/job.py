@@ -126,14 +126,13 @@ def make_jobs(runs: list[RunSpec], timeout_s: float, artifacts: ArtifactTarget) 
         if run.scenario not in contents:
             contents[run.scenario] = Path(run.scenario).read_bytes()
         key = json.dumps([run.scenario, run.overrides], default=str)
-        if key not in nets:
-            nets[key] = str(resolve_network(load_scenario(run.scenario, dict(run.overrides)).net))
-        net = nets[key]
+        if key not in nets:  # each (scenario, overrides) read once
+            scenario = load_scenario(run.scenario, dict(run.overrides))
+            nets[key], user_files[key] = str(resolve_network(scenario.net)), scenario.sumo
+        net, sumo = nets[key], user_files[key]
         if net not in shipped:
             shipped[net] = _ship("net", Path(net))
         files = [shipped[net]]
-        sumo = user_files[key] if key in user_files else \
-            user_files.setdefault(key, load_scenario(run.scenario, dict(run.overrides)).sumo)
         if sumo.config:
             files = [_ship("sumocfg", Path(sumo.config))]  # its network comes with it
         for list_key in LIST_KEYS:

@@ -138,13 +138,14 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
     if not isinstance(scen, list) or not scen or not all(isinstance(s, str) for s in scen):
         raise SweepError(f"{name}: scenarios must be a non-empty list of scenario file paths")
     base = Path(name).resolve().parent
-    paths = []
+    paths, own_demand = [], {}
     for s in scen:
         p = Path(s) if os.path.isabs(s) else base / s
         if not p.is_file():
             raise SweepError(f"{name}: unknown scenario {s!r} (no file {p})")
-        load_scenario(p)  # validates it now
+        sumo = load_scenario(p).sumo  # validates it now
         paths.append(str(p))
+        own_demand[str(p)] = bool(sumo.route_files or sumo.config)
     _no_repeats(name, "scenarios", [_file_digest(p) for p in paths], scen)
     scales = raw.get("scales")
     if scales is not None:
@@ -153,7 +154,7 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
             raise SweepError(f"{name}: scales must be a non-empty list of numbers > 0 (SUMO's --scale), got {scales!r}")
         _no_repeats(name, "scales", [float(x) for x in scales])
         for p in paths:
-            if not load_scenario(p).sumo.route_files and not load_scenario(p).sumo.config:
+            if not own_demand[p]:
                 raise SweepError(f"{name}: scales scale a scenario's own demand, and {p} has none (no sumocfg "
                                  "or route_files)")
     dens = raw.get("densities_veh_per_h_per_km")
