@@ -1,54 +1,73 @@
 """AD-RRT* (Angle-based Directed RRT*): RRT* with samples bounded to a connectivity region that follows
-the global path. Our reading of the paper's Algorithm 1 (step numbers in brackets):
+the global path. Our reading of the paper's Algorithm 1 (its line numbers in brackets):
 
-- [4] ``A_length`` is ``visibility_m`` when the layer before gives one, else ``D_scale = E / m`` with E
-  the map's larger side and m ``expansion_factor``. (The closed loop does not pass its perception range
-  yet: its local problems use ``D_scale``.)
+- [4] ``A_length`` is ``visibility_m`` when the caller gives one, else ``D_scale = E / m`` with E the
+  map's larger side and m ``expansion_factor``. (The closed loop gives none: a local problem spans the
+  lookahead, smaller than the perception range, so each replan uses its problem's ``D_scale``.)
 - [3, 5] The region is a circular sector with its apex at the start, its axis pointing at the guide path
   ``A_length`` ahead of the apex, radius ``A_length``, half-angle ``initial_angle_deg`` (0: a ray, made
   usable by a lateral band of ``band_m``).
-- [5-6] The region is the sector plus the piece of the guide from the apex's projection to ``A_length``
-  ahead; Bounded Sample puts ``guide_bias`` of the samples on that piece, within two steps ahead of the
-  tree's front along it (the paper's "the angle uses the global path for the initial angle"), and the
-  rest uniformly in the sector.
-- [15-18] "Time taken high" is read as ``stall_samples`` samples in a row without progress (a count, not
+- [7] Bounded Sample draws uniformly in the region. With ``goal_bias_in_region`` the core's goal-bias
+  samples stay in it too: the goal when the region holds it, else the region's tip.
+- [8-14] Nearest, Steer, CollisionCheck, Near, ChooseParent, InsertNode and Rewire: the RRT* core
+  shared with base RRT* (compiled, ``kernels/tree.py``).
+- [17-20] "Time taken high" is read as ``stall_samples`` samples in a row without progress (a count, not
   the clock, so that a seed always gives the same path); then the angle grows by ``angle_increase_deg``
-  on both sides, up to a full disc (plain RRT* within the radius). A full disc that still makes no
-  progress for ``stall_samples`` doubles the radius, so that the region can always grow to the whole map
-  (the apex may have moved into a pocket the disc cannot leave).
+  on both sides, up to a full disc (plain RRT* within the radius).
 - Section 3: when a tree node gets ``advance_fraction * A_length`` further along the guide, the apex
   moves to it and the angle drops back to its initial value.
-- Ours, not Algorithm 1's: once a path exists the region becomes the one between init and destination,
-  the informed ellipse of points that can still shorten the path (with ``path_bias`` of the samples drawn
-  near the current best path, in the manner of RRT*-Smart); and Prune Path [21], which drops every node
-  whose cost-to-come plus straight line to the goal exceeds the best cost, runs after every improvement,
-  where Algorithm 1 has it in the no-path branch just before Return. (Steps [12-13] are ChooseParent and
-  InsertNode, shared with RRT* in the compiled core.)
-- [2, guide] Without a guide in the problem, A* over an occupancy grid (cells of ``guide_cell_m``,
-  optionally weighted A* with ``guide_weight`` > 1: faster, but on the 100-box benchmark worlds 1.5 lost
-  one world at 0.1 s, so the default stays exact) provides it; its time counts in the planner's time.
+- [15-16] Once a path exists the region is "between init and destination": the smallest sector at the
+  start, on the start-goal axis, that holds the best path (and the current angle).
+- [21] Prune Path drops every node whose cost-to-come plus straight line to the goal exceeds the best
+  cost. Algorithm 1 runs it once, before [22] Return (``prune="at_return"``).
+- [2] The global path: the problem's guide (the closed loop's route); without one, A* over an
+  occupancy grid of cells of ``guide_cell_m``: over the drivable area only with ``guide="roads"``
+  (the paper's global layer plans roads, not obstacles; on an open map, the straight line), or around
+  the obstacles too with ``guide="obstacles"``. Its time counts in the planner's time.
+
+Our additions, each a parameter that switches it off on its own (``VARIANTS["paper"]`` has them all off,
+``VARIANTS["ours"]``, the default, all on; ``ADDITIONS`` names each with its off value):
+
+- ``guide="obstacles"``: the obstacle-aware grid guide (it decides the way round each obstacle).
+- ``guide_bias``: that share of the region's samples lies on the guide, within two steps ahead of the
+  tree's front along it.
+- ``informed``: after the first path, samples from the informed ellipse (the points that can still
+  shorten the path, Gammell et al.) instead of the sector of [15-16];
+- ``path_bias``: and that share of them near the best path (in the manner of RRT*-Smart).
+- ``prune="every_improvement"``: Prune Path after every improvement, not once at the end.
+- ``radius_doubling``: a full disc that still makes no progress for ``stall_samples`` doubles its
+  radius, so the region can always grow to the whole map (the apex may sit in a pocket the disc cannot
+  leave). Without it such a run stays stuck (Algorithm 1 as written).
+- ``goal_bias_in_region=False``: goal-bias samples at the goal even outside the region.
 """
 
 from __future__ import annotations
 
 import bisect
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
+from adrrt_sumo.errors import InvalidRequest
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels import tree as kt
 from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
+from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.guide import grid_guide
-from adrrt_sumo.planner.sampling import sample_box, sample_informed, sample_near_path
+from adrrt_sumo.planner.sampling import informed_into, sample_box
 
-__all__ = ["ADRRTStar", "ADRRTStarParams", "SectorRegion", "project_on_polyline"]
+__all__ = ["ADRRTStar", "ADRRTStarParams", "SectorRegion", "VARIANTS", "ADDITIONS", "variant_params",
+           "project_on_polyline"]
+
+GUIDES = ("obstacles", "roads")
+PRUNE_MODES = ("every_improvement", "at_return", "off")
 
 
 @dataclass(frozen=True)
 class ADRRTStarParams:
-    """AD-RRT*'s hyper-parameters (see the module docstring for where each enters Algorithm 1)."""
+    """AD-RRT*'s parameters (the module docstring says where each enters Algorithm 1, and which are our
+    additions). Lengths in metres, angles in degrees, biases are shares of a batch's samples."""
 
     visibility_m: float | None = None
     expansion_factor: float = 4.0
@@ -57,12 +76,64 @@ class ADRRTStarParams:
     band_m: float | None = None  # None: Steer's step
     stall_samples: int = 64
     advance_fraction: float = 0.3
+    guide: str = "obstacles"
     guide_bias: float = 0.3
+    informed: bool = True
     path_bias: float = 0.5
     path_sigma_m: float | None = None  # None: half the step
-    prune: bool = True
+    prune: str = "every_improvement"
+    radius_doubling: bool = True
+    goal_bias_in_region: bool = False
     guide_cell_m: float | None = None  # None: 1/100 of the map's larger side
     guide_weight: float = 1.0  # weighted A* for the guide (> 1: faster, guide up to that factor longer)
+
+    def __post_init__(self) -> None:
+        def bad(name, want):
+            raise InvalidRequest(f"AD-RRT* parameter {name} must be {want}, got {getattr(self, name)!r}")
+
+        for name in ("guide_bias", "path_bias"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0.0 <= v <= 1.0:
+                bad(name, "a share between 0 and 1")
+        for name in ("expansion_factor", "angle_increase_deg", "advance_fraction", "guide_weight"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v > 0):
+                bad(name, "a positive number")
+        for name in ("visibility_m", "band_m", "path_sigma_m", "guide_cell_m"):
+            v = getattr(self, name)
+            if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float))
+                                  or not (math.isfinite(v) and v > 0)):
+                bad(name, "a positive number or unset")
+        if isinstance(self.initial_angle_deg, bool) or not isinstance(self.initial_angle_deg, (int, float)) \
+                or not 0.0 <= self.initial_angle_deg <= 180.0:
+            bad("initial_angle_deg", "between 0 and 180")
+        if isinstance(self.stall_samples, bool) or not isinstance(self.stall_samples, int) or self.stall_samples < 1:
+            bad("stall_samples", "an integer >= 1")
+        if self.guide not in GUIDES:
+            bad("guide", " or ".join(repr(g) for g in GUIDES))
+        if self.prune not in PRUNE_MODES:
+            bad("prune", ", ".join(repr(m) for m in PRUNE_MODES))
+        for name in ("informed", "radius_doubling", "goal_bias_in_region"):
+            if not isinstance(getattr(self, name), bool):
+                bad(name, "true or false")
+
+
+# each of our additions to Algorithm 1 and the value that switches it off (Algorithm 1's own)
+ADDITIONS: dict[str, object] = {"guide": "roads", "guide_bias": 0.0, "informed": False, "path_bias": 0.0,
+                                "prune": "at_return", "radius_doubling": False, "goal_bias_in_region": True}
+VARIANTS: dict[str, ADRRTStarParams] = {"ours": ADRRTStarParams(), "paper": ADRRTStarParams(**ADDITIONS)}
+
+
+def variant_params(variant: str = "ours", **overrides) -> ADRRTStarParams:
+    """The parameters of a named variant (``ours`` or ``paper``), with ``overrides`` by field name.
+    Raises ``InvalidRequest`` for an unknown variant or parameter."""
+    if variant not in VARIANTS:
+        raise InvalidRequest(f"unknown AD-RRT* variant {variant!r}; choose from {', '.join(VARIANTS)}")
+    known = {f.name for f in fields(ADRRTStarParams)}
+    unknown = sorted(set(overrides) - known)
+    if unknown:
+        raise InvalidRequest(f"unknown AD-RRT* parameter(s) {', '.join(unknown)} (known: {', '.join(sorted(known))})")
+    return replace(VARIANTS[variant], **overrides)
 
 
 @dataclass(frozen=True)
@@ -77,21 +148,34 @@ class SectorRegion:
     band_m: float
     guide_piece: tuple[tuple[float, float], ...] = ()
 
+    @property
+    def tip(self) -> tuple[float, float]:
+        """The point on the axis at full length (always in the region)."""
+        return (self.apex[0] + self.length_m * math.cos(self.axis_rad),
+                self.apex[1] + self.length_m * math.sin(self.axis_rad))
+
     def contains(self, pts: np.ndarray, tol: float = 1e-9) -> np.ndarray:
         """Whether points lie in the region (the sector widened sideways by the band)."""
         pts = np.asarray(pts, dtype=float).reshape(-1, 2)
         c, s = math.cos(self.axis_rad), math.sin(self.axis_rad)
         rel = pts - np.asarray(self.apex)
-        # undo the lateral shift: any shift within +-band along the normal is allowed
-        normal = np.array([-s, c])
-        lat = rel @ normal
-        along = rel @ np.array([c, s])
-        shifts = np.clip(lat, -self.band_m, self.band_m)
-        core = rel - shifts[:, None] * normal
-        r = np.hypot(core[:, 0], core[:, 1])
-        ang = np.abs((np.arctan2(core[:, 1], core[:, 0]) - self.axis_rad + math.pi) % (2 * math.pi) - math.pi)
-        in_sector = (r <= self.length_m + tol) & ((ang <= self.half_angle_rad + 1e-7) | (r <= tol))
-        del along
+        # in the axis frame a point (x, y) is in the region when some y' within +-band of y has (x, y') in
+        # the sector: intersect [y - band, y + band] with the sector's chord at x (disc and angle)
+        x = rel @ np.array([c, s])
+        y = rel @ np.array([-s, c])
+        lo, hi = y - self.band_m - tol, y + self.band_m + tol
+        half_chord = np.sqrt(np.maximum(self.length_m ** 2 - x ** 2, 0.0)) + tol
+        a, b = np.maximum(lo, -half_chord), np.minimum(hi, half_chord)  # what the disc leaves of y' (a <= b)
+        ok = (np.abs(x) <= self.length_m + tol) & (a <= b)
+        h = self.half_angle_rad
+        if h < math.pi - 1e-12:
+            if h < math.pi / 2:  # a convex cone: |y'| <= x tan h, nothing behind the apex
+                m = np.maximum(x, 0.0) * math.tan(h) + tol
+                ok &= (x >= -tol) & (a <= m) & (b >= -m)
+            else:  # behind the apex (x < 0) the cone leaves |y'| >= |x| tan(pi - h)
+                m = np.maximum(-x, 0.0) * math.tan(math.pi - h) - tol
+                ok &= (x >= 0) | (b >= m) | (a <= -m)
+        in_sector = ok
         if len(self.guide_piece) >= 2:
             piece = np.asarray(self.guide_piece)
             cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(piece, axis=0).T))])
@@ -110,8 +194,10 @@ def project_on_polyline(poly: np.ndarray, cum: np.ndarray, pts: np.ndarray, with
 
 
 class ADRRTStar(SamplingPlanner):
-    """AD-RRT* on the shared RRT* core. ``record_samples`` keeps every batch with the region it came from
-    (for tests and figures)."""
+    """AD-RRT* on the shared RRT* core. ``record_samples`` keeps every batch, goal-bias samples included,
+    with the region it came from (for tests and figures): a ``SectorRegion`` while searching; after the
+    first path ``("informed", c_best, n)`` or ``("sector", region, n)``, whose first n samples were drawn
+    near the best path (``path_bias``)."""
 
     name = "ad-rrt-star"
 
@@ -128,21 +214,7 @@ class ADRRTStar(SamplingPlanner):
         size = max(xmax - xmin, ymax - ymin)
         self._problem = problem
         self._step = step_m
-        guide = None
-        if problem.guide is not None:
-            guide = np.asarray(problem.guide, dtype=float)
-            self._guide_source = "problem"
-        else:
-            cell = p.guide_cell_m or size / 100.0
-            for _ in range(3):  # a grid too coarse to see a narrow gap: halve the cells (twice at most)
-                guide = grid_guide(problem.start, problem.goal, problem.bounds, checker, cell, p.guide_weight)
-                if guide is not None:
-                    break
-                cell /= 2
-            self._guide_source = f"grid A* ({cell:g} m cells)"
-        if guide is None:  # no grid path: fall back on the straight line (the angle will widen)
-            guide = np.array([problem.start, problem.goal], dtype=float)
-            self._guide_source = "straight line (grid A* found none)"
+        guide = self._global_path(problem, checker, size)
         if np.linalg.norm(guide[-1] - np.asarray(problem.goal)) > 1e-9:
             guide = np.vstack([guide, problem.goal])
         self.guide = np.ascontiguousarray(guide, dtype=np.float64)
@@ -159,15 +231,40 @@ class ADRRTStar(SamplingPlanner):
         self._stall = 0
         self._solved = False
         self._best_path = None
+        self._best_cum = None
         self._c_best = math.inf
         self._history: list[tuple[int, SectorRegion]] = []
         self._samples_seen = 0
+        self._label: object = None
         self.recorded: list[tuple[np.ndarray, object]] = []
         self.widenings = 0
         self.lengthenings = 0
         self.advances = 0
         self.pruned = 0
         self._region = self._make_region()
+
+    def _global_path(self, problem, checker, size: float) -> np.ndarray:
+        """[2]: the problem's guide, else a grid A* path (``params.guide`` says what it sees), else the
+        straight line (the angle will widen)."""
+        p = self.params
+        if problem.guide is not None:
+            self._guide_source = "problem"
+            return np.asarray(problem.guide, dtype=float)
+        straight = np.array([problem.start, problem.goal], dtype=float)
+        if p.guide == "roads":
+            if problem.drivable is None:  # an open map: every road is the straight line
+                self._guide_source = "roads (straight line: no drivable area)"
+                return straight
+            checker = PolygonCollisionChecker(problem.bounds, (), problem.space)
+        cell = p.guide_cell_m or size / 100.0
+        for _ in range(3):  # a grid too coarse to see a narrow gap: halve the cells (twice at most)
+            guide = grid_guide(problem.start, problem.goal, problem.bounds, checker, cell, p.guide_weight)
+            if guide is not None:
+                self._guide_source = f"{p.guide}: grid A* ({cell:g} m cells)"
+                return guide
+            cell /= 2
+        self._guide_source = "straight line (grid A* found none)"
+        return straight
 
     def _guide_point(self, s: float) -> tuple[float, float]:
         """The guide's point at arc length ``s`` (clamped to the guide), metres."""
@@ -188,41 +285,85 @@ class ADRRTStar(SamplingPlanner):
         axis = math.atan2(dy, dx) if math.hypot(dx, dy) > 1e-12 else 0.0
         s0, s1 = self._s_apex, min(self._s_apex + self.length_m, self._cum_list[-1])
         inner = [p for c, p in zip(self._cum_list, self._guide_list) if s0 < c < s1]
-        piece = (self._guide_point(s0), *inner, self._guide_point(s1))
+        # the guide piece is part of the region only while guide-point samples are drawn on it
+        piece = (self._guide_point(s0), *inner, self._guide_point(s1)) if self.params.guide_bias > 0 else ()
         region = SectorRegion(apex, axis, self.length_m, self._angle, self.band_m, piece)
+        self._history.append((self._samples_seen, region))
+        return region
+
+    def _region_between_ends(self) -> SectorRegion:
+        """[16]: the smallest sector at the start, on the start-goal axis, that holds the best path (and
+        is at least as wide as the current angle)."""
+        start = np.asarray(self._problem.start, dtype=float)
+        gx, gy = self._problem.goal
+        axis = math.atan2(gy - start[1], gx - start[0])
+        rel = self._best_path - start
+        r = np.hypot(rel[:, 0], rel[:, 1])
+        far = r > 1e-9
+        dev = np.abs((np.arctan2(rel[far, 1], rel[far, 0]) - axis + math.pi) % (2 * math.pi) - math.pi)
+        half = min(math.pi, max(self._angle, float(dev.max()) if far.any() else 0.0))
+        region = SectorRegion((float(start[0]), float(start[1])), axis, float(r.max()) * (1 + 1e-9), half,
+                              self.band_m)
         self._history.append((self._samples_seen, region))
         return region
 
     @property
     def region(self):
-        """The current sampling region: a ``SectorRegion`` while searching, the string "informed" after."""
-        return "informed" if self._solved else self._region
+        """The current sampling region: a ``SectorRegion``, or the string "informed" once the informed
+        ellipse is sampled."""
+        return "informed" if self._solved and self.params.informed else self._region
 
     # sampling ---------------------------------------------------------------------------------------------
     def _draw(self, rng, k: int) -> np.ndarray:
+        p = self.params
         if self._solved:
-            n_path = int(rng.binomial(k, self.params.path_bias)) if self._best_path is not None else 0
-            sigma = self.params.path_sigma_m or self._step / 2
-            pts = np.vstack([
-                sample_near_path(rng, n_path, self._best_path, sigma) if n_path else np.zeros((0, 2)),
-                sample_informed(rng, k - n_path, self._problem.start, self._problem.goal, self._c_best),
-            ])
-            region = ("informed", self._c_best)
+            n_path = int(rng.binomial(k, p.path_bias)) if self._best_path is not None and p.path_bias > 0 else 0
+            pts = np.empty((k, 2))
+            if n_path:
+                sigma = p.path_sigma_m or self._step / 2
+                kg.polyline_points(pts, 0, self._best_path, self._best_cum, rng.random(n_path) * self._best_cum[-1])
+                pts[:n_path] += rng.normal(0.0, sigma, (n_path, 2))
+            if p.informed:
+                informed_into(pts, n_path, rng, self._problem.start, self._problem.goal, self._c_best)
+                self._label = ("informed", self._c_best, n_path)
+            else:
+                r = self._region
+                kg.sector_points(pts, n_path, rng.random(3 * (k - n_path)), r.apex[0], r.apex[1], r.axis_rad,
+                                 r.length_m, r.half_angle_rad, r.band_m)
+                self._label = ("sector", r, n_path)
         else:
             r = self._region
             if r.half_angle_rad >= math.pi and r.length_m >= self._max_length:  # the whole map: plain RRT*
                 pts = sample_box(rng, k, self._problem.bounds)
             else:
-                n_guide = int(rng.binomial(k, self.params.guide_bias))
+                n_guide = int(rng.binomial(k, p.guide_bias))
                 pts = np.empty((k, 2))
                 self._guide_samples(rng, pts, n_guide)
                 kg.sector_points(pts, n_guide, rng.random(3 * (k - n_guide)), r.apex[0], r.apex[1], r.axis_rad,
                                  r.length_m, r.half_angle_rad, r.band_m)
-            region = r
-        if self.record_samples:
-            self.recorded.append((pts.copy(), region))
+            self._label = r
         self._samples_seen += k
         return pts
+
+    def _place_goal_samples(self, samples: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """[7] with ``goal_bias_in_region``: a goal-bias sample is the goal when the region holds it, else
+        the region's tip (the axis at full length)."""
+        if not self.params.goal_bias_in_region or not mask.any() or (self._solved and self.params.informed):
+            return super()._place_goal_samples(samples, mask)
+        r = self._region
+        if bool(r.contains(np.asarray(self._problem.goal, dtype=float))[0]):
+            return super()._place_goal_samples(samples, mask)
+        samples[mask] = r.tip
+        return np.zeros(len(mask), dtype=bool)
+
+    def _batch_cap(self) -> int | None:
+        """While searching, a batch is no longer than ``stall_samples``: the region reacts to every
+        ``stall_samples`` samples without progress, as [17] asks."""
+        return None if self._solved else self.params.stall_samples
+
+    def _drawn(self, samples: np.ndarray) -> None:
+        if self.record_samples:
+            self.recorded.append((samples.copy(), self._label))
 
     def _guide_samples(self, rng, out: np.ndarray, k: int) -> None:
         """Fill ``out[:k]`` with points on the guide within two steps ahead of the tree's front (the
@@ -240,13 +381,12 @@ class ADRRTStar(SamplingPlanner):
         if improved:
             self._solved = True
             self._c_best = best_cost
-            node, _ = self._best_goal(tree)
-            self._best_path = self._goal_path(tree, node, self._problem)
-            if p.prune:
-                removed = kt.prune_tree(tree.arrays, self._problem.goal[0], self._problem.goal[1], best_cost)
-                if removed:
-                    kt.rebuild_grid(tree.arrays)
-                    self.pruned += int(removed)
+            self._best_path = np.ascontiguousarray(self._goal_path(tree, self._best_node, self._problem))
+            self._best_cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(self._best_path, axis=0).T))])
+            if not p.informed:
+                self._region = self._region_between_ends()
+            if p.prune == "every_improvement":
+                self._prune(tree, best_cost)
             return
         if self._solved:
             return
@@ -271,13 +411,24 @@ class ADRRTStar(SamplingPlanner):
             if self._angle < math.pi:
                 self._angle = min(math.pi, self._angle + math.radians(p.angle_increase_deg))
                 self.widenings += 1
-            elif self.length_m < self._max_length:
+            elif p.radius_doubling and self.length_m < self._max_length:
                 self.length_m = min(2.0 * self.length_m, self._max_length)
                 self.lengthenings += 1
+            else:
+                return
             self._region = self._make_region()
+
+    def _prune(self, tree, best_cost: float) -> None:
+        removed = kt.prune_tree(tree.arrays, self._problem.goal[0], self._problem.goal[1], best_cost)
+        if removed:
+            kt.rebuild_grid(tree.arrays)
+            self.pruned += int(removed)
+
+    def _before_return(self, tree, best_cost: float) -> None:
+        if self.params.prune == "at_return" and math.isfinite(best_cost):  # [21] before [22] Return
+            self._prune(tree, best_cost)
 
     def _extras(self) -> dict:
         return {"guide_source": self._guide_source, "widenings": self.widenings, "lengthenings": self.lengthenings,
-                "advances": self.advances,
-                "pruned": self.pruned, "A_length_m": self.length_m,
-                "guide": self.guide.round(4).tolist(), "regions": self._history}
+                "advances": self.advances, "pruned": self.pruned, "A_length_m": self.length_m,
+                "params": self.params, "guide": self.guide.round(4).tolist(), "regions": self._history}

@@ -78,6 +78,22 @@ class SamplingPlanner(ABC):
                      improved: bool) -> None:
         """Update the region after a batch (AD-RRT*'s connectivity region)."""
 
+    def _place_goal_samples(self, samples: np.ndarray, mask: np.ndarray) -> np.ndarray:
+        """The core's goal bias: ``samples[mask]`` become the goal point. Returns which samples are the
+        goal (they get the goal's heading)."""
+        samples[mask] = self._goal
+        return mask
+
+    def _batch_cap(self) -> int | None:
+        """The most samples the next batch may hold (None: the core's doubling schedule alone)."""
+        return None
+
+    def _drawn(self, samples: np.ndarray) -> None:
+        """Every batch as the core gets it (goal-bias samples placed), before headings are added."""
+
+    def _before_return(self, tree: Tree, best_cost: float) -> None:
+        """Last work on the tree before the result is read from it."""
+
     def _extras(self) -> dict:
         return {}
 
@@ -189,7 +205,8 @@ class SamplingPlanner(ABC):
             k = max(1, min(k, term.max_nodes - tree.n_alive))
             samples = self._draw(rng, k)
             goal_mask = rng.random(k) < self.core.goal_bias if self.core.goal_bias > 0 else np.zeros(k, bool)
-            samples[goal_mask] = (gx, gy)
+            goal_mask = self._place_goal_samples(samples, goal_mask)
+            self._drawn(samples)
             if self._kinematic:
                 samples = self._sample_headings(rng, samples, goal_mask)
             samples = np.ascontiguousarray(samples)
@@ -214,8 +231,13 @@ class SamplingPlanner(ABC):
                         break
             elif node >= 0:
                 best_node = int(node)
+            self._best_node = best_node  # the tree's cheapest goal node after this batch (-1: none)
             self._after_batch(tree, samples, accepted[:k], best_cost, improved)
             batch = min(256, batch * 2) if time_first is not None or samples_done > 512 else 32
+            cap = self._batch_cap()
+            if cap is not None:
+                batch = min(batch, cap)
+        self._before_return(tree, best_cost)
         elapsed = time.perf_counter() - t0
         if best_node >= 0:
             best_node, best_cost = self._best_goal(tree)
@@ -228,5 +250,6 @@ class SamplingPlanner(ABC):
         return PlanResult(
             planner=self.name, status=status, path=path, cost_m=best_cost, nodes=tree.n_alive,
             samples=samples_done, time_to_first_s=time_first, elapsed_s=elapsed, cost_trace=tuple(trace),
-            seed=seed, tree=tree.snapshot(), extras=self._extras() | self._steering(problem), stopped_by=stopped_by,
+            seed=seed, tree=tree.snapshot(), extras=self._extras() | self._steering(problem) | {"nodes_grown": tree.n_total},
+            stopped_by=stopped_by,
         )

@@ -6,8 +6,9 @@ import math
 
 import numpy as np
 
+from adrrt_sumo.planner.kernels.guide import ellipse_points
 
-__all__ = ["sample_box", "sample_informed", "sample_near_path"]
+__all__ = ["sample_box", "sample_informed", "informed_into", "sample_near_path"]
 
 
 def sample_box(rng: np.random.Generator, k: int, bounds) -> np.ndarray:
@@ -22,16 +23,20 @@ def sample_informed(rng: np.random.Generator, k: int, start, goal, c_best: float
     start = np.asarray(start, dtype=float)
     goal = np.asarray(goal, dtype=float)
     c_min = float(np.linalg.norm(goal - start))
+    out = np.empty((k, 2))
+    informed_into(out, 0, rng, start, goal, c_best)
+    return out
+
+
+def informed_into(out: np.ndarray, row0: int, rng: np.random.Generator, start, goal, c_best: float) -> None:
+    """``sample_informed`` into ``out[row0:]`` (in place, one compiled call)."""
+    sx, sy = float(start[0]), float(start[1])
+    gx, gy = float(goal[0]), float(goal[1])
+    c_min = math.hypot(gx - sx, gy - sy)
     c_best = max(c_best, c_min * (1 + 1e-9))
-    a = c_best / 2.0
     b = math.sqrt(max(c_best**2 - c_min**2, 0.0)) / 2.0
-    theta = math.atan2(goal[1] - start[1], goal[0] - start[0])
-    r = np.sqrt(rng.random(k))
-    phi = rng.random(k) * 2 * math.pi
-    ex, ey = a * r * np.cos(phi), b * r * np.sin(phi)
-    c, s = math.cos(theta), math.sin(theta)
-    centre = (start + goal) / 2
-    return np.column_stack([centre[0] + c * ex - s * ey, centre[1] + s * ex + c * ey])
+    ellipse_points(out, row0, rng.random(2 * (len(out) - row0)), (sx + gx) / 2, (sy + gy) / 2,
+                   math.atan2(gy - sy, gx - sx), c_best / 2.0, b)
 
 
 def sample_near_path(rng: np.random.Generator, k: int, path: np.ndarray, sigma_m: float) -> np.ndarray:

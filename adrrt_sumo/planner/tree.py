@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from adrrt_sumo.planner.kernels.tree import TreeArrays
+from adrrt_sumo.planner.kernels.tree import TreeArrays, path_indices
 from adrrt_sumo.planner.result import TreeSnapshot
 
 __all__ = ["Tree"]
@@ -83,11 +83,8 @@ class Tree:
 
     def path_to(self, node: int, with_heading: bool = False) -> np.ndarray:
         """The nodes from the root to ``node``: (k, 2) positions, or (k, 3) poses ``with_heading``."""
-        out = []
-        while node >= 0:
-            out.append((*self.X[node], self.TH[node]) if with_heading else self.X[node].copy())
-            node = int(self.parent[node])
-        return np.array(out[::-1])
+        idx = path_indices(self.parent, int(node), self.stack)
+        return np.column_stack([self.X[idx], self.TH[idx]]) if with_heading else self.X[idx]
 
     def snapshot(self) -> TreeSnapshot:
         n = self.n_total

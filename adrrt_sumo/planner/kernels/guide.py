@@ -12,7 +12,7 @@ from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import point_free, segment_free
 
-__all__ = ["grid_astar", "project_polyline", "sector_points", "polyline_points"]
+__all__ = ["grid_astar", "project_polyline", "sector_points", "polyline_points", "ellipse_points"]
 
 
 @njit(cache=True)
@@ -133,6 +133,22 @@ def sector_points(out, row0, u, apex_x, apex_y, axis_rad, length_m, half_angle_r
         lat = (2.0 * u[2 * k + i] - 1.0) * band_m
         out[row0 + i, 0] = apex_x + r * math.cos(phi) - lat * sa
         out[row0 + i, 1] = apex_y + r * math.sin(phi) + lat * ca
+
+
+@njit(cache=True)
+def ellipse_points(out, row0, u, cx, cy, theta, a, b):
+    """Fill ``out[row0:row0 + k]`` with points uniform in the ellipse of centre (cx, cy), semi-axes ``a``
+    (along ``theta``) and ``b``, from ``u`` (2k uniforms in [0, 1): k radii, then k angles)."""
+    k = u.shape[0] // 2
+    c = math.cos(theta)
+    s = math.sin(theta)
+    for i in range(k):
+        r = math.sqrt(u[i])
+        phi = u[k + i] * 2.0 * math.pi
+        ex = a * r * math.cos(phi)
+        ey = b * r * math.sin(phi)
+        out[row0 + i, 0] = cx + c * ex - s * ey
+        out[row0 + i, 1] = cy + s * ex + c * ey
 
 
 @njit(cache=True)

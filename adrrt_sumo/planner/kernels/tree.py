@@ -18,7 +18,7 @@ from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import leaf, point_free, segment_free
 
-__all__ = ["TreeArrays", "extend_tree", "best_goal", "prune_tree", "rebuild_grid"]
+__all__ = ["TreeArrays", "extend_tree", "best_goal", "prune_tree", "rebuild_grid", "path_indices"]
 
 TreeArrays = namedtuple("TreeArrays", [
     "X", "parent", "cost", "alive", "first_child", "next_sibling", "cell_head", "cell_next", "tgrid", "meta",
@@ -220,10 +220,16 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
         for q in range(k):
             near_c[q] = cost[near_buf[q]] + near_d[q]
             near_ok[q] = -1
-        order = np.argsort(near_c[:k])
         best = -1
-        for oi in range(k):
-            q = order[oi]
+        for _ in range(k):  # selection, not a sort: the cheapest is nearly always free
+            q = -1
+            qc = np.inf
+            for i in range(k):
+                if near_ok[i] == -1 and near_c[i] < qc:
+                    qc = near_c[i]
+                    q = i
+            if q < 0:
+                break
             m = near_buf[q]
             ok = segment_free(cd, X[m, 0], X[m, 1], nx_, ny_)
             near_ok[q] = 1 if ok else 0
@@ -305,6 +311,17 @@ def prune_tree(tree, gx, gy, c_best):
             parent[n] = -1
     meta[1] -= removed
     return removed
+
+
+@njit(cache=True)
+def path_indices(parent, node, stack):
+    """The nodes from the root to ``node`` (``stack``: scratch of the tree's capacity)."""
+    k = 0
+    while node >= 0:
+        stack[k] = node
+        k += 1
+        node = parent[node]
+    return stack[:k][::-1].copy()
 
 
 @njit(cache=True)
