@@ -123,13 +123,21 @@ def _check_plot_path(path: str | None) -> None:
 
 def _cmd_plan(args: argparse.Namespace) -> int:
 
-    from adrrt_sumo.planner.api import plan
+    from adrrt_sumo.planner.api import make_planner, plan
     from adrrt_sumo.planner.problem import load_problem
+    from adrrt_sumo.planner.result import Termination
+    from adrrt_sumo.scenario import parse_override
 
     _check_plot_path(args.plot)
+    params = {}
+    for text in args.param:
+        key, value = parse_override(text)
+        params[key] = value
+    planner = make_planner(args.planner, variant=args.variant, params=params)
     problem = load_problem(args.problem)
-    result = plan(problem, args.planner, time_budget_s=args.time_budget, max_nodes=args.max_nodes,
-                  seed=args.seed, smooth=args.smooth)
+    term = Termination(time_budget_s=args.time_budget, max_nodes=args.max_nodes, max_samples=args.max_samples,
+                       samples_after_first=args.samples_after_first)
+    result = plan(problem, planner, seed=args.seed, smooth=args.smooth, termination=term)
     if args.plot:
         from adrrt_sumo.report.plots import plot_plan
 
@@ -290,9 +298,17 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("plan", help="plan a 2D problem file with RRT* or AD-RRT*",
                        description="Exit code 0: solved; 1: no solution within the budget; 2: bad input.")
     p.add_argument("problem", metavar="PROBLEM.json")
-    p.add_argument("--planner", default="ad-rrt-star", help="ad-rrt-star (default) or rrt-star")
+    p.add_argument("--planner", default="ad-rrt-star", help="ad-rrt-star (default), ad-rrt-star:paper or rrt-star")
+    p.add_argument("--variant", choices=["ours", "paper"], default=None,
+                   help="AD-RRT* as Algorithm 1 writes it (paper) or with our additions (ours, the default)")
+    p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                   help="an AD-RRT* parameter (value as TOML), e.g. --param guide_bias=0 --param prune=off; "
+                        "repeatable (see adrrt_sumo/planner/params.py)")
     p.add_argument("--time-budget", type=float, default=1.0, metavar="S", help="seconds (default 1)")
     p.add_argument("--max-nodes", type=int, default=200_000, metavar="N")
+    p.add_argument("--max-samples", type=int, default=None, metavar="N", help="stop after N samples")
+    p.add_argument("--samples-after-first", type=int, default=None, metavar="N",
+                   help="stop N samples after the first path (Table I's rule: 2000)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--smooth", action="store_true", help="also shortcut the path and report its curvature")
     p.add_argument("--json", action="store_true")

@@ -57,8 +57,9 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
-from adrrt_sumo.errors import ScenarioError
-from adrrt_sumo.planner.names import PLANNER_NAMES
+from adrrt_sumo.errors import InvalidRequest, ScenarioError
+from adrrt_sumo.planner.names import PLANNER_NAMES, driver_name
+from adrrt_sumo.planner.params import VARIANTS, params_from_table
 
 __all__ = ["EgoSpec", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "SumoInput", "Scenario", "load_scenario",
            "scenario_from_dict", "parse_override"]
@@ -149,7 +150,11 @@ class ScriptedVehicle:
 
 @dataclass(frozen=True)
 class PlannerSpec:
+    """The scenario's ``[planner]``; ``variant`` and ``ad_rrt_star`` (the ``[planner.ad_rrt_star]`` table,
+    field -> value, see ``planner/params.py``) set AD-RRT*'s parameters and are ignored by RRT*."""
+
     name: str = "ad-rrt-star"
+    variant: str = "ours"
     replan_hz: float = 5.0
     time_budget_s: float = 0.05
     max_samples: int = 1000
@@ -157,10 +162,17 @@ class PlannerSpec:
     lookahead_m: float = 35.0
     perception_radius_m: float = 80.0
     prediction_horizon_s: float = 1.0
+    ad_rrt_star: tuple[tuple[str, Any], ...] = ()
 
     def __post_init__(self) -> None:
         if self.name not in PLANNER_NAMES:
             raise ScenarioError(f"name {self.name!r} is not one of {', '.join(PLANNER_NAMES)}")
+        if self.variant not in VARIANTS:
+            raise ScenarioError(f"variant {self.variant!r} is not one of {', '.join(VARIANTS)}")
+        try:
+            params_from_table(self.variant, dict(self.ad_rrt_star), "ad_rrt_star")
+        except InvalidRequest as exc:
+            raise ScenarioError(exc.message) from None
         _positive(self, "replan_hz", "time_budget_s", "lookahead_m", "perception_radius_m")
         _non_negative(self, "prediction_horizon_s")
         if self.replan_hz < 5.0:
@@ -170,6 +182,11 @@ class PlannerSpec:
         s = self.samples_after_first
         if isinstance(s, bool) or not isinstance(s, int) or s < 0:
             raise ScenarioError(f"samples_after_first must be an integer >= 0, got {s!r}")
+
+    @property
+    def driver(self) -> str:
+        """The driver's name: ``ad-rrt-star:paper`` for the paper variant, else the planner's."""
+        return driver_name(self.name, self.variant if self.name == "ad-rrt-star" else None)
 
 
 @dataclass(frozen=True)
@@ -424,7 +441,14 @@ def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
         raise ScenarioError(f"{name}: vehicles must be an array of tables [[vehicles]]")
     scripted = tuple(_take(v, ScriptedVehicle, f"{name}: vehicles[{i}]", required=("id", "route"))
                      for i, v in enumerate(vehicles))
-    planner = _take(raw.get("planner", {}), PlannerSpec, f"{name}: planner")
+    planner_table = raw.get("planner", {})
+    if isinstance(planner_table, dict) and "ad_rrt_star" in planner_table:
+        planner_table = dict(planner_table)
+        table = planner_table.pop("ad_rrt_star")
+        if not isinstance(table, dict):
+            raise ScenarioError(f"{name}: planner.ad_rrt_star must be a table, got {table!r:.60}")
+        planner_table["ad_rrt_star"] = tuple(sorted(table.items()))
+    planner = _take(planner_table, PlannerSpec, f"{name}: planner")
     net = raw["net"]
     if net.endswith((".net.xml", ".net.xml.gz")) and not os.path.isabs(net):
         net = str(base / net)

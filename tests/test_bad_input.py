@@ -82,6 +82,47 @@ def test_printed_paths_pass_the_same_exact_check():
     assert exact_check(problem, printed["smoothed_path"])
 
 
+PAPER_SCENARIOS = sorted((ROOT / "scenarios" / "paper").glob("S*.json"))
+
+
+@pytest.mark.parametrize("planner", ["rrt-star", "ad-rrt-star --variant ours", "ad-rrt-star --variant paper",
+                                     "ad-rrt-star:paper"])
+def test_plan_json_every_planner_and_variant_on_every_paper_scenario(planner, capsys):
+    """The printed path of each planner and variant passes the exact check on S1-S6 and S100 (in-process,
+    the CLI's own entry point: seven runs per planner)."""
+    from adrrt_sumo.cli import main
+
+    assert len(PAPER_SCENARIOS) == 7
+    for path in PAPER_SCENARIOS:
+        code = main(["plan", str(path), "--planner", *planner.split(), "--json", "--samples-after-first", "500",
+                     "--time-budget", "60"])
+        out = capsys.readouterr().out
+        assert code == 0, (path.name, out)
+        data = json.loads(out)
+        assert data["status"] == "solved" and data["stopped_by"] == "samples_after_first", path.name
+        assert exact_check(load_problem(path), data["path"]), (path.name, planner)
+        if "paper" in planner:
+            assert data["params"]["prune"] == "at_return" and data["params"]["guide"] == "roads"
+        elif planner.startswith("ad-rrt-star"):
+            assert data["params"]["prune"] == "every_improvement" and data["guide_source"].startswith("obstacles")
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--planner", "rrt-star", "--variant", "paper"], "apply to ad-rrt-star only"),
+    (["--variant", "fast"], "invalid choice"),
+    (["--param", "guide_bias=2"], "guide_bias must be a share between 0 and 1, got 2"),
+    (["--param", "no_such=1"], "unknown AD-RRT* parameter(s) no_such"),
+    (["--param", "prune=sometimes"], "prune must be"),
+    (["--planner", "ad-rrt-star:fast"], "unknown AD-RRT* variant 'fast'"),
+    (["--planner", "rrt-star:paper"], "unknown planner 'rrt-star:paper'"),
+    (["--planner", "ad-rrt-star:paper", "--variant", "ours"], "disagree"),
+])
+def test_plan_bad_variant_or_parameter_is_one_line_exit_2(args, message):
+    res = adrrt("plan", str(ROOT / "scenarios" / "paper" / "S1.json"), *args)
+    assert res.returncode == 2, res
+    assert message in res.stderr.strip().splitlines()[-1] and "Traceback" not in res.stderr  # (argparse: usage above)
+
+
 @pytest.mark.parametrize("planner", list(PLANNERS))
 def test_plan_json_for_every_planner_is_valid_and_exact(planner, tmp_path):
     res = adrrt("plan", str(ROOT / "scenarios" / "paper" / "S5.json"), "--planner", planner, "--json",
@@ -121,6 +162,9 @@ def test_one_crash_seen_by_both_checks_counts_once_and_sets_the_outcome():
     (lambda: PlannerSpec(max_samples=-1), "max_samples"),
     (lambda: PlannerSpec(time_budget_s=0.0), "time_budget_s"),
     (lambda: PlannerSpec(name=3), "3"),
+    (lambda: PlannerSpec(variant="fast"), "variant 'fast'"),
+    (lambda: PlannerSpec(ad_rrt_star=(("guide_bias", 2),)), "guide_bias must be a share"),
+    (lambda: PlannerSpec(ad_rrt_star=(("nope", 1),)), r"unknown AD-RRT\* parameter\(s\) nope"),
     (lambda: Scenario("s", "grid", EgoSpec("A", "B"), duration_s=math.nan), "duration_s"),
     (lambda: Scenario("s", "grid", EgoSpec("A", "B"), step_length_s=1e-9), "step_length_s"),
     (lambda: Scenario("s", "grid", EgoSpec("A", "B", depart_s=500.0), duration_s=100.0), "depart_s"),
@@ -129,6 +173,19 @@ def test_one_crash_seen_by_both_checks_counts_once_and_sets_the_outcome():
 def test_scenario_objects_are_validated(make, match):
     with pytest.raises(ScenarioError, match=match):
         make()
+
+
+def test_scenario_planner_variant_and_parameters_from_the_file(tmp_path):
+    path = tmp_path / "s.toml"
+    path.write_text('net = "grid"\n[ego]\nfrom = "A0A1"\nto = "B1B2"\n[planner]\nvariant = "paper"\n'
+                    '[planner.ad_rrt_star]\nguide_bias = 0.1\n')
+    spec = load_scenario(path).planner
+    assert spec.driver == "ad-rrt-star:paper" and spec.ad_rrt_star == (("guide_bias", 0.1),)
+    assert load_scenario(path, {"planner.name": "rrt-star"}).planner.driver == "rrt-star"
+    with pytest.raises(ScenarioError, match=r"s.toml: planner.*guide_bias must be a share"):
+        load_scenario(path, {"planner.ad_rrt_star.guide_bias": 3})
+    with pytest.raises(ScenarioError, match="planner.ad_rrt_star must be a table"):
+        load_scenario(path, {"planner.ad_rrt_star": 3})
 
 
 # sweep integrity ------------------------------------------------------------------------------------------------

@@ -51,6 +51,20 @@ def test_left_turn_at_a_signal_after_two_lane_changes(tmp_path):
     assert before_turn.lane_index.iloc[0] == 0 and before_turn.lane_index.iloc[-1] == 2
 
 
+def test_the_paper_variant_set_in_the_scenario_drives_the_left_turn(tmp_path):
+    """``[planner] variant = "paper"`` and a ``[planner.ad_rrt_star]`` key reach the planner of every
+    replan (the summary names both), and Algorithm 1 as written drives the trip."""
+    summary, traj = run(ROOT / "scenarios" / "arterial_left_turn.toml", tmp_path, "--set", 'planner.variant="paper"',
+                        "--set", "planner.ad_rrt_star.stall_samples=32")
+    assert summary["driver"] == "ad-rrt-star:paper" and "results" not in str(tmp_path)
+    assert summary["planner_params"].split(", ") == [
+        "stall_samples=32", "guide=roads", "guide_bias=0.0", "informed=False", "path_bias=0.0", "prune=at_return",
+        "radius_doubling=False", "goal_bias_in_region=True"]
+    assert summary["outcome"] == "arrived", summary["reason"]
+    assert summary["turns_made"] == 1 and summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0
+    assert traj.edge.iloc[-1] == "J1_N1"
+
+
 def test_follower_brakes_for_the_ego(tmp_path):
     scenario = tmp_path / "follow.toml"
     scenario.write_text(textwrap.dedent("""

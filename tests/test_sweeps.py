@@ -78,12 +78,16 @@ def test_matrix_is_the_documented_product_in_order(tmp_path):
 
 
 def test_small_sweep_local_pool_and_dask_give_identical_rows_and_a_report(tmp_path):
-    sweep = write_sweep(tmp_path)
+    sweep = write_sweep(tmp_path, planners=("ad-rrt-star", "ad-rrt-star:paper"))  # both variants (sumo: below)
     local = adrrt("sweep", str(sweep), "--out", str(tmp_path / "local"), "--workers", "2")
     assert local.returncode == 0, local.stderr
     df_local = load_results(tmp_path / "local")
     assert len(df_local) == 8 and (df_local.status == "ok").all()
-    assert set(df_local.planner) == {"ad-rrt-star", "sumo"} and df_local.arrived.all()
+    assert set(df_local.planner) == {"ad-rrt-star", "ad-rrt-star:paper"} and df_local.arrived.all()
+    assert set(df_local.planner_params[df_local.planner == "ad-rrt-star"]) == {""}
+    assert set(df_local.planner_params[df_local.planner == "ad-rrt-star:paper"]) == {
+        "guide=roads, guide_bias=0.0, informed=False, path_bias=0.0, prune=at_return, radius_doubling=False, "
+        "goal_bias_in_region=True"}
     assert (df_local.collisions_sumo == 0).all() and (df_local.collisions_own == 0).all()
     pytest.importorskip("distributed")
     dask = adrrt("sweep", str(sweep), "--out", str(tmp_path / "dask"), "--dask-local", "2")
@@ -102,7 +106,7 @@ def test_small_sweep_local_pool_and_dask_give_identical_rows_and_a_report(tmp_pa
     rep = adrrt("report", str(tmp_path / "local"), "--out", str(tmp_path / "report"))
     assert rep.returncode == 0, rep.stderr
     table = pd.read_csv(tmp_path / "report" / "summary.csv")
-    assert len(table) == 4 and set(table.planner) == {"ad-rrt-star", "sumo"}
+    assert len(table) == 4 and set(table.planner) == {"ad-rrt-star", "ad-rrt-star:paper"}
     assert (table.success_rate == 1.0).all() and (table.runs == 2).all()
     assert table.travel_time_mean_s.notna().all()
     text = (tmp_path / "report" / "report.md").read_text()

@@ -17,6 +17,8 @@ class RunSummary:
     scenario: str
     driver: str
     seed: int
+    # AD-RRT*'s parameters where they differ from the ``ours`` variant ("name=value, ..."; "" for ours)
+    planner_params: str = ""
     outcome: str = "error"
     reason: str = ""
     arrived: bool = False

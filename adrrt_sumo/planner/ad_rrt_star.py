@@ -45,96 +45,20 @@ from __future__ import annotations
 
 import bisect
 import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass
 
 import numpy as np
 
-from adrrt_sumo.errors import InvalidRequest
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels import tree as kt
 from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.guide import grid_guide
+from adrrt_sumo.planner.params import ADDITIONS, VARIANTS, ADRRTStarParams, variant_params
 from adrrt_sumo.planner.sampling import informed_into, sample_box
 
 __all__ = ["ADRRTStar", "ADRRTStarParams", "SectorRegion", "VARIANTS", "ADDITIONS", "variant_params",
            "project_on_polyline"]
-
-GUIDES = ("obstacles", "roads")
-PRUNE_MODES = ("every_improvement", "at_return", "off")
-
-
-@dataclass(frozen=True)
-class ADRRTStarParams:
-    """AD-RRT*'s parameters (the module docstring says where each enters Algorithm 1, and which are our
-    additions). Lengths in metres, angles in degrees, biases are shares of a batch's samples."""
-
-    visibility_m: float | None = None
-    expansion_factor: float = 4.0
-    initial_angle_deg: float = 0.0
-    angle_increase_deg: float = 15.0
-    band_m: float | None = None  # None: Steer's step
-    stall_samples: int = 64
-    advance_fraction: float = 0.3
-    guide: str = "obstacles"
-    guide_bias: float = 0.3
-    informed: bool = True
-    path_bias: float = 0.5
-    path_sigma_m: float | None = None  # None: half the step
-    prune: str = "every_improvement"
-    radius_doubling: bool = True
-    goal_bias_in_region: bool = False
-    guide_cell_m: float | None = None  # None: 1/100 of the map's larger side
-    guide_weight: float = 1.0  # weighted A* for the guide (> 1: faster, guide up to that factor longer)
-
-    def __post_init__(self) -> None:
-        def bad(name, want):
-            raise InvalidRequest(f"AD-RRT* parameter {name} must be {want}, got {getattr(self, name)!r}")
-
-        for name in ("guide_bias", "path_bias"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0.0 <= v <= 1.0:
-                bad(name, "a share between 0 and 1")
-        for name in ("expansion_factor", "angle_increase_deg", "advance_fraction", "guide_weight"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and v > 0):
-                bad(name, "a positive number")
-        for name in ("visibility_m", "band_m", "path_sigma_m", "guide_cell_m"):
-            v = getattr(self, name)
-            if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float))
-                                  or not (math.isfinite(v) and v > 0)):
-                bad(name, "a positive number or unset")
-        if isinstance(self.initial_angle_deg, bool) or not isinstance(self.initial_angle_deg, (int, float)) \
-                or not 0.0 <= self.initial_angle_deg <= 180.0:
-            bad("initial_angle_deg", "between 0 and 180")
-        if isinstance(self.stall_samples, bool) or not isinstance(self.stall_samples, int) or self.stall_samples < 1:
-            bad("stall_samples", "an integer >= 1")
-        if self.guide not in GUIDES:
-            bad("guide", " or ".join(repr(g) for g in GUIDES))
-        if self.prune not in PRUNE_MODES:
-            bad("prune", ", ".join(repr(m) for m in PRUNE_MODES))
-        for name in ("informed", "radius_doubling", "goal_bias_in_region"):
-            if not isinstance(getattr(self, name), bool):
-                bad(name, "true or false")
-
-
-# each of our additions to Algorithm 1 and the value that switches it off (Algorithm 1's own)
-ADDITIONS: dict[str, object] = {"guide": "roads", "guide_bias": 0.0, "informed": False, "path_bias": 0.0,
-                                "prune": "at_return", "radius_doubling": False, "goal_bias_in_region": True}
-VARIANTS: dict[str, ADRRTStarParams] = {"ours": ADRRTStarParams(), "paper": ADRRTStarParams(**ADDITIONS)}
-
-
-def variant_params(variant: str = "ours", **overrides) -> ADRRTStarParams:
-    """The parameters of a named variant (``ours`` or ``paper``), with ``overrides`` by field name.
-    Raises ``InvalidRequest`` for an unknown variant or parameter."""
-    if variant not in VARIANTS:
-        raise InvalidRequest(f"unknown AD-RRT* variant {variant!r}; choose from {', '.join(VARIANTS)}")
-    known = {f.name for f in fields(ADRRTStarParams)}
-    unknown = sorted(set(overrides) - known)
-    if unknown:
-        raise InvalidRequest(f"unknown AD-RRT* parameter(s) {', '.join(unknown)} (known: {', '.join(sorted(known))})")
-    return replace(VARIANTS[variant], **overrides)
-
 
 @dataclass(frozen=True)
 class SectorRegion:
@@ -236,6 +160,8 @@ class ADRRTStar(SamplingPlanner):
         self._history: list[tuple[int, SectorRegion]] = []
         self._samples_seen = 0
         self._label: object = None
+        self._goal_region: SectorRegion | None = None
+        self._goal_inside = False
         self.recorded: list[tuple[np.ndarray, object]] = []
         self.widenings = 0
         self.lengthenings = 0
@@ -351,7 +277,10 @@ class ADRRTStar(SamplingPlanner):
         if not self.params.goal_bias_in_region or not mask.any() or (self._solved and self.params.informed):
             return super()._place_goal_samples(samples, mask)
         r = self._region
-        if bool(r.contains(np.asarray(self._problem.goal, dtype=float))[0]):
+        if self._goal_region is not r:  # whether the region holds the goal, once per region
+            self._goal_region = r
+            self._goal_inside = bool(r.contains(np.asarray(self._problem.goal, dtype=float))[0])
+        if self._goal_inside:
             return super()._place_goal_samples(samples, mask)
         samples[mask] = r.tip
         return np.zeros(len(mask), dtype=bool)

@@ -6,7 +6,8 @@ import numpy as np
 
 from adrrt_sumo.errors import InvalidRequest
 from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
-from adrrt_sumo.planner.names import DRIVERS, PLANNER_NAMES
+from adrrt_sumo.planner.names import DRIVERS, PAPER_DRIVER, PLANNER_NAMES, split_driver
+from adrrt_sumo.planner.params import params_from_table
 from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
 from adrrt_sumo.planner.collision import CollisionChecker, PolygonCollisionChecker
 from adrrt_sumo.planner.problem import PlanningProblem
@@ -21,12 +22,24 @@ PLANNERS: dict[str, type[SamplingPlanner]] = {"ad-rrt-star": ADRRTStar, "rrt-sta
 assert tuple(PLANNERS) == PLANNER_NAMES, "planner/names.py lists the planners this registry holds"
 
 
-def make_planner(name: str, core: CoreParams | None = None) -> SamplingPlanner:
-    """A planner by name (``ad-rrt-star`` or ``rrt-star``)."""
-    if name not in PLANNERS:
-        raise InvalidRequest(f"unknown planner {name!r}; choose from {', '.join(PLANNERS)}")
+def make_planner(name: str, core: CoreParams | None = None, *, variant: str | None = None,
+                 params: dict | None = None) -> SamplingPlanner:
+    """A planner by name: ``ad-rrt-star``, ``ad-rrt-star:paper`` or ``rrt-star``. For AD-RRT*,
+    ``variant`` (``ours``, the default, or ``paper``) and ``params`` (field -> value, see
+    ``planner/params.py``) set its parameters. Raises ``InvalidRequest`` for an unknown name, variant or
+    parameter, or a variant given to RRT*."""
+    planner, named = split_driver(name)
+    if planner not in PLANNERS or (named is not None and planner != "ad-rrt-star"):
+        raise InvalidRequest(f"unknown planner {name!r}; choose from {', '.join(PLANNERS)} or {PAPER_DRIVER}")
+    if named is not None and variant is not None and named != variant:
+        raise InvalidRequest(f"planner {name!r} and variant {variant!r} disagree")
+    variant = variant or named
     warm_up()
-    return PLANNERS[name](core)
+    if planner == "rrt-star":
+        if variant is not None or params:
+            raise InvalidRequest("a variant and AD-RRT* parameters apply to ad-rrt-star only, not rrt-star")
+        return RRTStar(core)
+    return ADRRTStar(core, params_from_table(variant or "ours", dict(params or {}), ""))
 
 
 def plan(

@@ -250,6 +250,7 @@ class SamplingPlanner(ABC):
         return PlanResult(
             planner=self.name, status=status, path=path, cost_m=best_cost, nodes=tree.n_alive,
             samples=samples_done, time_to_first_s=time_first, elapsed_s=elapsed, cost_trace=tuple(trace),
-            seed=seed, tree=tree.snapshot(), extras=self._extras() | self._steering(problem) | {"nodes_grown": tree.n_total},
+            seed=seed, tree=tree.snapshot(), extras=self._extras() | self._steering(problem) | {"nodes_grown": tree.n_total,
+                                                                    "samples_to_first": samples_at_first},
             stopped_by=stopped_by,
         )

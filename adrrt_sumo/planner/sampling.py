@@ -20,9 +20,6 @@ def sample_box(rng: np.random.Generator, k: int, bounds) -> np.ndarray:
 def sample_informed(rng: np.random.Generator, k: int, start, goal, c_best: float) -> np.ndarray:
     """Uniform in the ellipse of points whose start + goal distance is below ``c_best`` (the set that can
     still hold a cheaper path, Gammell et al.'s informed set in 2D)."""
-    start = np.asarray(start, dtype=float)
-    goal = np.asarray(goal, dtype=float)
-    c_min = float(np.linalg.norm(goal - start))
     out = np.empty((k, 2))
     informed_into(out, 0, rng, start, goal, c_best)
     return out

@@ -36,8 +36,9 @@ from adrrt_sumo.network.catalog import resolve_network
 from adrrt_sumo.network.lane_graph import LaneGraph, load_lane_graph
 from adrrt_sumo.obstacles.drivable import DrivableArea
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
-from adrrt_sumo.planner.api import DRIVERS, plan
-from adrrt_sumo.planner.names import SUMO_DRIVER
+from adrrt_sumo.planner.api import DRIVERS, make_planner, plan
+from adrrt_sumo.planner.names import SUMO_DRIVER, split_driver
+from adrrt_sumo.planner.params import params_difference
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.result import Termination
 from adrrt_sumo.planner.warmup import warm_up
@@ -124,7 +125,7 @@ class PreparedRun:
 def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
     """Everything that can fail on bad input, before anything is written: network, route, scripted
     vehicles' edges, planner name."""
-    name = planner or scenario.planner.name
+    name = planner or scenario.planner.driver
     if name not in DRIVERS:
         raise ScenarioError(f"unknown planner {name!r}; choose from {', '.join(DRIVERS)}")
     net_path = resolve_network(scenario.net)
@@ -243,7 +244,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
     prepared = prepared or prepare_run(scenario, planner)
     scenario = prepared.scenario  # with a taken-over vehicle's route, departure and size filled in
     ego_id = scenario.ego.vehicle_id or EGO_ID
-    driver = planner or scenario.planner.name
+    driver = planner or scenario.planner.driver
     seed = scenario.seed if seed is None else seed
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -393,6 +394,10 @@ class ClosedLoop:
         self._last_plan = -math.inf
         if self.plans:
             warm_up()  # compile or load the planner core now, not inside the first plan
+            ad = split_driver(driver)[0] == "ad-rrt-star"
+            self.planner = make_planner(driver, params=dict(sc.planner.ad_rrt_star) if ad else None)
+            if ad:
+                recorder.summary.planner_params = params_difference(self.planner.params)
 
     def run(self) -> None:
         sc, rec = self.sc, self.rec
@@ -685,7 +690,7 @@ class ClosedLoop:
             return
         checker = PolygonCollisionChecker(problem.bounds, problem.grown_obstacles, problem.space, cell_m=p.cell_m)
         t0 = time.perf_counter()
-        result = plan(problem, self.driver, checker=checker, seed=self.seed * p.seed_stride + replan_no,
+        result = plan(problem, self.planner, checker=checker, seed=self.seed * p.seed_stride + replan_no,
                       termination=Termination(time_budget_s=ps.time_budget_s, max_samples=ps.max_samples,
                                               samples_after_first=ps.samples_after_first))
         rec.planned(time.perf_counter() - t0, result.nodes, result.stopped_by == "time")

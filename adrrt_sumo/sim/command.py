@@ -28,7 +28,8 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
                    "the configuration's begin + 2 s)")
     p.add_argument("--ego-id", metavar="VEH", help="take over this vehicle of the demand at its departure: it keeps "
                    "its vType's size and limits and drives its own route (--from / --to not needed)")
-    p.add_argument("--planner", help="ad-rrt-star, rrt-star, or sumo (SUMO's own driver)")
+    p.add_argument("--planner", help="ad-rrt-star, ad-rrt-star:paper (Algorithm 1 as written), rrt-star, or sumo "
+                                     "(SUMO's own driver)")
     p.add_argument("--seed", type=int)
     p.add_argument("--out", metavar="DIR", help="output folder (default results/NAME-PLANNER-seedK)")
     p.add_argument("--baseline", action="store_true", help="also drive the trip with SUMO's own driver")
@@ -111,7 +112,7 @@ def run_command(args: argparse.Namespace) -> int:
 
     overrides = dict(parse_override(o) for o in (getattr(args, "set", None) or []))
     scenario = _scenario_of(args, overrides)
-    planner = args.planner or scenario.planner.name
+    planner = args.planner or scenario.planner.driver
     prepared = prepare_run(scenario, planner)  # bad input fails here, before anything is written
     seed = scenario.seed if args.seed is None else args.seed
     if not 0 <= seed <= SEED_MAX:
