@@ -18,7 +18,8 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_table1_folder_reports_like_a_sweep(tmp_path):
     bench = tmp_path / "table1"
     done = subprocess.run([sys.executable, str(ROOT / "analysis" / "table1.py"), "--runs", "4", "--after-first",
-                           "300", "--out", str(bench)], capture_output=True, text=True, timeout=600)
+                           "300", "--budget-seeds", "1", "--budgets", "0.02", "0.05", "--out", str(bench)],
+                          capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr
     meta = json.loads((bench / "benchmark.json").read_text())
     assert meta["runs_file"] == "table1_runs.csv" and "--runs 4" in meta["command"]
@@ -26,7 +27,14 @@ def test_table1_folder_reports_like_a_sweep(tmp_path):
     assert rep.returncode == 0, rep.stderr
     table = pd.read_csv(tmp_path / "report" / "summary.csv")
     runs = pd.read_csv(bench / "table1_runs.csv")
-    assert len(table) == 7 * 2 and (table.runs == 4).all()
+    assert len(table) == 7 * 3 and (table.runs == 4).all()
+    assert set(table.planner) == {"rrt-star", "ad-rrt-star", "ad-rrt-star:paper"}
+    text = (bench / "table1.md").read_text()
+    for heading in ("## The paper's claims, variant by variant", "**ours**", "**paper**", "- less time:",
+                    "Per node grown:", "## At fixed budgets"):
+        assert heading in text, heading
+    budgets = pd.read_csv(bench / "budgets.csv")
+    assert len(budgets) == 7 * 3 * 2 and set(budgets.budget_s) == {0.02, 0.05}
     # the report's figures are the runs' own, recomputed here independently
     for row in table.itertuples():
         g = runs[(runs.scenario == row.scenario) & (runs.planner == row.planner)]

@@ -80,26 +80,9 @@ class SectorRegion:
 
     def contains(self, pts: np.ndarray, tol: float = 1e-9) -> np.ndarray:
         """Whether points lie in the region (the sector widened sideways by the band)."""
-        pts = np.asarray(pts, dtype=float).reshape(-1, 2)
-        c, s = math.cos(self.axis_rad), math.sin(self.axis_rad)
-        rel = pts - np.asarray(self.apex)
-        # in the axis frame a point (x, y) is in the region when some y' within +-band of y has (x, y') in
-        # the sector: intersect [y - band, y + band] with the sector's chord at x (disc and angle)
-        x = rel @ np.array([c, s])
-        y = rel @ np.array([-s, c])
-        lo, hi = y - self.band_m - tol, y + self.band_m + tol
-        half_chord = np.sqrt(np.maximum(self.length_m ** 2 - x ** 2, 0.0)) + tol
-        a, b = np.maximum(lo, -half_chord), np.minimum(hi, half_chord)  # what the disc leaves of y' (a <= b)
-        ok = (np.abs(x) <= self.length_m + tol) & (a <= b)
-        h = self.half_angle_rad
-        if h < math.pi - 1e-12:
-            if h < math.pi / 2:  # a convex cone: |y'| <= x tan h, nothing behind the apex
-                m = np.maximum(x, 0.0) * math.tan(h) + tol
-                ok &= (x >= -tol) & (a <= m) & (b >= -m)
-            else:  # behind the apex (x < 0) the cone leaves |y'| >= |x| tan(pi - h)
-                m = np.maximum(-x, 0.0) * math.tan(math.pi - h) - tol
-                ok &= (x >= 0) | (b >= m) | (a <= -m)
-        in_sector = ok
+        pts = np.ascontiguousarray(np.asarray(pts, dtype=np.float64).reshape(-1, 2))
+        in_sector = kg.sector_contains(pts, float(self.apex[0]), float(self.apex[1]), float(self.axis_rad),
+                                       float(self.length_m), float(self.half_angle_rad), float(self.band_m), tol)
         if len(self.guide_piece) >= 2:
             piece = np.asarray(self.guide_piece)
             cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(piece, axis=0).T))])
@@ -314,6 +297,7 @@ class ADRRTStar(SamplingPlanner):
             self._best_cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(self._best_path, axis=0).T))])
             if not p.informed:
                 self._region = self._region_between_ends()
+                self._goal_region, self._goal_inside = self._region, True  # the best path ends at the goal
             if p.prune == "every_improvement":
                 self._prune(tree, best_cost)
             return

@@ -233,7 +233,7 @@ class SamplingPlanner(ABC):
                 best_node = int(node)
             self._best_node = best_node  # the tree's cheapest goal node after this batch (-1: none)
             self._after_batch(tree, samples, accepted[:k], best_cost, improved)
-            batch = min(256, batch * 2) if time_first is not None or samples_done > 512 else 32
+            batch = min(1024, batch * 2) if time_first is not None or samples_done > 512 else 32
             cap = self._batch_cap()
             if cap is not None:
                 batch = min(batch, cap)

@@ -48,6 +48,7 @@ def warm_up() -> None:
     kg.grid_astar(cd, 0.0, 0.0, 1.0, 10, 10, 1, 1, 8, 8, 1.0)
     kg.project_polyline(samples, np.arange(4.0), samples)
     kg.sector_points(np.zeros((2, 2)), 0, np.full(6, 0.5), 0.0, 0.0, 0.0, 1.0, 0.5, 0.1)
+    kg.sector_contains(samples, 0.0, 0.0, 0.0, 1.0, 0.5, 0.1, 1e-9)
     kg.ellipse_points(np.zeros((2, 2)), 0, np.full(4, 0.5), 0.0, 0.0, 0.0, 2.0, 1.0)
     kg.polyline_points(np.zeros((2, 2)), 0, samples, np.arange(4.0), np.array([0.5, 2.5]))
     problem = PlanningProblem.create((0, 0, 20, 10), (1, 5), (19, 5), [[(8, 2), (12, 2), (12, 8), (8, 8)]])

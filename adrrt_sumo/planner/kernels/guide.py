@@ -12,14 +12,15 @@ from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import point_free, segment_free
 
-__all__ = ["grid_astar", "project_polyline", "sector_points", "polyline_points", "ellipse_points"]
+__all__ = ["grid_astar", "project_polyline", "sector_points", "polyline_points", "ellipse_points",
+           "sector_contains"]
 
 
 @njit(cache=True)
 def grid_astar(cd, x0, y0, h, ncx, ncy, si, sj, gi, gj, weight=1.0):
-    """8-connected A* over cell centres (x0 + (i + 0.5) h, y0 + (j + 0.5) h); a cell is usable when its
-    centre is a free state, a move when its segment is a free motion. ``weight`` > 1 inflates the
-    heuristic (weighted A*: fewer expansions, a path at most ``weight`` times the grid optimum). Returns
+    """8-connected A* (octile heuristic, ties to the deepest) over cell centres (x0 + (i + 0.5) h,
+    y0 + (j + 0.5) h); a cell is usable when its centre is a free state, a move when its segment is a
+    free motion. ``weight`` > 1 inflates the heuristic (weighted A*: fewer expansions, a path at most ``weight`` times the grid optimum). Returns
     the cell path as an (n, 2) int array (empty when unreachable)."""
     n = ncx * ncy
     g = np.full(n, np.inf)
@@ -29,11 +30,11 @@ def grid_astar(cd, x0, y0, h, ncx, ncy, si, sj, gi, gj, weight=1.0):
     start = si * ncy + sj
     goal = gi * ncy + gj
     g[start] = 0.0
-    heap = [(0.0, start)]
+    heap = [(0.0, 0.0, start)]  # (f, -g, cell): among equal f, the deepest first
     gx = x0 + (gi + 0.5) * h
     gy = y0 + (gj + 0.5) * h
     while len(heap) > 0:
-        f, u = heapq_pop(heap)
+        f, _, u = heapq_pop(heap)
         if closed[u]:
             continue
         if u == goal:
@@ -67,8 +68,10 @@ def grid_astar(cd, x0, y0, h, ncx, ncy, si, sj, gi, gj, weight=1.0):
                         continue
                     g[v] = nc
                     prev[v] = u
-                    hh = math.sqrt((vx - gx) ** 2 + (vy - gy) ** 2)
-                    heapq_push(heap, (nc + weight * hh, v))
+                    ex = abs(vx - gx)
+                    ey = abs(vy - gy)
+                    hh = ex + ey + (1.4142135623730951 - 2.0) * min(ex, ey)  # octile: exact on an empty grid
+                    heapq_push(heap, (nc + weight * hh, -nc, v))
     if not np.isfinite(g[goal]):
         return np.zeros((0, 2), dtype=np.int64)
     count = 0
@@ -133,6 +136,39 @@ def sector_points(out, row0, u, apex_x, apex_y, axis_rad, length_m, half_angle_r
         lat = (2.0 * u[2 * k + i] - 1.0) * band_m
         out[row0 + i, 0] = apex_x + r * math.cos(phi) - lat * sa
         out[row0 + i, 1] = apex_y + r * math.sin(phi) + lat * ca
+
+
+@njit(cache=True)
+def sector_contains(pts, apex_x, apex_y, axis_rad, length_m, half_angle_rad, band_m, tol):
+    """Whether each point lies in the sector widened sideways by ``band_m`` (``sector_points``' region):
+    in the axis frame (x, y) is in it when some y' within the band of y has (x, y') in the sector, so
+    [y - band, y + band] is cut by the disc's chord at x and by the angle (past 90 degrees the sector is
+    not convex: behind the apex it leaves |y'| >= |x| tan(pi - h))."""
+    n = pts.shape[0]
+    out = np.empty(n, dtype=np.bool_)
+    c = math.cos(axis_rad)
+    s = math.sin(axis_rad)
+    h = half_angle_rad
+    t_in = math.tan(h) if h < math.pi / 2 else 0.0
+    t_out = math.tan(math.pi - h) if math.pi / 2 <= h < math.pi - 1e-12 else 0.0
+    for k in range(n):
+        rx = pts[k, 0] - apex_x
+        ry = pts[k, 1] - apex_y
+        x = rx * c + ry * s
+        y = -rx * s + ry * c
+        half_chord = math.sqrt(max(length_m * length_m - x * x, 0.0)) + tol
+        a = max(y - band_m - tol, -half_chord)
+        b = min(y + band_m + tol, half_chord)
+        ok = abs(x) <= length_m + tol and a <= b
+        if ok and h < math.pi - 1e-12:
+            if h < math.pi / 2:
+                m = max(x, 0.0) * t_in + tol
+                ok = x >= -tol and a <= m and b >= -m
+            else:
+                m = max(-x, 0.0) * t_out - tol
+                ok = x >= 0 or b >= m or a <= -m
+        out[k] = ok
+    return out
 
 
 @njit(cache=True)
