@@ -21,6 +21,7 @@ in which the angle widened at all. Writes ``ablation.md``, ``ablation.csv``, ``a
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -126,8 +127,48 @@ def summarise(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
+def effects(summary: pd.DataFrame, budgets: tuple[float, ...]) -> list[str]:
+    """What switching each addition off does, against ``ours``: cost / optimum and time per run, as ratios
+    over the scenarios (computed from the tables below)."""
+    rules = ["table1", *(f"{b:g} s" for b in budgets)]
+    s = summary.set_index(["scenario", "rule", "config"])
+    names = list(dict.fromkeys(summary.scenario))
+    labels = [c for c in dict.fromkeys(summary.config) if c not in ("ours", "rrt-star")]
+    out = ["## What each addition does", "",
+           "Each configuration against `ours`, scenario by scenario: the ratio of mean cost / optimum (above 1: "
+           "worse without the addition) under Table I's rule and at each budget, and of time per run under Table "
+           "I's rule; given as the range over the seven scenarios and the scenarios where the ratio passes "
+           "1.01 (cost) or 1.1 (time). Success below 1 is named.", "",
+           "| config | " + " | ".join(f"cost ratio, {r if r != 'table1' else 'Table I rule'}" for r in rules)
+           + " | time ratio, Table I rule |", "|---|" + "---|" * (len(rules) + 1)]
+
+    def cell(label, rule, column, flag):
+        ratios = {n: s.loc[(n, rule, label), column] / s.loc[(n, rule, "ours"), column] for n in names}
+        worse = [n for n, v in ratios.items() if v > flag]
+        better = [n for n, v in ratios.items() if v < 1 / flag]
+        fails = [n for n in names if s.loc[(n, rule, label), "success_rate"] < 1]
+        text = f"{min(ratios.values()):.3f}-{max(ratios.values()):.3f}"
+        if worse:
+            text += f"; worse in {', '.join(worse)}"
+        if better:
+            text += f"; better in {', '.join(better)}"
+        if fails and column == "cost_over_optimum":
+            text += "; unsolved runs in " + ", ".join(f"{n} ({1 - s.loc[(n, rule, label), 'success_rate']:.0%})"
+                                                      for n in fails)
+        return text
+
+    for label in labels:
+        cells = [cell(label, r, "cost_over_optimum", 1.01) for r in rules] + [cell(label, "table1", "time_s", 1.1)]
+        out.append(f"| {label} | " + " | ".join(cells) + " |")
+    t1 = summary[summary.rule == "table1"].set_index(["scenario", "config"])
+    shares = {c: ", ".join(f"{n} {t1.loc[(n, c), 'widened_share']:.2f}" for n in names) for c in ("ours", "paper")}
+    out += ["", f"How often the angle widened at all (share of runs, Table I's rule): `paper` {shares['paper']}; "
+                f"`ours` {shares['ours']}.", ""]
+    return out
+
+
 def markdown(summary: pd.DataFrame, header: str, budgets: tuple[float, ...]) -> str:
-    lines = [header, ""]
+    lines = [header, "", *effects(summary, budgets)]
     t1 = summary[summary.rule == "table1"]
     lines += ["## Table I's rule (2000 samples after the first path)", "",
               "Cost / optimum (mean over the runs; success rate in brackets when below 1), then time per run "
@@ -199,15 +240,25 @@ def main() -> None:
     parser.add_argument("--budgets", type=float, nargs="+", default=[0.05, 0.2, 1.0])
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", default=str(ROOT / "analysis" / "ablation"))
+    parser.add_argument("--report-only", action="store_true",
+                        help="rebuild the report from OUT/ablation_runs.csv and OUT/ablation.json (no runs)")
     args = parser.parse_args()
     budgets = tuple(sorted(args.budgets))
+    out = Path(args.out)
+    if args.report_only:
+        header = json.loads((out / "ablation.json").read_text())["header"]
+        summary = summarise(pd.read_csv(out / "ablation_runs.csv"))
+        summary.to_csv(out / "ablation.csv", index=False)
+        (out / "ablation.md").write_text(markdown(summary, header, budgets))
+        plot(summary, out / "ablation.png", budgets)
+        print((out / "ablation.md").read_text())
+        return
     cmd = (f"python analysis/ablation.py --runs {args.runs} --after-first {args.after_first} --max-time "
            f"{args.max_time:g} --budgets {' '.join(f'{b:g}' for b in budgets)} --workers {args.workers}")
     t0 = time.perf_counter()
     df = run(args.runs, args.after_first, args.max_time, budgets, args.workers)
     wall = time.perf_counter() - t0
     summary = summarise(df)
-    out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     df.to_csv(out / "ablation_runs.csv", index=False)
     summary.to_csv(out / "ablation.csv", index=False)
@@ -217,6 +268,7 @@ def main() -> None:
               f"`ours` has every addition on; `ours, X=v` switches one off (v is Algorithm 1's own value); "
               f"`paper` is Algorithm 1 alone (`adrrt_sumo/planner/params.py`), `paper, guide=obstacles` the same "
               f"with our obstacle-aware grid guide. Times are wall clock, so they compare within this run only.")
+    (out / "ablation.json").write_text(json.dumps({"command": cmd, "header": header}, indent=1) + "\n")
     (out / "ablation.md").write_text(markdown(summary, header, budgets))
     plot(summary, out / "ablation.png", budgets)
     print((out / "ablation.md").read_text())

@@ -191,8 +191,8 @@ def speedups(summary: pd.DataFrame) -> list[str]:
     out += ["", f"Per run: {span(per_run)}. Per node alive at the stop: {span(per_node)}. Per node grown: "
                 f"{span(per_grown)}. The paper's trees hold {min(larger):.1f}x to {max(larger):.1f}x as many nodes "
                 f"as ours grow under our termination rule, so the per-run figure overstates the speed-up of the "
-                f"implementation; per node grown is the fairer figure (per node alive flatters nothing but "
-                f"penalises the variants that prune).", ""]
+                f"implementation; per node grown is the fairer figure (per node alive is lower for the variants "
+                f"that prune, whose trees at the stop keep only the nodes that can still shorten the path).", ""]
     return out
 
 

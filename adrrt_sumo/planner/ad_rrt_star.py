@@ -20,10 +20,13 @@ the global path. Our reading of the paper's Algorithm 1 (its line numbers in bra
   start, on the start-goal axis, that holds the best path (and the current angle).
 - [21] Prune Path drops every node whose cost-to-come plus straight line to the goal exceeds the best
   cost. Algorithm 1 runs it once, before [22] Return (``prune="at_return"``).
-- [2] The global path: the problem's guide (the closed loop's route); without one, A* over an
-  occupancy grid of cells of ``guide_cell_m``: over the drivable area only with ``guide="roads"``
-  (the paper's global layer plans roads, not obstacles; on an open map, the straight line), or around
-  the obstacles too with ``guide="obstacles"``. Its time counts in the planner's time.
+- The global path (the paper's first stage, before Algorithm 1 runs): the problem's guide (the closed
+  loop's route); without one, A* over an occupancy grid of cells of ``guide_cell_m``: over the drivable
+  area only with ``guide="roads"`` (the paper's global layer plans roads, not obstacles; on an open map,
+  the straight line), or around the obstacles too with ``guide="obstacles"``. Its time counts in the
+  planner's time.
+- While searching, a batch holds at most ``stall_samples`` samples, so the region reacts as often as
+  [17] asks; the core takes the region's samples in batches (one compiled call each).
 
 Our additions, each a parameter that switches it off on its own (``VARIANTS["paper"]`` has them all off,
 ``VARIANTS["ours"]``, the default, all on; ``ADDITIONS`` names each with its off value):
@@ -153,7 +156,7 @@ class ADRRTStar(SamplingPlanner):
         self._region = self._make_region()
 
     def _global_path(self, problem, checker, size: float) -> np.ndarray:
-        """[2]: the problem's guide, else a grid A* path (``params.guide`` says what it sees), else the
+        """The global path: the problem's guide, else a grid A* path (``params.guide`` says what it sees), else the
         straight line (the angle will widen)."""
         p = self.params
         if problem.guide is not None:
