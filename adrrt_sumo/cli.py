@@ -124,6 +124,7 @@ def _check_plot_path(path: str | None) -> None:
 def _cmd_plan(args: argparse.Namespace) -> int:
 
     from adrrt_sumo.planner.api import make_planner, plan
+    from adrrt_sumo.planner.names import driver_name, split_driver
     from adrrt_sumo.planner.problem import load_problem
     from adrrt_sumo.planner.result import Termination
     from adrrt_sumo.scenario import parse_override
@@ -138,15 +139,19 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     term = Termination(time_budget_s=args.time_budget, max_nodes=args.max_nodes, max_samples=args.max_samples,
                        samples_after_first=args.samples_after_first)
     result = plan(problem, planner, seed=args.seed, smooth=args.smooth, termination=term)
+    base, named = split_driver(args.planner)
+    label = driver_name(base, args.variant or named)  # ad-rrt-star:paper for the paper variant
     if args.plot:
         from adrrt_sumo.report.plots import plot_plan
 
-        plot_plan(problem, result, args.plot)
+        plot_plan(problem, result, args.plot,
+                  title=f"{problem.name or 'problem'}: {label} ({result.status.value})")
     if args.json:
         data = result.to_dict()
+        data["driver"] = label
         print(json.dumps(data))
     else:
-        print(f"{result.planner}: {result.status.value}{' (' + result.message + ')' if result.message else ''}")
+        print(f"{label}: {result.status.value}{' (' + result.message + ')' if result.message else ''}")
         if result.solved:
             print(f"cost {result.cost_m:.3f} m (straight line {problem.straight_line_m:.3f} m), "
                   f"{len(result.path)} waypoints")

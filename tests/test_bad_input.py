@@ -101,6 +101,7 @@ def test_plan_json_every_planner_and_variant_on_every_paper_scenario(planner, ca
         data = json.loads(out)
         assert data["status"] == "solved" and data["stopped_by"] == "samples_after_first", path.name
         assert exact_check(load_problem(path), data["path"]), (path.name, planner)
+        assert data["driver"] == ("ad-rrt-star:paper" if "paper" in planner else planner.split()[0])
         if "paper" in planner:
             assert data["params"]["prune"] == "at_return" and data["params"]["guide"] == "roads"
         elif planner.startswith("ad-rrt-star"):
