@@ -87,20 +87,23 @@ PAPER_SCENARIOS = sorted((ROOT / "scenarios" / "paper").glob("S*.json"))
 
 @pytest.mark.parametrize("planner", ["rrt-star", "ad-rrt-star --variant ours", "ad-rrt-star --variant paper",
                                      "ad-rrt-star:paper"])
-def test_plan_json_every_planner_and_variant_on_every_paper_scenario(planner, capsys):
+def test_plan_json_every_planner_and_variant_on_every_paper_scenario(planner, capsys, tmp_path):
     """The printed path of each planner and variant passes the exact check on S1-S6 and S100 (in-process,
-    the CLI's own entry point: seven runs per planner)."""
+    the CLI's own entry point: seven runs per planner); S6's run also draws its plot."""
     from adrrt_sumo.cli import main
 
     assert len(PAPER_SCENARIOS) == 7
     for path in PAPER_SCENARIOS:
+        plot = ["--plot", str(tmp_path / "s6.png")] if path.stem == "S6" else []
         code = main(["plan", str(path), "--planner", *planner.split(), "--json", "--samples-after-first", "500",
-                     "--time-budget", "60"])
+                     "--time-budget", "60", *plot])
         out = capsys.readouterr().out
         assert code == 0, (path.name, out)
         data = json.loads(out)
         assert data["status"] == "solved" and data["stopped_by"] == "samples_after_first", path.name
         assert exact_check(load_problem(path), data["path"]), (path.name, planner)
+        if plot:
+            assert (tmp_path / "s6.png").stat().st_size > 20_000
         assert data["driver"] == ("ad-rrt-star:paper" if "paper" in planner else planner.split()[0])
         if "paper" in planner:
             assert data["params"]["prune"] == "at_return" and data["params"]["guide"] == "roads"
