@@ -58,7 +58,7 @@ from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.guide import grid_guide
 from adrrt_sumo.planner.params import ADDITIONS, VARIANTS, ADRRTStarParams, variant_params
-from adrrt_sumo.planner.sampling import informed_into, sample_box
+from adrrt_sumo.planner.sampling import informed_into, near_path_into, sample_box
 
 __all__ = ["ADRRTStar", "ADRRTStarParams", "SectorRegion", "VARIANTS", "ADDITIONS", "variant_params",
            "project_on_polyline"]
@@ -233,8 +233,7 @@ class ADRRTStar(SamplingPlanner):
             pts = np.empty((k, 2))
             if n_path:
                 sigma = p.path_sigma_m or self._step / 2
-                kg.polyline_points(pts, 0, self._best_path, self._best_cum, rng.random(n_path) * self._best_cum[-1])
-                pts[:n_path] += rng.normal(0.0, sigma, (n_path, 2))
+                near_path_into(pts, n_path, rng, self._best_path, self._best_cum, sigma)
             if p.informed:
                 informed_into(pts, n_path, rng, self._problem.start, self._problem.goal, self._c_best)
                 self._label = ("informed", self._c_best, n_path)

@@ -6,9 +6,9 @@ import math
 
 import numpy as np
 
-from adrrt_sumo.planner.kernels.guide import ellipse_points
+from adrrt_sumo.planner.kernels.guide import ellipse_points, polyline_points
 
-__all__ = ["sample_box", "sample_informed", "informed_into", "sample_near_path"]
+__all__ = ["sample_box", "sample_informed", "informed_into", "near_path_into"]
 
 
 def sample_box(rng: np.random.Generator, k: int, bounds) -> np.ndarray:
@@ -36,15 +36,9 @@ def informed_into(out: np.ndarray, row0: int, rng: np.random.Generator, start, g
                    math.atan2(gy - sy, gx - sx), c_best / 2.0, b)
 
 
-def sample_near_path(rng: np.random.Generator, k: int, path: np.ndarray, sigma_m: float) -> np.ndarray:
-    """Points along a polyline (uniform by arc length) with isotropic Gaussian noise ``sigma_m``."""
-    seg = np.diff(path, axis=0)
-    lengths = np.hypot(seg[:, 0], seg[:, 1])
-    if len(lengths) == 0 or lengths.sum() <= 0:
-        return np.repeat(path[:1], k, axis=0) + rng.normal(0, sigma_m, (k, 2))
-    cum = np.concatenate([[0.0], np.cumsum(lengths)])
-    s = rng.random(k) * cum[-1]
-    i = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(seg) - 1)
-    t = (s - cum[i]) / np.where(lengths[i] > 0, lengths[i], 1.0)
-    pts = path[i] + seg[i] * t[:, None]
-    return pts + rng.normal(0, sigma_m, (k, 2))
+def near_path_into(out: np.ndarray, k: int, rng: np.random.Generator, path: np.ndarray, cum: np.ndarray,
+                   sigma_m: float) -> None:
+    """``out[:k]``: points along ``path`` (cumulative lengths ``cum``; uniform by arc length) with
+    isotropic Gaussian noise ``sigma_m`` (in place, one compiled call)."""
+    polyline_points(out, 0, path, cum, rng.random(k) * cum[-1])
+    out[:k] += rng.normal(0.0, sigma_m, (k, 2))
