@@ -392,6 +392,9 @@ class ClosedLoop:
             if self.plans else None
         self._s_route = 0.0
         self._last_plan = -math.inf
+        self.depart_s: float | None = None  # set by begin()
+        self.traffic: LiveTraffic | None = None
+        self.follower: PathTracker | None = None  # None: SUMO's driver drives
         if self.plans:
             warm_up()  # compile or load the planner core now, not inside the first plan
             ad = split_driver(driver)[0] == "ad-rrt-star"
@@ -400,90 +403,123 @@ class ClosedLoop:
                 recorder.summary.planner_params = params_difference(self.planner.params)
 
     def run(self) -> None:
-        sc, rec = self.sc, self.rec
-        first_lane = self.lg.graph.nodes[self.route.lanes[0]]["index"]
-        if sc.ego.vehicle_id is None:  # ours; a vehicle of the user's demand enters as the demand says
-            self.ego.insert(self.route.edges, type_id="ego_type", depart_s=sc.ego.depart_s, depart_lane=first_lane,
-                            depart_pos_m=self.route.origin.pos_m or 0.0, depart_speed_mps=sc.ego.depart_speed_mps)
+        rec = self.rec
+        self.insert()
         try:
-            depart_s, traffic, follower = self._depart()
-            mark_t, mark_s = depart_s, self._s_route  # the last time the ego made progress on its route
-            self._say_long_lights()
-            if self.plans:
-                self._say_tight_turns()
+            t = self._wait_for_departure()
+            self.begin(t)
             clock = rec.clock
             while True:
                 clock.lap("other")
                 t = self.session.step()
                 clock.lap("sumo_step")
-                rec.tick(t)
-                obstacles = traffic.snapshot(t)
-                clock.lap("perception")
-                rec.sumo_step(t, self.session.collisions(), self.session.vehicle_count())
-                if not traffic.ego_present:
-                    self._finish_missing(follower, t, depart_s)
+                if self.step(t, self.session.collisions(), self.session.vehicle_count()):
                     break
-                if follower is None:
-                    done, speed = self._baseline_step(t), self.ego.speed_mps()
-                else:
-                    done, speed = self._ego_step(follower, obstacles, t), follower.speed_mps
-                if self._s_route > mark_s + self.p.stall_progress_m:
-                    mark_t, mark_s = t, self._s_route
-                if done:
-                    self._arrived(t, depart_s)
-                    self._drive_out(follower)
-                    break
-                if t >= sc.duration_s:
-                    rec.summary.outcome = "timeout"
-                    rec.summary.reason = f"not arrived after {sc.duration_s:g} s{self._waiting_at(obstacles, t - mark_t)}"
-                    break
-                if t - mark_t > self.p.stall_s:
-                    rec.summary.outcome = "blocked"
-                    rec.summary.reason = (f"no progress along the route for {self.p.stall_s:g} s (at "
-                                          f"{self._s_route:.0f} m of {self.ref.length_m:.0f} m, reporting "
-                                          f"{speed:.1f} m/s){self._waiting_at(obstacles, t - mark_t)}")
-                    break
+            if rec.summary.arrived and self.ego.present():
+                self._drive_out()
         finally:
-            try:
-                now = self.session.time_s()
-            except Exception:  # noqa: BLE001 - SUMO died: the error that did it is the one to report
-                now = rec.summary.sim_time_s
-            rec.finish(now)
+            self.end()
+
+    # one vehicle's life, for this loop and for a fleet (sim.fleet), which steps SUMO itself -----------
+    def insert(self) -> None:
+        """Add our own ego (a vehicle of the user's demand enters as the demand says)."""
+        if self.sc.ego.vehicle_id is None:
+            first_lane = self.lg.graph.nodes[self.route.lanes[0]]["index"]
+            self.ego.insert(self.route.edges, type_id="ego_type", depart_s=self.sc.ego.depart_s,
+                            depart_lane=first_lane, depart_pos_m=self.route.origin.pos_m or 0.0,
+                            depart_speed_mps=self.sc.ego.depart_speed_mps)
+
+    def begin(self, t: float) -> None:
+        """The ego entered the network in the step that ended at ``t``: perception starts and, for our
+        planners, control is taken from SUMO."""
+        self.depart_s, self.traffic, self.follower = self._depart(t)
+        self._mark_t, self._mark_s = self.depart_s, self._s_route  # the last time the ego made progress
+        self._say_long_lights()
+        if self.plans:
+            self._say_tight_turns()
+
+    def step(self, t: float, collisions, vehicle_count: int) -> bool:
+        """One step after SUMO's step to ``t`` (``collisions``: SUMO's reports of that step); True when
+        the run has ended (``summary.outcome`` says how: on arrival, ``hand_back`` comes next)."""
+        sc, rec, clock, follower = self.sc, self.rec, self.rec.clock, self.follower
+        rec.tick(t)
+        obstacles = self.traffic.snapshot(t)
+        clock.lap("perception")
+        rec.sumo_step(t, collisions, vehicle_count)
+        if not self.traffic.ego_present:
+            self._finish_missing(follower, t, self.depart_s)
+            return True
+        if follower is None:
+            done, speed = self._baseline_step(t), self.ego.speed_mps()
+        else:
+            done, speed = self._ego_step(follower, obstacles, t), follower.speed_mps
+        if self._s_route > self._mark_s + self.p.stall_progress_m:
+            self._mark_t, self._mark_s = t, self._s_route
+        if done:
+            self._arrived(t, self.depart_s)
+            self.hand_back()
+            return True
+        if t >= sc.duration_s:
+            rec.summary.outcome = "timeout"
+            rec.summary.reason = f"not arrived after {sc.duration_s:g} s{self._waiting_at(obstacles, t - self._mark_t)}"
+            return True
+        if t - self._mark_t > self.p.stall_s:
+            rec.summary.outcome = "blocked"
+            rec.summary.reason = (f"no progress along the route for {self.p.stall_s:g} s (at "
+                                  f"{self._s_route:.0f} m of {self.ref.length_m:.0f} m, reporting "
+                                  f"{speed:.1f} m/s){self._waiting_at(obstacles, t - self._mark_t)}")
+            return True
+        return False
+
+    def end(self) -> None:
+        """The summary's aggregates, once the run has ended (also after an error)."""
+        try:
+            now = self.session.time_s()
+        except Exception:  # noqa: BLE001 - SUMO died: the error that did it is the one to report
+            now = self.rec.summary.sim_time_s
+        self.rec.finish(now)
 
     def _front(self, cx: float, cy: float, heading_rad: float) -> tuple[float, float]:
         """The ego's front bumper centre (m) for a centre pose."""
         half = self.sc.ego.length_m / 2
         return cx + half * math.cos(heading_rad), cy + half * math.sin(heading_rad)
 
-    def _drive_out(self, follower: PathTracker | None, limit_s: float = 3.0) -> None:
-        """After arrival (its front within ``arrival_m`` of the route's end): SUMO drives the ego its last
-        metre, so that SUMO arrives it and its tripinfo is an arrival (a TraCI removal is written as
-        "vaporized"); after ``limit_s``, it is removed."""
-        try:
-            self.rec.summary.sumo_distance_m = round(self.session.traci.vehicle.getDistance(self.ego.id), 2)
-        except self.session.traci.TraCIException:
-            pass
-        if follower is not None:  # this step's pose, which may lie past the end, kept on the route
-            nx, ny, nh = follower.pose()
-            _, hint, _ = self.corridor.place(*self._front(nx, ny, nh), self.ref.length_m)
-            self.ego.write_pose(nx, ny, nh, *hint, self.session.time_s(), on_route=True)
-            self.ego.release()
+    def _drive_out(self, limit_s: float = 3.0) -> None:
+        """After ``hand_back``: SUMO drives the ego its last metre, so that SUMO arrives it and its
+        tripinfo is an arrival (a TraCI removal is written as "vaporized"); after ``limit_s``, it is
+        removed."""
         for _ in range(int(round(limit_s / self.dt))):
             self.session.step()
             if not self.ego.present():
                 return
         self.ego.remove()
 
-    def _depart(self) -> tuple[float, LiveTraffic, PathTracker | None]:
-        """Step until the ego is in the network; then perception starts and, for our planners, control
-        is taken from SUMO."""
+    def hand_back(self) -> None:
+        """On arrival (its front within ``arrival_m`` of the route's end): SUMO's odometer of the ego is
+        read, this step's pose (which may lie past the end) is written onto the route, and SUMO's own
+        driver takes the ego for its last metre."""
+        follower = self.follower
+        try:
+            self.rec.summary.sumo_distance_m = round(self.session.traci.vehicle.getDistance(self.ego.id), 2)
+        except self.session.traci.TraCIException:
+            pass
+        if follower is not None:
+            nx, ny, nh = follower.pose()
+            _, hint, _ = self.corridor.place(*self._front(nx, ny, nh), self.ref.length_m)
+            self.ego.write_pose(nx, ny, nh, *hint, self.session.time_s(), on_route=True)
+            self.ego.release()
+
+    def _wait_for_departure(self) -> float:
+        """Step until the ego is in the network; the time (s) then."""
         while True:
             t = self.session.step()
             self.rec.tick(t)
             if self.ego.departed_now():
-                break
+                return t
             if t > self.sc.duration_s:
                 raise SimulationError("the ego was never inserted")
+
+    def _depart(self, t: float) -> tuple[float, LiveTraffic, PathTracker | None]:
         self.rec.departed(t)
         traffic = LiveTraffic(self.session.traci, self.ego.id, self.sc.planner.perception_radius_m,
                               drivable=self.drivable, tls_ids=[s.tls_id for s in self.corridor.stop_lines])
