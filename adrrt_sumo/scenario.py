@@ -37,6 +37,16 @@ Format (every key but ``net``, ``ego.from`` and ``ego.to`` has a default)::
     stop_pos_m = 120.0               # ... at this position, for stop_duration_s
     stop_duration_s = 1000.0
 
+    [automated]                      # optional: a share of the traffic driven by our planner (sim.fleet)
+    share = 0.2                      # this fraction of the demand's vehicles (drawn with the seed; a flow's
+                                     # vehicles each with this probability), or: count = 5 (the first 5 to depart)
+    vtype = "passenger_av"           # optional: only vehicles of this vType
+    route_file = "background.rou.xml"  # optional: only vehicles of this route file (its name)
+    vclass = "passenger"             # only vehicles of this vehicle class (a car's turning radius)
+    max_lat_accel_mps2 = 2.5         # their limits (their size, acceleration and top speed: their vType's)
+    min_turn_radius_m = 5.0
+    # a scenario with [automated] has no [ego]: the automated vehicles are the egos
+
     [planner]
     name = "ad-rrt-star"             # or "rrt-star"
     replan_hz = 5.0
@@ -61,7 +71,7 @@ from adrrt_sumo.errors import InvalidRequest, ScenarioError
 from adrrt_sumo.planner.names import PLANNER_NAMES, driver_name
 from adrrt_sumo.planner.params import VARIANTS, params_from_table
 
-__all__ = ["EgoSpec", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "SumoInput", "Scenario", "load_scenario",
+__all__ = ["EgoSpec", "AutomatedSpec", "draw_uniform", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "SumoInput", "Scenario", "load_scenario",
            "scenario_from_dict", "parse_override"]
 
 
@@ -149,6 +159,50 @@ class ScriptedVehicle:
 
 
 @dataclass(frozen=True)
+class AutomatedSpec:
+    """The scenario's ``[automated]``: which vehicles of the demand our planner drives (``share``: that
+    fraction of the vehicles the route files name, those with the lowest draws from the seed and their
+    ids, so the automated vehicles at a smaller share are among those at a larger one, and each vehicle
+    SUMO makes from a flow with that probability; or ``count``: the first ``count`` to depart), filtered
+    by ``vtype``, ``route_file`` (a file name) and ``vclass``; and their limits."""
+
+    share: float | None = None
+    count: int | None = None
+    vtype: str | None = None
+    route_file: str | None = None
+    vclass: str = "passenger"
+    max_lat_accel_mps2: float = 2.5
+    min_turn_radius_m: float = 5.0
+
+    def __post_init__(self) -> None:
+        if (self.share is None) == (self.count is None):
+            raise ScenarioError("give share (0-1) or count, not both" if self.share is not None else
+                                "give share (0-1) or count (the first vehicles to depart)")
+        if self.share is not None and not 0.0 <= self.share <= 1.0:
+            raise ScenarioError(f"share must lie in [0, 1], got {self.share:g}")
+        _positive(self, "max_lat_accel_mps2", "min_turn_radius_m")
+
+    def chooses(self, seed: int, vehicle_id: str, departed_before: int) -> bool:
+        """Whether the vehicle ``vehicle_id`` (that passed the filters, after ``departed_before`` others
+        that did) is automated in a run with ``seed``."""
+        if self.count is not None:
+            return departed_before < self.count
+        return draw_uniform(seed, vehicle_id) < self.share
+
+
+def draw_uniform(seed: int, key: str) -> float:
+    """A number in [0, 1) fixed by ``seed`` and ``key`` (the same on every machine and Python).
+
+    >>> draw_uniform(1, "bg0") == draw_uniform(1, "bg0") != draw_uniform(2, "bg0")
+    True
+    """
+    import hashlib
+
+    digest = hashlib.sha256(f"{seed}:{key}".encode()).digest()
+    return int.from_bytes(digest[:8], "big") / 2 ** 64
+
+
+@dataclass(frozen=True)
 class PlannerSpec:
     """The scenario's ``[planner]``; ``variant`` and ``ad_rrt_star`` (the ``[planner.ad_rrt_star]`` table,
     field -> value, see ``planner/params.py``) set AD-RRT*'s parameters and are ignored by RRT*."""
@@ -210,7 +264,7 @@ class SumoInput:
 class Scenario:
     name: str
     net: str
-    ego: EgoSpec
+    ego: EgoSpec | None  # None: a fleet scenario (``automated``)
     description: str = ""
     step_length_s: float = 0.1
     duration_s: float = 150.0
@@ -222,6 +276,7 @@ class Scenario:
     sumo: SumoInput = field(default_factory=SumoInput)
     begin_s: float = 0.0
     demand_scale: float = 1.0  # SUMO's --scale on every route file (the user's demand, any background traffic)
+    automated: AutomatedSpec | None = None  # a share of the traffic driven by our planner (then no ego)
 
     def __post_init__(self) -> None:
         where = self.source or self.name
@@ -234,10 +289,13 @@ class Scenario:
                 raise ScenarioError(f"duration_s must be at most {DURATION_MAX_S:g} s, got {self.duration_s:g}")
             if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not 0 <= self.seed <= SEED_MAX:
                 raise ScenarioError(f"seed must be an integer in [0, {SEED_MAX}] (SUMO's range), got {self.seed!r}")
-            if self.ego.depart_s >= self.duration_s:
+            if (self.ego is None) == (self.automated is None):
+                raise ScenarioError("a scenario has [ego] (one vehicle driven by our planner) or [automated] (a share "
+                                    "of its demand), not " + ("both" if self.ego is not None else "neither"))
+            if self.ego is not None and self.ego.depart_s >= self.duration_s:
                 raise ScenarioError(f"ego.depart_s {self.ego.depart_s:g} is not before duration_s "
                                     f"{self.duration_s:g}")
-            if self.ego.depart_s < self.begin_s:
+            if self.ego is not None and self.ego.depart_s < self.begin_s:
                 raise ScenarioError(f"ego.depart_s {self.ego.depart_s:g} is before the simulation begins "
                                     f"({self.begin_s:g} s)")
             _positive(self, "demand_scale")
@@ -403,7 +461,7 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
 
 
 TOP_KEYS = {"name", "description", "net", "step_length_s", "duration_s", "seed", "ego", "traffic", "vehicles",
-            "planner", "sumocfg", "route_files", "additional_files", "sumo_options", "demand_scale"}
+            "planner", "sumocfg", "route_files", "additional_files", "sumo_options", "demand_scale", "automated"}
 
 
 def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
@@ -427,14 +485,22 @@ def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
         raw.setdefault("duration_s", cfg.end_s if cfg.end_s is not None else cfg.begin_s + 3600.0)
     if "net" not in raw or not isinstance(raw["net"], str):
         raise ScenarioError(f"{name}: missing key 'net' (a network name or .net.xml path) or 'sumocfg'")
-    if "ego" not in raw or not isinstance(raw["ego"], dict):
-        raise ScenarioError(f"{name}: missing table [ego]")
-    ego_table = dict(raw["ego"])
-    if ego_table.get("id") is not None:  # a vehicle of the demand: its route and departure unless given
-        ego_table.setdefault("from", "(its route)")
-        ego_table.setdefault("to", "(its route)")
-    ego = _take(ego_table, EgoSpec, f"{name}: ego", {"origin": "from", "destination": "to", "vehicle_id": "id"},
-                ("from", "to"))
+    automated = None
+    if "automated" in raw:
+        automated = _take(raw["automated"], AutomatedSpec, f"{name}: automated")
+        if "ego" in raw:
+            raise ScenarioError(f"{name}: a scenario has [ego] (one vehicle driven by our planner) or [automated] "
+                                "(a share of its demand), not both")
+    elif "ego" not in raw or not isinstance(raw["ego"], dict):
+        raise ScenarioError(f"{name}: missing table [ego] (or [automated], a share of the demand)")
+    ego = None
+    if automated is None:
+        ego_table = dict(raw["ego"])
+        if ego_table.get("id") is not None:  # a vehicle of the demand: its route and departure unless given
+            ego_table.setdefault("from", "(its route)")
+            ego_table.setdefault("to", "(its route)")
+        ego = _take(ego_table, EgoSpec, f"{name}: ego", {"origin": "from", "destination": "to", "vehicle_id": "id"},
+                    ("from", "to"))
     traffic = _take(raw.get("traffic", {}), TrafficSpec, f"{name}: traffic")
     vehicles = raw.get("vehicles", [])
     if not isinstance(vehicles, list):
@@ -463,4 +529,5 @@ def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
             scalars[key] = kind(v)
     return Scenario(name=str(raw.get("name", Path(name).stem)), net=net, ego=ego,
                     description=str(raw.get("description", "")), traffic=traffic, vehicles=scripted,
-                    planner=planner, source=name, sumo=sumo, begin_s=cfg.begin_s if cfg else 0.0, **scalars)
+                    planner=planner, source=name, sumo=sumo, begin_s=cfg.begin_s if cfg else 0.0, automated=automated,
+                    **scalars)

@@ -209,6 +209,7 @@ class Demand:
     vehicles: dict[str, DemandVehicle]
     vtypes: dict[str, dict[str, str]]
     edges: dict[str, str]
+    flows: dict[str, Path] = field(default_factory=dict)  # flow id -> its file (its vehicles are "ID.k")
 
 
 def read_demand(files) -> Demand:
@@ -219,6 +220,7 @@ def read_demand(files) -> Demand:
     edges: dict[str, str] = {}
     routes: dict[str, tuple[str, ...]] = {}
     pending: list[tuple[str, Path, float | None, str, str]] = []  # vehicles naming a route by id
+    flows: dict[str, Path] = {}
 
     def used(es, what):
         for e in es:
@@ -245,6 +247,7 @@ def read_demand(files) -> Demand:
                         elif el.get("route"):
                             pending.append((current[0], f, depart, current[2], el.get("route")))
                     elif tag == "flow":
+                        flows[el.get("id", "")] = f
                         ends = tuple(x for x in (el.get("from"), *(el.get("via") or "").split(), el.get("to")) if x)
                         used(ends, f"{f.name}: flow {el.get('id', '')!r}")
                     continue
@@ -266,7 +269,7 @@ def read_demand(files) -> Demand:
             raise ScenarioError(f"route file {f} is not valid XML: {exc}") from None
     for vid, f, depart, vtype, rid in pending:
         vehicles[vid] = DemandVehicle(vid, f, depart, vtype, routes.get(rid, ()))
-    return Demand(vehicles, vtypes, edges)
+    return Demand(vehicles, vtypes, edges, flows)
 
 
 def write_fixed_time_lights(net_path: Path, out_path: Path, max_phase_s: float = 30.0) -> int:

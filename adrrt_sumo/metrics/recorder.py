@@ -52,6 +52,11 @@ class StageClock:
         self.totals_s = dict.fromkeys(self.STAGES, 0.0)
         self._last = time.perf_counter()
 
+    def resume(self) -> None:
+        """Start timing again from now, the time since the last lap booked nowhere (a fleet's other
+        vehicles' turns)."""
+        self._last = time.perf_counter()
+
     def lap(self, stage: str) -> None:
         now = time.perf_counter()
         self.totals_s[stage] += now - self._last

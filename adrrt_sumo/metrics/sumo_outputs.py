@@ -8,7 +8,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["SsmSummary", "read_ssm", "TripInfo", "read_tripinfo"]
+__all__ = ["SsmSummary", "read_ssm", "TripInfo", "read_tripinfo", "read_all_tripinfos", "read_teleports",
+           "read_ssm_conflicts"]
 
 
 @dataclass(frozen=True)
@@ -86,3 +87,40 @@ def read_tripinfo(path: Path, vehicle_id: str) -> TripInfo | None:
     except (OSError, ET.ParseError):
         return None
     return None
+
+
+def read_all_tripinfos(path: Path) -> dict[str, TripInfo]:
+    """Every vehicle's tripinfo by id (those still driving at the end too, with ``arrived`` False), or
+    an empty dict when the file is missing or unreadable."""
+    out: dict[str, TripInfo] = {}
+    try:
+        for _, el in ET.iterparse(path):
+            if el.tag == "tripinfo":
+                vap = el.get("vaporized", "")
+                out[el.get("id", "")] = TripInfo(arrived=float(el.get("arrival", "-1")) >= 0 and not vap,
+                                                 duration_s=float(el.get("duration", "nan")),
+                                                 route_length_m=float(el.get("routeLength", "nan")),
+                                                 time_loss_s=float(el.get("timeLoss", "nan")), vaporized=vap)
+                el.clear()
+    except (OSError, ET.ParseError):
+        return {}
+    return out
+
+
+def read_teleports(path: Path) -> int | None:
+    """Teleports in all (SUMO's ``--statistic-output``), None when the file is missing or unreadable."""
+    try:
+        el = ET.parse(path).getroot().find("teleports")
+    except (OSError, ET.ParseError):
+        return None
+    return None if el is None else int(el.get("total", "0"))
+
+
+def read_ssm_conflicts(path: Path) -> list[tuple[str, str, float | None]]:
+    """(ego, foe, minimum TTC s or None) of each conflict in an SSM file holding many vehicles' devices
+    (``--device.ssm.file``); empty when the file is missing or unreadable."""
+    try:
+        root = ET.parse(path).getroot()
+    except (OSError, ET.ParseError):
+        return []
+    return [(c.get("ego", ""), c.get("foe", ""), _value(c.find("minTTC"))) for c in root.iter("conflict")]

@@ -115,16 +115,17 @@ class PreparedRun:
     scenario: Scenario
     net_path: Path
     lane_graph: LaneGraph
-    route: Route
+    route: Route | None  # None: a fleet's (each automated vehicle has its own)
     sumo_config: SumoConfig | None = None
     route_files: tuple[Path, ...] = ()  # the user's demand (the .sumocfg's, then the scenario's)
     additional_files: tuple[Path, ...] = ()
     sumo_options: tuple[tuple[str, str], ...] = ()  # the .sumocfg's and the scenario's, by name
 
 
-def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
-    """Everything that can fail on bad input, before anything is written: network, route, scripted
-    vehicles' edges, planner name."""
+def prepare_inputs(scenario: Scenario, planner: str | None = None) -> tuple[PreparedRun, object]:
+    """What every run checks before anything is written: the planner's name, the network, the user's
+    SUMO files and options, the demand's edges and the scripted vehicles. A ``PreparedRun`` without a
+    route yet, and the demand (``sumo_config.Demand``, None without route files)."""
     name = planner or scenario.planner.driver
     if name not in DRIVERS:
         raise ScenarioError(f"unknown planner {name!r}; choose from {', '.join(DRIVERS)}")
@@ -139,6 +140,20 @@ def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
     demand = read_demand(route_files) if route_files else None
     if demand is not None:
         _check_demand(demand, lane_graph, options, where)
+    for v in scenario.vehicles:
+        _check_scripted_vehicle(scenario, lane_graph, v)
+    return PreparedRun(scenario, net_path, lane_graph, None, cfg, route_files, additional,
+                       tuple(options.items())), demand
+
+
+def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
+    """Everything that can fail on bad input, before anything is written: network, route, scripted
+    vehicles' edges, planner name."""
+    if scenario.ego is None:
+        raise ScenarioError(f"{scenario.source or scenario.name} has no [ego]: a scenario with [automated] is run "
+                            "by sim.fleet.run_fleet (adrrt run does that)")
+    inputs, demand = prepare_inputs(scenario, planner)
+    lane_graph, route_files, where = inputs.lane_graph, inputs.route_files, scenario.source or scenario.name
     taken = None
     if scenario.ego.vehicle_id is not None:
         scenario, taken = _take_over(scenario, demand, route_files, where)
@@ -158,9 +173,7 @@ def prepare_run(scenario: Scenario, planner: str | None = None) -> PreparedRun:
     if taken is not None and not taken.is_trip and tuple(route.edges) != tuple(taken.edges):
         raise ScenarioError(f"{where}: vehicle {taken.id!r}'s route cannot be driven as one path on the lanes "
                             f"(it goes {' '.join(taken.edges[:6])}{' ...' if len(taken.edges) > 6 else ''})")
-    for v in scenario.vehicles:
-        _check_scripted_vehicle(scenario, lane_graph, v)
-    return PreparedRun(scenario, net_path, lane_graph, route, cfg, route_files, additional, tuple(options.items()))
+    return replace(inputs, scenario=scenario, route=route)
 
 
 def _take_over(scenario: Scenario, demand, route_files, where: str):
@@ -395,6 +408,7 @@ class ClosedLoop:
         self.depart_s: float | None = None  # set by begin()
         self.traffic: LiveTraffic | None = None
         self.follower: PathTracker | None = None  # None: SUMO's driver drives
+        self.say = log.log  # what the run says at its start (a fleet says it per vehicle at debug level)
         if self.plans:
             warm_up()  # compile or load the planner core now, not inside the first plan
             ad = split_driver(driver)[0] == "ad-rrt-star"
@@ -532,7 +546,7 @@ class ClosedLoop:
             # the ego starts on the reference at its heading there: SUMO inserts it along the lane's first
             # segment, which the reference's rounded corners may leave at an angle (41 degrees on bs3d)
             cx, cy, _ = self.ego.centre_pose()
-            s0, _ = self.ref.local_coordinates(cx, cy, s_hint=0.0, window_m=self.p.route_search_m)
+            s0, _ = self.ref.local_coordinates(cx, cy, s_hint=self._s_route, window_m=self.p.route_search_m)
             follower = PathTracker(self.ref, self.ref.pose_at(s0), self.ego.speed_mps(), TrackerParams(
                 min_turn_radius_m=e.min_turn_radius_m, max_lat_accel_mps2=e.max_lat_accel_mps2,
                 comfort_decel_mps2=e.comfort_decel_mps2), s_hint_m=s0)
@@ -556,7 +570,7 @@ class ClosedLoop:
         for light, k, duration, state in self.session.long_light_phases(tls, self.p.long_phase_s):
             by_light.setdefault(light, []).append(f"{k} ({state}) for {duration:g} s")
         for light, phases in by_light.items():
-            log.warning("traffic light %s on the route holds phase%s %s", light, "s" if len(phases) > 1 else "",
+            self.say(logging.WARNING, "traffic light %s on the route holds phase%s %s", light, "s" if len(phases) > 1 else "",
                         ", ".join(phases))
 
     def _say_tight_turns(self) -> None:
@@ -576,9 +590,9 @@ class ClosedLoop:
                 j += 1
             k = i + int(ref.curvature_per_m[i:j + 1].argmax())
             edge, _ = self.corridor.lane_at(float(ref.s_m[k]))
-            log.warning("the route turns at radius %.1f m at %.0f m (near %s), tighter than the ego's %g m: the "
-                        "ego drives it at %g m, off the lane's centre", 1.0 / ref.curvature_per_m[k], ref.s_m[k],
-                        edge, r_min, r_min)
+            self.say(logging.WARNING, "the route turns at radius %.1f m at %.0f m (near %s), tighter than the ego's "
+                     "%g m: the ego drives it at %g m, off the lane's centre", 1.0 / ref.curvature_per_m[k],
+                     ref.s_m[k], edge, r_min, r_min)
 
     def _waiting_at(self, obstacles: ObstacleSet, waited_s: float) -> str:
         """', waiting ... before traffic light X' when the next stop line ahead is close and its light says

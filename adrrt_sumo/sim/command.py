@@ -113,6 +113,8 @@ def run_command(args: argparse.Namespace) -> int:
     overrides = dict(parse_override(o) for o in (getattr(args, "set", None) or []))
     scenario = _scenario_of(args, overrides)
     planner = args.planner or scenario.planner.driver
+    if scenario.automated is not None:
+        return _run_fleet_command(args, scenario, planner)
     prepared = prepare_run(scenario, planner)  # bad input fails here, before anything is written
     seed = scenario.seed if args.seed is None else args.seed
     if not 0 <= seed <= SEED_MAX:
@@ -140,6 +142,60 @@ def run_command(args: argparse.Namespace) -> int:
         subprocess.run([sys.executable, "-m", "adrrt_sumo.sim.command", *_scenario_args(args), "--planner",
                         SUMO_DRIVER, "--seed", str(seed), "--out", str(base_out), "--force", *sets], check=False)
     return 0 if summary.outcome == "arrived" else 1  # a run with a collision has outcome "collision"
+
+
+def _run_fleet_command(args: argparse.Namespace, scenario, planner: str) -> int:
+    """``adrrt run`` of a scenario with ``[automated]``: a share of its traffic driven by ``planner``."""
+    from pathlib import Path
+
+    from adrrt_sumo.errors import ScenarioError
+    from adrrt_sumo.files import prepare_out_dir, safe_name
+    from adrrt_sumo.scenario import SEED_MAX
+    from adrrt_sumo.sim.fleet import FLEET_OUTPUTS, prepare_fleet, run_fleet
+
+    for flag, given in (("--baseline", args.baseline), ("--gui", getattr(args, "gui", False)),
+                        ("--traci", getattr(args, "traci", False)), ("--fcd-radius", getattr(args, "fcd_radius", 0.0))):
+        if given:
+            raise ScenarioError(f"{flag} is for one ego; a scenario with [automated] runs a fleet (its baseline: "
+                                "--planner sumo, the same vehicles driven by SUMO)")
+    prepared = prepare_fleet(scenario, planner)
+    seed = scenario.seed if args.seed is None else args.seed
+    if not 0 <= seed <= SEED_MAX:
+        raise ScenarioError(f"--seed must lie in [0, {SEED_MAX}] (SUMO's range), got {seed}")
+    out = Path(args.out) if args.out else Path("results") / safe_name(f"{scenario.name}-{planner}-seed{seed}")
+    if "--" in str(out.resolve()):
+        raise ScenarioError(f"--out {out}: SUMO cannot write outputs under a path that contains '--'")
+    prepare_out_dir(out, owned=FLEET_OUTPUTS, force=getattr(args, "force", False) or not args.out)
+    s = run_fleet(scenario, out, planner=planner, seed=seed, prepared=prepared)
+    _print_fleet(s, out)
+    return 0 if s.outcome == "arrived" else 1
+
+
+def _print_fleet(s, out_dir) -> None:
+    def f(v, unit=""):
+        return "-" if v is None else f"{v:g}{unit}"
+
+    def f1(v):
+        return "-" if v is None else f"{v:.1f} s"
+
+    what = f"share {s.share:g}" if s.share is not None else f"count {s.count}"
+    print(f"{s.scenario} [{s.driver}, {what}, seed {s.seed}]: {s.outcome}{' (' + s.reason + ')' if s.reason else ''}")
+    print(f"automated: {s.automated_arrived}/{s.automated} arrived ({s.max_automated_at_once} at once"
+          + (f"; {s.not_automated} left to SUMO: {s.not_automated_reasons}" if s.not_automated else "") + "), "
+          f"{_count(s.collisions, 'collision')} (SUMO saw {s.collisions_sumo}, our overlap check {s.collisions_own}), "
+          f"planning p95 {f(s.av_planning_time_p95_ms, ' ms')} (worst vehicle), driven lateral accel max "
+          f"{f(s.av_max_lat_accel_mps2, ' m/s2')}, min turn radius {f(s.av_min_turn_radius_m, ' m')}")
+    print(f"traffic: {s.vehicles_arrived}/{s.vehicles_departed} vehicles arrived, throughput "
+          f"{f(s.throughput_veh_per_h, ' veh/h')}, travel time mean {f1(s.travel_time_mean_s)} (SUMO-driven "
+          f"{f1(s.travel_time_sumo_driven_mean_s)}, automated {f1(s.travel_time_automated_mean_s)}), "
+          f"delay mean {f1(s.delay_mean_s)} (SUMO-driven {f1(s.delay_sumo_driven_mean_s)}, automated "
+          f"{f1(s.delay_automated_mean_s)}), teleports {f(s.teleports)}, SUMO collisions "
+          f"{s.traffic_collisions_sumo}, SSM conflicts {s.ssm_conflicts} ({s.ssm_conflicts_automated} with an "
+          f"automated vehicle)")
+    per = "" if s.wall_per_automated_step_ms is None else \
+        f", {s.wall_per_automated_step_ms:g} ms per automated vehicle per step"
+    print(f"{s.sim_time_s:.1f} s simulated in {s.wall_time_s:.1f} s (SUMO {s.wall_sumo_step_s:.1f} s, automated "
+          f"vehicles {s.wall_automated_s:.1f} s{per}); outputs in {out_dir}")
 
 
 def _scenario_of(args: argparse.Namespace, overrides: dict):

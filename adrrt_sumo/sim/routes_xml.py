@@ -18,20 +18,12 @@ EGO_IDM_TYPE = "ego_idm"  # the baseline's ego once inserted: our controller's I
 
 
 def write_scripted_routes(scenario: Scenario, path: Path) -> None:
-    """``ego_type`` (the ego's size and top speed) and one vType and vehicle per scripted vehicle (which
-    never changes lanes on its own), in departure order, with its stop when it has one."""
-    ego = scenario.ego
+    """``ego_type`` (the ego's size and top speed; none in a fleet scenario) and one vType and vehicle per
+    scripted vehicle (which never changes lanes on its own), in departure order, with its stop when it
+    has one."""
     root = ET.Element("routes")
-    ET.SubElement(root, "vType", id="ego_type", vClass="passenger", length=f"{ego.length_m:g}",
-                  width=f"{ego.width_m:g}", maxSpeed=f"{ego.max_speed_mps:g}", color="1,0,0")
-    # SUMO's driver (the baseline) follows with the same IDM as our controller, a fair comparison: the ego
-    # takes this type once it is in (SUMO's IDM refuses some insertions at speed that its default allows)
-    idm = IDM(max_accel_mps2=ego.max_accel_mps2, comfort_decel_mps2=ego.comfort_decel_mps2)
-    ET.SubElement(root, "vType", id=EGO_IDM_TYPE, vClass="passenger", length=f"{ego.length_m:g}",
-                  width=f"{ego.width_m:g}", maxSpeed=f"{ego.max_speed_mps:g}", color="1,0,0",
-                  carFollowModel="IDM", accel=f"{idm.max_accel_mps2:g}", decel=f"{idm.comfort_decel_mps2:g}",
-                  emergencyDecel=f"{idm.max_decel_mps2:g}", minGap=f"{idm.min_gap_m:g}",
-                  tau=f"{idm.time_headway_s:g}", delta=f"{idm.delta:g}", speedFactor="1", sigma="0")
+    if scenario.ego is not None:
+        _ego_types(root, scenario.ego)
     for v in scenario.vehicles:
         ET.SubElement(root, "vType", id=f"scripted_{v.id}", vClass="passenger", color="0,0,1",
                       maxSpeed=f"{v.max_speed_mps:g}", **SCRIPTED_LC)
@@ -45,3 +37,16 @@ def write_scripted_routes(scenario: Scenario, path: Path) -> None:
                           duration=f"{v.stop_duration_s:g}")
     ET.indent(root, space="    ")
     ET.ElementTree(root).write(path, encoding="UTF-8", xml_declaration=True)
+
+
+def _ego_types(root: ET.Element, ego) -> None:
+    ET.SubElement(root, "vType", id="ego_type", vClass="passenger", length=f"{ego.length_m:g}",
+                  width=f"{ego.width_m:g}", maxSpeed=f"{ego.max_speed_mps:g}", color="1,0,0")
+    # SUMO's driver (the baseline) follows with the same IDM as our controller, a fair comparison: the ego
+    # takes this type once it is in (SUMO's IDM refuses some insertions at speed that its default allows)
+    idm = IDM(max_accel_mps2=ego.max_accel_mps2, comfort_decel_mps2=ego.comfort_decel_mps2)
+    ET.SubElement(root, "vType", id=EGO_IDM_TYPE, vClass="passenger", length=f"{ego.length_m:g}",
+                  width=f"{ego.width_m:g}", maxSpeed=f"{ego.max_speed_mps:g}", color="1,0,0",
+                  carFollowModel="IDM", accel=f"{idm.max_accel_mps2:g}", decel=f"{idm.comfort_decel_mps2:g}",
+                  emergencyDecel=f"{idm.max_decel_mps2:g}", minGap=f"{idm.min_gap_m:g}",
+                  tau=f"{idm.time_headway_s:g}", delta=f"{idm.delta:g}", speedFactor="1", sigma="0")

@@ -35,12 +35,13 @@ class SumoSession:
                  fcd_path: Path | None = None, fcd_vehicles: tuple[str, ...] = (), fcd_radius_m: float = 0.0,
                  lateral_resolution_m: float | None = 0.8, end_s: float | None = None,
                  config_path: Path | None = None, additional_files: list[Path] = (), extra_args: list[str] = (),
-                 outputs_dir: Path | None = None, ssm_vehicles: tuple[str, ...] = (), demand_scale: float = 1.0,
+                 outputs_dir: Path | None = None, ssm_vehicles: tuple[str, ...] | str = (), demand_scale: float = 1.0,
                  interface: str = "libsumo") -> None:
         """Without ``config_path``: our own scenario, with the loop's defaults for all traffic (no
         teleports, no warnings, actions every step). With it: the user's ``.sumocfg`` as SUMO reads it,
         ``extra_args`` (``sumo_config.loop_options``) after it. ``outputs_dir``: SUMO's tripinfo,
-        collision and statistics outputs there, and the SSM device on ``ssm_vehicles``."""
+        collision and statistics outputs there, and the SSM device on ``ssm_vehicles`` (``"all"``: on
+        every vehicle)."""
         if interface not in ("libsumo", "traci", "gui"):
             raise ValueError(f"interface {interface!r}")
         self.interface = interface
@@ -74,8 +75,9 @@ class SumoSession:
                           "--collision-output", str(outputs_dir / "collisions.xml"),
                           "--statistic-output", str(outputs_dir / "statistics.xml")]
             if ssm_vehicles:
-                self.args += ["--device.ssm.explicit", ",".join(ssm_vehicles),
-                              "--device.ssm.file", str(outputs_dir / "ssm.xml"),
+                self.args += ["--device.ssm.probability", "1", "--device.ssm.deterministic", "true"] \
+                    if ssm_vehicles == "all" else ["--device.ssm.explicit", ",".join(ssm_vehicles)]
+                self.args += ["--device.ssm.file", str(outputs_dir / "ssm.xml"),
                               "--device.ssm.measures", "TTC DRAC PET SGAP TGAP",
                               "--device.ssm.thresholds", f"{SSM_TTC_S:g} 3.0 2.0 100 10",
                               "--device.ssm.range", "100"]

@@ -1,0 +1,277 @@
+"""Many automated vehicles in one SUMO run: a share of the demand driven by our planner, the rest by SUMO.
+
+Each step, after SUMO's step::
+
+    SUMO's collisions (whole traffic)  ->  departures: each vehicle the scenario's ``[automated]`` chooses
+    gets its own A* route and its own ``ClosedLoop`` (perception, replanning, write-back, recorder)
+    ->  every automated vehicle's step, in departure order, each seeing the others as SUMO has them
+
+No coordinator: each plan is its own. With ``driver="sumo"`` the same vehicles are chosen and SUMO drives
+them (the control group), measured the same way. The run ends when the demand is done or at
+``duration_s``; then SUMO's tripinfo, SSM (a device on every vehicle) and statistics give the traffic's
+metrics (``metrics.fleet``).
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+from dataclasses import replace
+from pathlib import Path
+
+from adrrt_sumo.errors import AdrrtError, RouteError, ScenarioError
+from adrrt_sumo.files import write_text_atomic
+from adrrt_sumo.metrics.fleet import FleetSummary, PairCollisions, fleet_metrics
+from adrrt_sumo.metrics.recorder import RunRecorder
+from adrrt_sumo.metrics.summary import RunSummary
+from adrrt_sumo.route.route import plan_route
+from adrrt_sumo.route.snapping import parse_place
+from adrrt_sumo.scenario import EgoSpec, Scenario
+from adrrt_sumo.sim.closed_loop import ClosedLoop, PreparedRun, _user_sumo_args, prepare_inputs
+from adrrt_sumo.sim.routes_xml import write_scripted_routes
+from adrrt_sumo.sim.session import SumoSession
+from adrrt_sumo.sim.traffic import generate_background_traffic
+
+__all__ = ["run_fleet", "prepare_fleet", "FleetLoop", "FLEET_OUTPUTS"]
+
+log = logging.getLogger(__name__)
+
+FLEET_OUTPUTS = ("summary.json", "vehicles.csv", "trajectories.csv", "scripted.rou.xml", "background.rou.xml",
+                 "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
+                 "statistics.xml")
+SEED_STRIDE = 10007  # an automated vehicle's planner seed: run seed x this + its departure rank
+
+
+def prepare_fleet(scenario: Scenario, planner: str | None = None) -> PreparedRun:
+    """What can fail on bad input, before anything is written (as ``closed_loop.prepare_run``)."""
+    if scenario.automated is None:
+        raise ScenarioError(f"{scenario.source or scenario.name} has no [automated] table")
+    prepared, demand = prepare_inputs(scenario, planner)
+    a = scenario.automated
+    if a.route_file is not None:
+        names = {Path(p).name for p in prepared.route_files}
+        generated = {"background.rou.xml"} if scenario.traffic.density_veh_per_h_per_km > 0 else set()
+        if a.route_file not in names | generated:
+            raise ScenarioError(f"{scenario.source or scenario.name}: automated.route_file {a.route_file!r} is not one "
+                                f"of the scenario's route files ({', '.join(sorted(names | generated)) or 'none'})")
+    return prepared
+
+
+def run_fleet(scenario: Scenario, out_dir: Path, *, planner: str | None = None, seed: int | None = None,
+              prepared: PreparedRun | None = None) -> FleetSummary:
+    """Run a fleet scenario into ``out_dir``: ``summary.json`` (the fleet's and the traffic's metrics),
+    ``vehicles.csv`` (one row per automated vehicle), ``trajectories.csv`` (their poses as written) and
+    SUMO's outputs. A SUMO error mid-run ends it with outcome ``error``."""
+    prepared = prepared or prepare_fleet(scenario, planner)
+    driver = planner or scenario.planner.driver
+    seed = scenario.seed if seed is None else seed
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    a = scenario.automated
+    summary = FleetSummary(scenario=scenario.name, driver=driver, seed=seed, share=a.share, count=a.count)
+    t_wall = time.perf_counter()
+    loop = None
+    try:
+        routes = []
+        if scenario.vehicles:
+            routes.append(out_dir / "scripted.rou.xml")
+            write_scripted_routes(scenario, routes[-1])
+        bg = generate_background_traffic(prepared.net_path, out_dir, seed=seed,
+                                         density_veh_per_h_per_km=scenario.traffic.density_veh_per_h_per_km,
+                                         end_s=scenario.traffic.end_s)
+        if bg is not None:
+            routes.append(bg)
+        files = {str(p): Path(p).name for p in [*prepared.route_files, *routes]}
+        with SumoSession(prepared.net_path, route_files=[*prepared.route_files, *routes],
+                         step_length_s=scenario.step_length_s, seed=seed, end_s=scenario.duration_s + 1,
+                         outputs_dir=out_dir, ssm_vehicles="all", demand_scale=scenario.demand_scale,
+                         **_user_sumo_args(prepared, out_dir, "libsumo")) as session:
+            loop = FleetLoop(session, prepared, driver, seed, summary, files)
+            loop.run()
+    except (AdrrtError, OSError) as exc:
+        summary.outcome, summary.reason = "error", str(exc)
+    except Exception as exc:  # libsumo raises its own types; the run must still report
+        summary.outcome, summary.reason = "error", f"{type(exc).__name__}: {exc}"
+        if os.environ.get("ADRRT_DEBUG"):
+            raise
+    summary.wall_time_s = round(time.perf_counter() - t_wall, 3)
+    agents = loop.finished if loop is not None else []
+    fleet_metrics(summary, out_dir, agents, loop.collisions if loop is not None else PairCollisions(),
+                  loop.chosen if loop is not None else set())
+    _write_outputs(out_dir, summary, agents)
+    return summary
+
+
+def _write_outputs(out_dir: Path, summary: FleetSummary, agents: list[ClosedLoop]) -> None:
+    import json
+
+    import pandas as pd
+
+    write_text_atomic(out_dir / "summary.json", json.dumps(summary.to_dict(), indent=2) + "\n")
+    pd.DataFrame(summary.vehicles).to_csv(out_dir / "vehicles.csv", index=False)
+    rows = [{"vehicle": agent.ego.id, **row} for agent in agents for row in agent.rec.rows]
+    table = pd.DataFrame(rows)
+    if "lane_index" in table:
+        table["lane_index"] = table["lane_index"].astype("Int64")
+    table.to_csv(out_dir / "trajectories.csv", index=False)
+
+
+class FleetLoop:
+    """Steps SUMO; takes over each vehicle the scenario chooses at its departure and steps its
+    ``ClosedLoop`` until it arrives or its run ends. ``files``: route file path -> its name (for the
+    ``route_file`` filter)."""
+
+    def __init__(self, session: SumoSession, prepared: PreparedRun, driver: str, seed: int, summary: FleetSummary,
+                 files: dict[str, str]) -> None:
+        self.session, self.prepared, self.driver, self.seed, self.summary = session, prepared, driver, seed, summary
+        self.sc = prepared.scenario
+        self.spec = self.sc.automated
+        self.active: list[ClosedLoop] = []
+        self.finished: list[ClosedLoop] = []
+        self.chosen: set[str] = set()  # automated (or, with SUMO's driver, the control group)
+        self.not_taken: dict[str, str] = {}  # chosen but left to SUMO: why
+        self.collisions = PairCollisions()
+        self._passed = 0  # departed vehicles that passed the filters
+        self._routes: dict[tuple[str, str], object] = {}
+        self._origin_file, self._drawn = self._read_demand(files)
+
+    def _read_demand(self, files: dict[str, str]) -> tuple[dict[str, str], frozenset[str] | None]:
+        """(vehicle id or "flow:ID" -> its file's name; with ``share``, the automated vehicles among those
+        the route files name: the ``round(share x n)`` of the n that pass the filters with the lowest
+        draws, so that the share is exact and a smaller share's vehicles are among a larger one's.
+        Vehicles the files do not name one by one (flows, ``--scale`` copies) are drawn one by one.)"""
+        from adrrt_sumo.scenario import draw_uniform
+        from adrrt_sumo.sumo_config import read_demand
+
+        demand = read_demand([Path(p) for p in files])
+        origin = {vid: Path(v.file).name for vid, v in demand.vehicles.items()}
+        origin.update({f"flow:{fid}": Path(f).name for fid, f in demand.flows.items()})
+        spec = self.spec
+        if spec.share is None:
+            return origin, None
+        eligible = sorted(vid for vid, v in demand.vehicles.items()
+                          if demand.vtypes.get(v.type_id, {}).get("vClass", "passenger") == spec.vclass
+                          and (spec.vtype is None or v.type_id == spec.vtype)
+                          and (spec.route_file is None or origin[vid] == spec.route_file))
+        eligible.sort(key=lambda vid: draw_uniform(self.seed, vid))
+        self.summary.eligible_listed = len(eligible)
+        return origin, frozenset(eligible[:round(spec.share * len(eligible))])
+
+    def _file_of(self, vid: str) -> str | None:
+        if vid in self._origin_file:
+            return self._origin_file[vid]
+        flow = vid.rsplit(".", 1)[0]
+        return self._origin_file.get(f"flow:{flow}")
+
+    def run(self) -> None:
+        traci, s = self.session.traci, self.summary
+        wall = {"sumo": 0.0, "automated": 0.0}
+        steps = 0
+        try:
+            while True:
+                t0 = time.perf_counter()
+                t = self.session.step()
+                collisions = self.session.collisions()
+                count = self.session.vehicle_count()
+                self.collisions.record(t, collisions)
+                departed = traci.simulation.getDepartedIDList()
+                t1 = time.perf_counter()
+                wall["sumo"] += t1 - t0
+                for vid in departed:
+                    self._consider(vid, t)
+                for agent in list(self.active):
+                    agent.rec.clock.resume()
+                    try:
+                        ended = agent.step(t, collisions, count)
+                    except AdrrtError as exc:  # this vehicle's run fails; SUMO drives it on
+                        agent.rec.summary.outcome, agent.rec.summary.reason = "error", str(exc)
+                        ended = True
+                        try:
+                            agent.ego.release()
+                        except traci.TraCIException:
+                            pass
+                    if ended:
+                        agent.end()
+                        self.active.remove(agent)
+                        self.finished.append(agent)
+                s.automated_steps += len(self.active)
+                wall["automated"] += time.perf_counter() - t1
+                steps += 1
+                s.max_automated_at_once = max(s.max_automated_at_once, len(self.active))
+                if traci.simulation.getMinExpectedNumber() == 0 or t >= self.sc.duration_s:
+                    s.sim_time_s = round(t, 3)
+                    break
+        finally:
+            for agent in self.active:  # still driving when the run ended (an error, or the time limit)
+                if agent.rec.summary.outcome == "error" and not agent.rec.summary.reason:
+                    agent.rec.summary.reason = "still driving when the run ended"
+                agent.end()
+                self.finished.append(agent)
+            self.active = []
+            s.steps = steps
+            s.wall_sumo_step_s = round(wall["sumo"], 3)
+            s.wall_automated_s = round(wall["automated"], 3)
+            s.not_automated = len(self.not_taken)
+            s.eligible_departed = self._passed
+            s.not_automated_reasons = "; ".join(f"{v}: {r}" for v, r in list(self.not_taken.items())[:5])
+
+    def _consider(self, vid: str, t: float) -> None:
+        """A vehicle that departed this step: automated when it passes the filters and the draw."""
+        traci, spec = self.session.traci, self.spec
+        v = traci.vehicle
+        if v.getVehicleClass(vid) != spec.vclass:
+            return
+        if spec.vtype is not None and v.getTypeID(vid) != spec.vtype:
+            return
+        if spec.route_file is not None and self._file_of(vid) != spec.route_file:
+            return
+        rank = self._passed
+        self._passed += 1
+        listed = self._drawn is not None and vid in self._origin_file
+        if not (vid in self._drawn if listed else spec.chooses(self.seed, vid, rank)):
+            return
+        self.chosen.add(vid)
+        try:
+            agent = self._agent(vid, t, rank)
+        except (RouteError, ScenarioError) as exc:
+            self.not_taken[vid] = exc.message if hasattr(exc, "message") else str(exc)
+            log.info("%s stays with SUMO's driver: %s", vid, self.not_taken[vid])
+            return
+        agent.begin(t)
+        self.active.append(agent)
+
+    def _agent(self, vid: str, t: float, rank: int) -> ClosedLoop:
+        """The closed loop of vehicle ``vid``: its own A* route from where it is to its route's last
+        edge, its vType's size, acceleration, deceleration and top speed, the scenario's limits."""
+        v = self.session.traci.vehicle
+        origin, destination = v.getRoadID(vid), v.getRoute(vid)[-1]
+        key = (origin, destination)
+        if key not in self._routes:
+            try:
+                self._routes[key] = plan_route(self.prepared.lane_graph, parse_place(origin), parse_place(destination))
+            except AdrrtError as exc:
+                self._routes[key] = exc
+        route = self._routes[key]
+        if isinstance(route, Exception):
+            raise RouteError(f"no route for it from {origin} to {destination}: {route}")
+        spec = self.spec
+        top = v.getMaxSpeed(vid)
+        ego = EgoSpec(origin, destination, depart_s=t, depart_speed_mps=min(v.getSpeed(vid), top),
+                      length_m=v.getLength(vid), width_m=v.getWidth(vid), max_speed_mps=top,
+                      max_accel_mps2=v.getAccel(vid), comfort_decel_mps2=v.getDecel(vid),
+                      max_lat_accel_mps2=spec.max_lat_accel_mps2, min_turn_radius_m=spec.min_turn_radius_m,
+                      vehicle_id=vid)
+        scenario = replace(self.sc, ego=ego, automated=None)
+        prepared = replace(self.prepared, scenario=scenario, route=route)
+        summary = RunSummary(scenario=self.sc.name, driver=self.driver, seed=self.seed * SEED_STRIDE + rank,
+                             route_length_m=route.reference_path.length_m,
+                             turns_on_route=sum(1 for tt in route.turns if tt.kind != "straight"))
+        recorder = RunRecorder(summary, vid, self.sc.step_length_s)
+        agent = ClosedLoop(self.session, prepared, self.driver, summary.seed, recorder)
+        agent._s_route = v.getLanePosition(vid)  # where on its first edge it entered
+        agent.say = lambda level, msg, *args: log.debug(f"{vid}: {msg}", *args)  # the summary counts them
+        if tuple(v.getRoute(vid)) != tuple(route.edges):  # SUMO's route made ours, so that others see where it goes
+            v.setRoute(vid, list(route.edges))
+        return agent
+
