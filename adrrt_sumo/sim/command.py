@@ -180,7 +180,8 @@ def _print_fleet(s, out_dir) -> None:
 
     what = f"share {s.share:g}" if s.share is not None else f"count {s.count}"
     print(f"{s.scenario} [{s.driver}, {what}, seed {s.seed}]: {s.outcome}{' (' + s.reason + ')' if s.reason else ''}")
-    print(f"automated: {s.automated_arrived}/{s.automated} arrived ({s.max_automated_at_once} at once"
+    group = "chosen (SUMO drives them, the control group)" if s.driver == "sumo" else "automated"
+    print(f"{group}: {s.automated_arrived}/{s.automated} arrived ({s.max_automated_at_once} at once"
           + (f"; {s.not_automated} left to SUMO: {s.not_automated_reasons}" if s.not_automated else "") + "), "
           f"{_count(s.collisions, 'collision')} (SUMO saw {s.collisions_sumo}, our overlap check {s.collisions_own}), "
           f"planning p95 {f(s.av_planning_time_p95_ms, ' ms')} (worst vehicle), driven lateral accel max "

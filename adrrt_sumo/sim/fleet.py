@@ -33,7 +33,7 @@ from adrrt_sumo.sim.routes_xml import write_scripted_routes
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.sim.traffic import generate_background_traffic
 
-__all__ = ["run_fleet", "prepare_fleet", "FleetLoop", "FLEET_OUTPUTS"]
+__all__ = ["run_fleet", "prepare_fleet", "FleetLoop", "FLEET_OUTPUTS", "choose_listed"]
 
 log = logging.getLogger(__name__)
 
@@ -117,6 +117,26 @@ def _write_outputs(out_dir: Path, summary: FleetSummary, agents: list[ClosedLoop
     table.to_csv(out_dir / "trajectories.csv", index=False)
 
 
+def choose_listed(demand, spec, seed: int) -> tuple[dict[str, str], tuple[frozenset[str], list[str]] | None]:
+    """(vehicle id or "flow:ID" -> its file's name; with ``spec.share``: (the automated vehicles among
+    those the route files name, the ones eligible), else None). The automated ones are the
+    ``round(share x n)`` of the n eligible (their vType's vClass, vType and file pass the filters) with the
+    lowest draws, so the share is exact and a smaller share's vehicles are among a larger one's.
+    Vehicles the files do not name one by one (flows, ``--scale`` copies) are drawn one by one."""
+    from adrrt_sumo.scenario import draw_uniform
+
+    origin = {vid: Path(v.file).name for vid, v in demand.vehicles.items()}
+    origin.update({f"flow:{fid}": Path(f).name for fid, f in demand.flows.items()})
+    if spec.share is None:
+        return origin, None
+    eligible = sorted(vid for vid, v in demand.vehicles.items()
+                      if demand.vtypes.get(v.type_id, {}).get("vClass", "passenger") == spec.vclass
+                      and (spec.vtype is None or v.type_id == spec.vtype)
+                      and (spec.route_file is None or origin[vid] == spec.route_file))
+    eligible.sort(key=lambda vid: draw_uniform(seed, vid))
+    return origin, (frozenset(eligible[:round(spec.share * len(eligible))]), eligible)
+
+
 class FleetLoop:
     """Steps SUMO; takes over each vehicle the scenario chooses at its departure and steps its
     ``ClosedLoop`` until it arrives or its run ends. ``files``: route file path -> its name (for the
@@ -134,29 +154,12 @@ class FleetLoop:
         self.collisions = PairCollisions()
         self._passed = 0  # departed vehicles that passed the filters
         self._routes: dict[tuple[str, str], object] = {}
-        self._origin_file, self._drawn = self._read_demand(files)
-
-    def _read_demand(self, files: dict[str, str]) -> tuple[dict[str, str], frozenset[str] | None]:
-        """(vehicle id or "flow:ID" -> its file's name; with ``share``, the automated vehicles among those
-        the route files name: the ``round(share x n)`` of the n that pass the filters with the lowest
-        draws, so that the share is exact and a smaller share's vehicles are among a larger one's.
-        Vehicles the files do not name one by one (flows, ``--scale`` copies) are drawn one by one.)"""
-        from adrrt_sumo.scenario import draw_uniform
         from adrrt_sumo.sumo_config import read_demand
 
-        demand = read_demand([Path(p) for p in files])
-        origin = {vid: Path(v.file).name for vid, v in demand.vehicles.items()}
-        origin.update({f"flow:{fid}": Path(f).name for fid, f in demand.flows.items()})
-        spec = self.spec
-        if spec.share is None:
-            return origin, None
-        eligible = sorted(vid for vid, v in demand.vehicles.items()
-                          if demand.vtypes.get(v.type_id, {}).get("vClass", "passenger") == spec.vclass
-                          and (spec.vtype is None or v.type_id == spec.vtype)
-                          and (spec.route_file is None or origin[vid] == spec.route_file))
-        eligible.sort(key=lambda vid: draw_uniform(self.seed, vid))
-        self.summary.eligible_listed = len(eligible)
-        return origin, frozenset(eligible[:round(spec.share * len(eligible))])
+        self._origin_file, self._drawn = choose_listed(read_demand([Path(p) for p in files]), self.spec, seed)
+        if self._drawn is not None:
+            summary.eligible_listed = len(self._drawn[1])
+            self._drawn = self._drawn[0]
 
     def _file_of(self, vid: str) -> str | None:
         if vid in self._origin_file:
