@@ -217,12 +217,18 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
             cluster.close()
     if args.dry_run:
         part = f", shard {shard[0]}/{shard[1]}" if shard else ""
-        print(f"{spec.name}: {len(runs)} runs{part} ({len(spec.scenarios)} scenario(s) x "
-              f"{len(spec.densities_veh_per_h_per_km)} densities x {len(spec.seeds)} seeds x {len(spec.planners)} "
-              f"planners)")
+        axes = [f"{len(spec.scenarios)} scenario(s)", f"{len(spec.densities_veh_per_h_per_km)} densities"]
+        axes += [f"{len(spec.scales)} scales"] if spec.scales != (None,) else []
+        axes += [f"{len(spec.shares)} shares"] if spec.shares != (None,) else []
+        print(f"{spec.name}: {len(runs)} runs{part} ({' x '.join(axes)} x {len(spec.seeds)} seeds x "
+              f"{len(spec.planners)} planners)")
+
+        def axis(name, value):
+            return "" if value is None else f" {name}={value:g}"
+
         for r in runs:
-            print(f"{r.run_id}  scenario={r.scenario_name} density={r.density_veh_per_h_per_km:g} seed={r.seed} "
-                  f"planner={r.planner}")
+            print(f"{r.run_id}  scenario={r.scenario_name}{axis('density', r.density_veh_per_h_per_km)}"
+                  f"{axis('scale', r.demand_scale)}{axis('share', r.share)} seed={r.seed} planner={r.planner}")
         return 0
     if args.workers is not None and args.workers < 1:
         raise AdrrtError(f"--workers must be >= 1, got {args.workers}")

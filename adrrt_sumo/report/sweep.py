@@ -157,12 +157,29 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
 
 def write_report(results_dir: str | os.PathLike[str], out_dir: str | os.PathLike[str]) -> Path:
     """Tables (CSV and markdown) and plots for a sweep folder; returns the markdown report's path."""
+    from adrrt_sumo.report.penetration import penetration_plots, penetration_table
+
     df = load_results(results_dir)
     out = prepare_out_dir(out_dir)
-    table = summary_table(df)
-    table.to_csv(out / "summary.csv", index=False)
+    is_fleet = df["kind"].eq("fleet") if "kind" in df else pd.Series(False, index=df.index)
+    if "share" in df:  # a failed fleet run has no kind: its share says it
+        is_fleet |= df["share"].notna()
+    fleet, single = df[is_fleet], df[~is_fleet]
     df.to_csv(out / "runs.csv", index=False)
-    plots = _plots(df, out)
+    sections, plots = [], []
+    if len(single):
+        table = summary_table(single)
+        table.to_csv(out / "summary.csv", index=False)
+        plots += _plots(single, out)
+        sections += ["## Summary per scenario, planner and density", "", markdown_table(table), ""]
+    if len(fleet):
+        table = penetration_table(fleet)
+        table.to_csv(out / "penetration.csv", index=False)
+        plots += penetration_plots(fleet, out)
+        sections += ["## Traffic against the share of automated vehicles", "",
+                     "Per scenario, planner and share: mean over seeds with its 95 % interval (Student's t); "
+                     "`sumo` drives the same vehicles with SUMO's own driver. Delay is tripinfo's timeLoss.", "",
+                     markdown_table(table), ""]
     manifest = Path(results_dir) / "sweep.json"
     definition = json.loads(manifest.read_text()).get("definition", {}) if manifest.exists() else {}
     versions = sorted(set(df["versions"].dropna())) if "versions" in df else []
@@ -171,8 +188,7 @@ def write_report(results_dir: str | os.PathLike[str], out_dir: str | os.PathLike
              f"Results: `{results_dir}` ({len(df)} runs, {int((df.status != 'ok').sum())} failed). "
              f"Hosts: {', '.join(hosts)}. Report made on {platform.node()} ({platform.platform()}).", "",
              f"Software: {'; '.join(versions)}", "", "## Sweep definition", "", "```json",
-             json.dumps(definition, indent=1, default=str), "```", "", "## Summary per scenario, planner and density",
-             "", markdown_table(table), ""]
+             json.dumps(definition, indent=1, default=str), "```", "", *sections]
     failed = df[df.status != "ok"]
     if len(failed):
         lines += ["## Failed runs", ""] + [f"- {r.run_id}: {r.failure}" for r in failed.itertuples()] + [""]

@@ -217,6 +217,8 @@ def _run_argv(job: RunJob, files_argv: list[str], run_dir: Path) -> list[str]:
         argv += ["--set", f"traffic.density_veh_per_h_per_km={run.density_veh_per_h_per_km!r}"]
     if run.demand_scale is not None:
         argv += ["--set", f"demand_scale={run.demand_scale!r}"]
+    if run.share is not None:
+        argv += ["--set", f"automated.share={run.share!r}"]
     for key, value in run.overrides:
         argv += ["--set", f"{key}={json.dumps(value)}"]
     return argv + files_argv[1:]  # the shipped files last: they replace what the scenario names
@@ -268,7 +270,11 @@ def execute_job(job: RunJob) -> dict[str, Any]:
         else:
             summary = json.loads(summary_path.read_text())
             summary.pop("collision_events", None)
+            summary.pop("vehicles", None)  # a fleet's per-vehicle rows stay in its vehicles.csv
             summary.pop("seed", None)
+            share = summary.pop("share", None)
+            if row.get("share") is None and share is not None:  # a fleet scenario run at its own share
+                row["share"] = share
             row.update({k: v for k, v in summary.items() if k not in row})
             row["status"] = "failed" if summary.get("outcome") == "error" else "ok"
             row["failure"] = summary.get("reason", "") if row["status"] == "failed" else ""

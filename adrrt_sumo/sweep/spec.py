@@ -6,6 +6,7 @@ Format::
     scenarios = ["../scenarios/grid_three_turns.toml"]   # relative to the sweep file
     densities_veh_per_h_per_km = [10.0, 40.0]              # overrides each scenario's traffic density
     scales = [0.5, 1.0]                                    # or (and) SUMO's --scale on the user's demand
+    shares = [0.0, 0.05, 0.2, 0.5]                         # scenarios with [automated]: its share
     seeds = 5                                              # seeds 1..5 (or a list: [1, 7, 9])
     planners = ["ad-rrt-star", "rrt-star", "sumo"]         # "sumo": SUMO's own driver (the baseline)
     timeout_s = 600.0                                      # per run
@@ -14,10 +15,10 @@ Format::
     duration_s = 200.0
     "planner.lookahead_m" = 30.0
 
-The matrix is the product scenarios x densities x scales x seeds x planners, in that nesting order; each
+The matrix is the product scenarios x densities x scales x shares x seeds x planners, in that nesting order; each
 run's id is a hash of its parameters, so a changed parameter is a different run. A sweep over scenarios
 with their own demand (a ``sumocfg`` or ``route_files``) names ``scales`` and may leave out the densities
-(each scenario then keeps its own background traffic, usually none).
+(each scenario then keeps its own background traffic, usually none); so may one over ``shares``.
 """
 
 from __future__ import annotations
@@ -57,11 +58,12 @@ class RunSpec:
     planner: str
     overrides: tuple[tuple[str, Any], ...]
     demand_scale: float | None = None  # None: the scenario's own
+    share: float | None = None  # None: the scenario's own (or a scenario without [automated])
 
     @property
     def params(self) -> dict[str, Any]:
         return {"scenario": self.scenario_name, "density_veh_per_h_per_km": self.density_veh_per_h_per_km,
-                "demand_scale": self.demand_scale, "seed": self.seed, "planner": self.planner,
+                "demand_scale": self.demand_scale, "share": self.share, "seed": self.seed, "planner": self.planner,
                 "overrides": dict(self.overrides)}
 
 
@@ -77,6 +79,7 @@ class SweepSpec:
     source: str = ""
     raw: dict = field(default_factory=dict, compare=False, repr=False)
     scales: tuple[float | None, ...] = (None,)
+    shares: tuple[float | None, ...] = (None,)
 
     def runs(self) -> list[RunSpec]:
         """The run matrix, deterministic: scenarios x densities x seeds x planners."""
@@ -88,19 +91,26 @@ class SweepSpec:
             content = _file_digest(path)
             for density in self.densities_veh_per_h_per_km:
                 for scale in self.scales:
-                    for seed in self.seeds:
-                        for planner in self.planners:
-                            # the scenario file's content, not its name or path: an edited file gets new ids
-                            params = {"scenario": name, "scenario_sha256": content, "density": density, "seed": seed,
-                                      "planner": planner, "overrides": [list(kv) for kv in self.overrides]}
-                            if scale is not None:  # (absent from the ids of density sweeps, which stay as they were)
-                                params["scale"] = scale
-                            digest = hashlib.sha256(json.dumps(params, sort_keys=True).encode()).hexdigest()[:12]
-                            axis = (f"-d{density:g}" if density is not None else "") + \
-                                (f"-x{scale:g}" if scale is not None else "")
-                            run_id = safe_name(f"{name}{axis}-s{seed}-{planner}-{digest}")
-                            out.append(RunSpec(run_id, path, name, density, seed, planner, self.overrides, scale))
+                    for share in self.shares:
+                        for seed in self.seeds:
+                            for planner in self.planners:
+                                out.append(self._run(path, name, content, density, scale, share, seed, planner))
         return out
+
+
+    def _run(self, path, name, content, density, scale, share, seed, planner) -> RunSpec:
+        # the scenario file's content, not its name or path: an edited file gets new ids
+        params = {"scenario": name, "scenario_sha256": content, "density": density, "seed": seed,
+                  "planner": planner, "overrides": [list(kv) for kv in self.overrides]}
+        if scale is not None:  # (absent from the ids of density sweeps, which stay as they were)
+            params["scale"] = scale
+        if share is not None:
+            params["share"] = share
+        digest = hashlib.sha256(json.dumps(params, sort_keys=True).encode()).hexdigest()[:12]
+        axis = (f"-d{density:g}" if density is not None else "") + (f"-x{scale:g}" if scale is not None else "") + \
+            (f"-p{share:g}" if share is not None else "")
+        run_id = safe_name(f"{name}{axis}-s{seed}-{planner}-{digest}")
+        return RunSpec(run_id, path, name, density, seed, planner, self.overrides, scale, share)
 
 
 def _file_digest(path: str | os.PathLike[str]) -> str:
@@ -129,7 +139,7 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
         raise SweepError(f"sweep file not found: {name}") from None
     except tomllib.TOMLDecodeError as exc:
         raise SweepError(f"{name} is not valid TOML: {exc}") from None
-    known = {"name", "scenarios", "densities_veh_per_h_per_km", "scales", "seeds", "planners", "overrides",
+    known = {"name", "scenarios", "densities_veh_per_h_per_km", "scales", "shares", "seeds", "planners", "overrides",
              "timeout_s"}
     unknown = sorted(set(raw) - known)
     if unknown:
@@ -138,14 +148,16 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
     if not isinstance(scen, list) or not scen or not all(isinstance(s, str) for s in scen):
         raise SweepError(f"{name}: scenarios must be a non-empty list of scenario file paths")
     base = Path(name).resolve().parent
-    paths, own_demand = [], {}
+    paths, own_demand, fleets = [], {}, {}
     for s in scen:
         p = Path(s) if os.path.isabs(s) else base / s
         if not p.is_file():
             raise SweepError(f"{name}: unknown scenario {s!r} (no file {p})")
-        sumo = load_scenario(p).sumo  # validates it now
+        scenario = load_scenario(p)  # validates it now
+        sumo = scenario.sumo
         paths.append(str(p))
         own_demand[str(p)] = bool(sumo.route_files or sumo.config)
+        fleets[str(p)] = scenario.automated
     _no_repeats(name, "scenarios", [_file_digest(p) for p in paths], scen)
     scales = raw.get("scales")
     if scales is not None:
@@ -157,8 +169,20 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
             if not own_demand[p]:
                 raise SweepError(f"{name}: scales scale a scenario's own demand, and {p} has none (no sumocfg "
                                  "or route_files)")
+    shares = raw.get("shares")
+    if shares is not None:
+        if not isinstance(shares, list) or not shares or not all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and 0.0 <= x <= 1.0 for x in shares):
+            raise SweepError(f"{name}: shares must be a non-empty list of numbers in [0, 1], got {shares!r}")
+        _no_repeats(name, "shares", [float(x) for x in shares])
+        for p in paths:
+            if fleets[p] is None:
+                raise SweepError(f"{name}: shares set the share of automated vehicles, and {p} has no [automated]")
+            if fleets[p].count is not None:
+                raise SweepError(f"{name}: shares set the share of automated vehicles, and {p}'s [automated] gives a "
+                                 "count instead")
     dens = raw.get("densities_veh_per_h_per_km")
-    if dens is None and scales is not None:
+    if dens is None and (scales is not None or shares is not None):
         dens = [None]
     elif not isinstance(dens, list) or not dens:
         raise SweepError(f"{name}: densities_veh_per_h_per_km must be a non-empty list of numbers")
@@ -191,4 +215,5 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
     return SweepSpec(str(raw.get("name", Path(name).stem)), tuple(paths),
                      tuple(None if d is None else float(d) for d in dens), tuple(seeds), tuple(planners),
                      tuple(sorted(overrides.items())), float(timeout), name, raw,
-                     tuple(float(x) for x in scales) if scales is not None else (None,))
+                     tuple(float(x) for x in scales) if scales is not None else (None,),
+                     tuple(float(x) for x in shares) if shares is not None else (None,))
