@@ -278,3 +278,43 @@ def test_results_folder_reads_as_one_parquet_dataset(tmp_path):
 
     assert (direct.version_numba == md.version("numba")).all()
     assert (direct.version_eclipse_sumo == md.version("eclipse-sumo")).all()
+
+
+def test_penetration_sweep_over_shares_local_pool_and_dask_and_its_report(tmp_path):
+    """The shares axis on the grid: the same rows through the local pool and a real local Dask
+    cluster, SUMO's driver on the same chosen vehicles as the control group, and the report's traffic
+    metrics against the share."""
+    root = Path(__file__).resolve().parents[1]
+    sweep = tmp_path / "penetration.toml"
+    sweep.write_text(textwrap.dedent(f"""
+        name = "tiny-penetration"
+        scenarios = [{json.dumps(str(root / "scenarios" / "grid_penetration.toml"))}]
+        shares = [0.0, 0.25]
+        seeds = 1
+        planners = ["ad-rrt-star", "sumo"]
+        timeout_s = 600.0
+        [overrides]
+        "traffic.end_s" = 40.0
+    """))
+    local = adrrt("sweep", str(sweep), "--out", str(tmp_path / "local"), "--workers", "2")
+    assert local.returncode == 0, local.stderr
+    df = load_results(tmp_path / "local")
+    assert len(df) == 4 and (df.status == "ok").all() and set(df.kind) == {"fleet"}
+    assert (df.outcome == "arrived").all() and (df.collisions == 0).all() and (df.vehicles_unfinished == 0).all()
+    by = df.set_index(["share", "planner"])
+    assert by.loc[(0.0, "ad-rrt-star"), "automated"] == by.loc[(0.0, "sumo"), "automated"] == 0
+    for col in ("delay_mean_s", "travel_time_mean_s", "vehicles_arrived", "ssm_conflicts"):  # both: SUMO alone
+        assert by.loc[(0.0, "ad-rrt-star"), col] == by.loc[(0.0, "sumo"), col]
+    assert by.loc[(0.25, "ad-rrt-star"), "automated"] == by.loc[(0.25, "sumo"), "automated"] >= 1
+    assert by.loc[(0.25, "ad-rrt-star"), "av_replans"] > 0 and by.loc[(0.25, "sumo"), "av_replans"] == 0
+    pytest.importorskip("distributed")
+    dask = adrrt("sweep", str(sweep), "--out", str(tmp_path / "dask"), "--dask-local", "2")
+    assert dask.returncode == 0, dask.stderr
+    pd.testing.assert_frame_equal(comparable(df), comparable(load_results(tmp_path / "dask")))
+    rep = adrrt("report", str(tmp_path / "local"), "--out", str(tmp_path / "report"))
+    assert rep.returncode == 0, rep.stderr
+    table = pd.read_csv(tmp_path / "report" / "penetration.csv")
+    assert len(table) == 4 and set(table.share) == {0.0, 0.25} and (table.all_arrived_rate == 1.0).all()
+    assert table.delay_mean_s.notna().all() and not (tmp_path / "report" / "summary.csv").exists()
+    assert "share of automated vehicles" in (tmp_path / "report" / "report.md").read_text()
+    assert (tmp_path / "report" / "grid-penetration-penetration.png").stat().st_size > 10_000

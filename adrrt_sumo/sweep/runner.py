@@ -42,7 +42,10 @@ log = logging.getLogger(__name__)
 TIMING_COLUMNS = ("wall_time_s", "ego_wall_time_s", "planning_time_p50_ms", "planning_time_p95_ms",
                   "planning_time_max_ms", "run_wall_s", "host", "finished_at", "plans_time_capped", "wall_sumo_step_s",
                   "wall_perception_s", "wall_planning_s", "wall_collision_check_s", "wall_speed_control_s",
-                  "wall_write_back_s", "wall_other_s", "artifacts")
+                  "wall_write_back_s", "wall_other_s", "artifacts",
+                  # a fleet's
+                  "wall_automated_s", "wall_per_sim_s_ms", "wall_per_automated_step_ms", "av_planning_time_p95_ms",
+                  "av_plans_time_capped")
 
 
 def _column_types() -> dict[str, str]:
@@ -50,15 +53,16 @@ def _column_types() -> dict[str, str]:
     schema (a run whose summary lacks a value, or a failed run with no summary at all, stores nulls)."""
     from dataclasses import fields
 
+    from adrrt_sumo.metrics.fleet import FleetSummary
     from adrrt_sumo.metrics.summary import RunSummary
 
     kinds = {"str": "string", "bool": "bool_", "int": "int64"}
     types = {"run_id": "string", "scenario": "string", "density_veh_per_h_per_km": "float64",
-             "demand_scale": "float64", "seed": "int64",
+             "demand_scale": "float64", "share": "float64", "seed": "int64",
              "planner": "string", "overrides": "string"}
-    for f in fields(RunSummary):
+    for f in (*fields(RunSummary), *fields(FleetSummary)):
         kind = str(f.type).split(" | ")[0]
-        if f.name not in types and f.name not in ("collision_events",):
+        if f.name not in types and f.name not in ("collision_events", "vehicles"):
             if kind in kinds:
                 types[f.name] = kinds[kind]
             elif kind == "float":
