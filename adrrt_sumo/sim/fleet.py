@@ -25,6 +25,8 @@ from adrrt_sumo.files import write_text_atomic
 from adrrt_sumo.metrics.fleet import FleetSummary, PairCollisions, fleet_metrics
 from adrrt_sumo.metrics.recorder import RunRecorder
 from adrrt_sumo.metrics.summary import RunSummary
+from adrrt_sumo.planner.names import SUMO_DRIVER
+from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.route.route import plan_route
 from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.scenario import EgoSpec, Scenario
@@ -73,6 +75,8 @@ def run_fleet(scenario: Scenario, out_dir: Path, *, planner: str | None = None, 
     t_wall = time.perf_counter()
     loop = None
     try:
+        if driver != SUMO_DRIVER:
+            warm_up()  # compile or load the planner core before the first vehicle needs it
         routes = []
         if scenario.vehicles:
             routes.append(out_dir / "scripted.rou.xml")
