@@ -76,6 +76,8 @@ def test_shares_are_exact_and_nested_and_filters_apply(tmp_path):
     (["--set", "ego.from='A1B1'", "--set", "ego.to='C2C1'"], "not both"),
     (["--set", "automated.route_file='mine.rou.xml'"], "automated.route_file 'mine.rou.xml' is not one of"),
     (["--baseline"], "--baseline is for one ego"),
+    (["--set", "automated.vtype='lorry'"], "automated.vtype 'lorry' is not a vType of the demand"),
+    (["--set", "automated.vclass='bus'"], "automated.vclass 'bus': our planner drives cars"),
     (["--planner", "rrt"], "unknown planner 'rrt'"),
 ])
 def test_bad_fleet_input_is_one_line_exit_2_and_writes_nothing(tmp_path, args, match):

@@ -218,3 +218,49 @@ def test_a_configuration_with_gui_only_options_runs_headless(tmp_path):
     net = copy.find("input/net-file").get("value")
     assert Path(net).is_absolute() and Path(net).is_file()
     check_sumo_outputs(out)
+
+
+def test_a_share_of_a10kws_own_demand_driven_by_our_planner(tmp_path, game_snapshot):
+    """A fleet in the user's own scenario: the first three cars of A10KW's calibrated demand to depart
+    (departPos="last", anywhere on their edge) are taken over, each with its own A* route, beside the
+    rest of the demand, SUMO's lights made fixed-time. Every collision SUMO reports with one of them is
+    one its own overlap check saw too; each drives its route until it arrives or the run ends; the
+    demand's cars have their tripinfo; nothing is written into the wheel.
+
+    Not asserted: no collision, for the reason given in the single-ego A10KW test above."""
+    lights = tmp_path / "fixed.add.xml"
+    assert write_fixed_time_lights(GAME / "A10KW" / "osm.net.xml", lights, max_phase_s=30.0) > 0
+    scenario = tmp_path / "a10kw_fleet.toml"
+    scenario.write_text(f"""
+name = "a10kw-fleet"
+net = "a10kw"
+route_files = ["{GAME / 'A10KW' / 'osm.passenger.rou.xml'}"]
+additional_files = ["fixed.add.xml"]
+duration_s = 240.0
+[automated]
+count = 3
+vtype = "veh_passenger"
+""")
+    out = tmp_path / "run"
+    res = adrrt("run", str(scenario), "--out", str(out), *SAMPLES_ONLY)
+    assert res.returncode in (0, 1), res.stdout + res.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["kind"] == "fleet" and s["outcome"] != "error", s["reason"]
+    demand = read_demand([GAME / "A10KW" / "osm.passenger.rou.xml"]).vehicles
+    av = {v["vehicle"]: v for v in s["vehicles"]}
+    first = sorted(demand.values(), key=lambda v: (v.depart_s, v.id))[:3]
+    assert set(av) == {v.id for v in first}
+    for vid, v in av.items():
+        assert v["replans"] > 10 and v["distance_m"] > 100.0, (vid, v["outcome"], v["reason"])
+        assert v["outcome"] in ("arrived", "collision", "timeout"), (vid, v["reason"])
+    own = [e for e in s["collision_events"] if e.get("check") == "own"]
+    for e in s["collision_events"]:
+        if e.get("check") != "own":
+            pair = {e["collider"], e["victim"]}
+            assert any(set(o["vehicles"]) == pair and abs(o["time_s"] - e["time_s"]) <= 1.0 for o in own), e
+    validate(out / "tripinfo.xml", "tripinfo_file.xsd")  # SUMO's own outputs, read with its own parser
+    trips = {t.id: t for t in sumolib.xml.parse(str(out / "tripinfo.xml"), "tripinfo")}
+    assert sum(1 for t in trips if t in demand) >= 50 and set(av) <= set(trips)
+    assert ET.parse(out / "collisions.xml").getroot().tag == "collisions"
+    assert int(list(sumolib.xml.parse(str(out / "statistics.xml"), "vehicles"))[0].inserted) >= 50
+    assert game_files_untouched(game_snapshot)

@@ -18,7 +18,7 @@ import logging
 import math
 import os
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import shapely
@@ -376,6 +376,25 @@ def _write_outputs(out_dir: Path, summary: RunSummary, rows: list[dict], prepare
         pass  # matplotlib not installed: the other outputs stand
 
 
+@dataclass
+class YieldRegistry:
+    """The automated vehicles of one fleet run: whom each yielded to at its last step (the vehicles its
+    conflict check found on its path) and its rank (lower: earlier departure, the right of way). Two
+    automated vehicles that yield to each other would wait forever (seen in a junction on the grid with
+    50 of them): the one of lower rank goes, the other keeps yielding."""
+
+    yielding: dict = field(default_factory=dict)  # vehicle id -> frozenset of ids it yielded to
+    rank: dict = field(default_factory=dict)  # vehicle id -> its rank
+
+    def gives_way(self, other: str, me: str) -> bool:
+        """Whether the automated vehicle ``other`` yielded to ``me`` at its last step and ``me`` has the
+        right of way over it (False when ``other`` is not automated)."""
+        return me in self.yielding.get(other, ()) and self.rank.get(me, math.inf) < self.rank.get(other, math.inf)
+
+    def leave(self, vid: str) -> None:
+        self.yielding.pop(vid, None)
+
+
 class ClosedLoop:
     """One run: ``run()`` steps SUMO until the ego arrives, times out, stalls or fails."""
 
@@ -409,6 +428,7 @@ class ClosedLoop:
         self.traffic: LiveTraffic | None = None
         self.follower: PathTracker | None = None  # None: SUMO's driver drives
         self.say = log.log  # what the run says at its start (a fleet says it per vehicle at debug level)
+        self.fleet: YieldRegistry | None = None  # set by a fleet: the automated vehicles' right of way
         if self.plans:
             warm_up()  # compile or load the planner core now, not inside the first plan
             ad = split_driver(driver)[0] == "ad-rrt-star"
@@ -657,7 +677,14 @@ class ClosedLoop:
         # longitudinal control
         leaders = self.speed.leaders(ego.path, ego.s_m, others)
         gap, ttc = gap_and_ttc(ego.s_m, ego.speed_mps, sc.ego.length_m, leaders)
-        conflict = self.speed.conflict_gap(ego.path, ego.s_m, ego.speed_mps, others, {ld.id for ld in leaders})
+        if self.fleet is None:
+            conflict = self.speed.conflict_gap(ego.path, ego.s_m, ego.speed_mps, others, {ld.id for ld in leaders})
+        else:  # automated vehicles that give way to this one are not its conflicts (no deadlock between two)
+            me, hits = self.ego.id, []
+            conflict = self.speed.conflict_gap(ego.path, ego.s_m, ego.speed_mps,
+                                               [v for v in others if not self.fleet.gives_way(v.id, me)],
+                                               {ld.id for ld in leaders}, hits)
+            self.fleet.yielding[me] = frozenset(hits)
         v_limit = min(sc.ego.max_speed_mps, self.corridor.speed_limit_at(s_route))
         stop_gap = self.speed.red_light_gap(self.corridor.stop_lines, obstacles, s_route, ego.speed_mps)
         a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, gap, conflict, stop_gap,

@@ -30,7 +30,7 @@ from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.route.route import plan_route
 from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.scenario import EgoSpec, Scenario
-from adrrt_sumo.sim.closed_loop import ClosedLoop, PreparedRun, _user_sumo_args, prepare_inputs
+from adrrt_sumo.sim.closed_loop import ClosedLoop, PreparedRun, YieldRegistry, _user_sumo_args, prepare_inputs
 from adrrt_sumo.sim.routes_xml import write_scripted_routes
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.sim.traffic import generate_background_traffic
@@ -42,6 +42,9 @@ log = logging.getLogger(__name__)
 FLEET_OUTPUTS = ("summary.json", "vehicles.csv", "trajectories.csv", "scripted.rou.xml", "background.rou.xml",
                  "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
                  "statistics.xml")
+# the vehicle classes our planner drives: cars, routed on the lanes passenger cars may use
+CAR_CLASSES = ("passenger", "private", "taxi", "evehicle", "hov", "emergency", "authority", "vip", "custom1",
+               "custom2")
 SEED_STRIDE = 10007  # an automated vehicle's planner seed: run seed x this + its departure rank
 
 
@@ -51,6 +54,15 @@ def prepare_fleet(scenario: Scenario, planner: str | None = None) -> PreparedRun
         raise ScenarioError(f"{scenario.source or scenario.name} has no [automated] table")
     prepared, demand = prepare_inputs(scenario, planner)
     a = scenario.automated
+    where = scenario.source or scenario.name
+    if a.vtype is not None:
+        known = {"DEFAULT_VEHTYPE", *(demand.vtypes if demand is not None else ())}
+        if a.vtype not in known:
+            raise ScenarioError(f"{where}: automated.vtype {a.vtype!r} is not a vType of the demand "
+                                f"({', '.join(sorted(known)[:8])}{' ...' if len(known) > 8 else ''})")
+    if a.vclass not in CAR_CLASSES:
+        raise ScenarioError(f"{where}: automated.vclass {a.vclass!r}: our planner drives cars, on the passenger "
+                            f"lanes ({', '.join(CAR_CLASSES)})")
     if a.route_file is not None:
         names = {Path(p).name for p in prepared.route_files}
         generated = {"background.rou.xml"} if scenario.traffic.density_veh_per_h_per_km > 0 else set()
@@ -156,6 +168,7 @@ class FleetLoop:
         self.chosen: set[str] = set()  # automated (or, with SUMO's driver, the control group)
         self.not_taken: dict[str, str] = {}  # chosen but left to SUMO: why
         self.collisions = PairCollisions()
+        self.registry = YieldRegistry()
         self._passed = 0  # departed vehicles that passed the filters
         self._routes: dict[tuple[str, str], object] = {}
         from adrrt_sumo.sumo_config import read_demand
@@ -191,14 +204,16 @@ class FleetLoop:
                     agent.rec.clock.resume()
                     try:
                         ended = agent.step(t, collisions, count)
-                    except AdrrtError as exc:  # this vehicle's run fails; SUMO drives it on
+                    except AdrrtError as exc:  # this vehicle's run fails
                         agent.rec.summary.outcome, agent.rec.summary.reason = "error", str(exc)
                         ended = True
+                    if ended and agent.rec.summary.outcome != "arrived":  # stuck or failed: SUMO drives it on
                         try:
                             agent.ego.release()
                         except traci.TraCIException:
-                            pass
+                            pass  # it has left the network
                     if ended:
+                        self.registry.leave(agent.ego.id)
                         agent.end()
                         self.active.remove(agent)
                         self.finished.append(agent)
@@ -278,6 +293,9 @@ class FleetLoop:
         agent = ClosedLoop(self.session, prepared, self.driver, summary.seed, recorder)
         agent._s_route = v.getLanePosition(vid)  # where on its first edge it entered
         agent.say = lambda level, msg, *args: log.debug(f"{vid}: {msg}", *args)  # the summary counts them
+        if self.driver != SUMO_DRIVER:
+            agent.fleet = self.registry
+            self.registry.rank[vid] = rank
         if tuple(v.getRoute(vid)) != tuple(route.edges):  # SUMO's route made ours, so that others see where it goes
             v.setRoute(vid, list(route.edges))
         return agent

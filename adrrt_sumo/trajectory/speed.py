@@ -127,9 +127,10 @@ class LongitudinalController:
         return out
 
     def conflict_gap(self, path: LanePath, s_m: float, speed_mps: float, vehicles,
-                     leader_ids: set[str]) -> float | None:
+                     leader_ids: set[str], hits: list[str] | None = None) -> float | None:
         """Distance from the ego's front to the first point of its path ahead that another vehicle (not
-        a leader, not behind the ego) may occupy within ``conflict_horizon_s``, else None."""
+        a leader, not behind the ego) may occupy within ``conflict_horizon_s``, else None; the ids of
+        every vehicle that may are appended to ``hits`` when it is given."""
         cx, cy, ch = path.pose_at(s_m)
         front = s_m + self.length_m / 2
         reach = speed_mps * self.p.conflict_horizon_s + speed_mps ** 2 / (2 * self.comfort_decel_mps2) + \
@@ -162,6 +163,8 @@ class LongitudinalController:
                 continue
             first = min(line.project(shapely.Point(c)) for g in getattr(hit, "geoms", [hit]) for c in g.coords)
             best = first if best is None else min(best, first)
+            if hits is not None:
+                hits.append(v.id)
         return best
 
     def curve_cap(self, path: LanePath, s_m: float, speed_mps: float) -> float:
