@@ -3,14 +3,17 @@ the CLI prints that line and exits with code 2."""
 
 from __future__ import annotations
 
+import os
 import sys
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 
 EXIT_BAD_INPUT = 2
 
 __all__ = [
     "EXIT_BAD_INPUT",
     "run_guarded",
+    "errors_into",
     "AdrrtError",
     "NetworkError",
     "NetworkFileNotFound",
@@ -121,3 +124,17 @@ def run_guarded(command: Callable[..., int], *args) -> int:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())  # Python's own flush at exit must not fail again
         return 141
+
+
+@contextmanager
+def errors_into(summary) -> Iterator[None]:
+    """A failure inside the block ends a run with ``summary.outcome = "error"`` and its reason (libsumo
+    raises its own exception types, so every exception counts; ``ADRRT_DEBUG=1`` re-raises them)."""
+    try:
+        yield
+    except (AdrrtError, OSError) as exc:
+        summary.outcome, summary.reason = "error", str(exc)
+    except Exception as exc:  # noqa: BLE001 - the run must still report
+        summary.outcome, summary.reason = "error", f"{type(exc).__name__}: {exc}"
+        if os.environ.get("ADRRT_DEBUG"):
+            raise

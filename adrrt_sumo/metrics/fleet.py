@@ -4,13 +4,14 @@ SUMO's outputs (tripinfo, SSM on every vehicle, statistics) and the collisions s
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from adrrt_sumo.metrics.recorder import COLLISION_MERGE_S
+from adrrt_sumo.metrics.summary import finite_dict
 from adrrt_sumo.metrics.sumo_outputs import read_all_tripinfos, read_ssm_conflicts, read_teleports
 
 __all__ = ["FleetSummary", "PairCollisions", "fleet_metrics"]
@@ -80,11 +81,7 @@ class FleetSummary:
     collision_events: list = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
-        d = asdict(self)
-        for k, v in d.items():
-            if isinstance(v, float) and not math.isfinite(v):
-                d[k] = None
-        return d
+        return finite_dict(self)
 
 
 class PairCollisions:

@@ -7,7 +7,7 @@ import math
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-__all__ = ["RunSummary"]
+__all__ = ["RunSummary", "finite_dict"]
 
 
 @dataclass
@@ -95,8 +95,13 @@ class RunSummary:
     collision_events: list = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
-        d = asdict(self)
-        for k, v in d.items():
-            if isinstance(v, float) and not math.isfinite(v):
-                d[k] = None
-        return d
+        return finite_dict(self)
+
+
+def finite_dict(summary) -> dict[str, Any]:
+    """A summary dataclass as a dict for JSON: non-finite floats as None."""
+    d = asdict(summary)
+    for k, v in d.items():
+        if isinstance(v, float) and not math.isfinite(v):
+            d[k] = None
+    return d

@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from adrrt_sumo.files import safe_name
-from adrrt_sumo.report.stats import ci95, wilson95
+from adrrt_sumo.report.stats import mean_ci95_clipped as _mean_ci, wilson95
 
 __all__ = ["FLEET_METRICS", "penetration_table", "penetration_plots"]
 
@@ -28,13 +28,6 @@ FLEET_METRICS = {
     "av_planning_time_p95_ms": ("planning p95, worst automated vehicle", "ms"),
     "wall_per_sim_s_ms": ("wall time per simulated second", "ms"),
 }
-
-
-def _mean_ci(values) -> tuple[float, float, float]:
-    m, lo, hi = ci95(values)
-    if pd.Series(values, dtype=float).notna().sum() < 2:
-        return m, math.nan, math.nan
-    return m, max(lo, 0.0), max(hi, 0.0)
 
 
 def _ok(g: pd.DataFrame) -> pd.Series:

@@ -6,7 +6,7 @@ import math
 
 import pandas as pd
 
-__all__ = ["ci95", "t95", "wilson95"]
+__all__ = ["ci95", "t95", "wilson95", "mean_ci95_clipped"]
 
 
 def wilson95(successes: int, n: int) -> tuple[float, float, float]:
@@ -65,3 +65,16 @@ def ci95(values) -> tuple[float, float, float]:
     m = float(v.mean())
     half = t95(len(v) - 1) * float(v.std(ddof=1)) / math.sqrt(len(v)) if len(v) > 1 else 0.0
     return m, m - half, m + half
+
+
+def mean_ci95_clipped(values) -> tuple[float, float, float]:
+    """``ci95`` for metrics that are never negative: the interval clipped at 0, and none (NaNs) from
+    fewer than two values.
+
+    >>> [round(x, 3) for x in mean_ci95_clipped([1.0, 2.0, 3.0])]
+    [2.0, 0.0, 4.484]
+    """
+    m, lo, hi = ci95(values)
+    if pd.Series(values, dtype=float).notna().sum() < 2:
+        return m, math.nan, math.nan
+    return m, max(lo, 0.0), max(hi, 0.0)

@@ -12,7 +12,7 @@ import numpy as np
 import pandas as pd
 
 from adrrt_sumo.files import prepare_out_dir, safe_name
-from adrrt_sumo.report.stats import ci95, wilson95
+from adrrt_sumo.report.stats import mean_ci95_clipped as _mean_ci, wilson95
 from adrrt_sumo.report.tables import markdown_table
 from adrrt_sumo.sweep.runner import load_results
 
@@ -41,14 +41,6 @@ def _succeeded(g: pd.DataFrame) -> pd.Series:
     else:  # rows written before the distinct count existed
         crashed = (g.get("collisions_sumo", 0) + g.get("collisions_own", 0)) > 0
     return (g.status == "ok") & arrived.astype(bool) & ~crashed
-
-
-def _mean_ci(values) -> tuple[float, float, float]:
-    """Mean and 95 % interval over the seeds, clipped at 0; no interval from fewer than two values."""
-    m, lo, hi = ci95(values)
-    if pd.Series(values, dtype=float).notna().sum() < 2:
-        return m, math.nan, math.nan
-    return m, max(lo, 0.0), max(hi, 0.0)
 
 
 def summary_table(df: pd.DataFrame) -> pd.DataFrame:

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import logging
 import math
-import os
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -24,7 +23,7 @@ from pathlib import Path
 import shapely
 
 from adrrt_sumo.files import write_text_atomic
-from adrrt_sumo.errors import AdrrtError, NoRoute, ScenarioError, SimulationError
+from adrrt_sumo.errors import AdrrtError, NoRoute, ScenarioError, SimulationError, errors_into
 from adrrt_sumo.geometry import box
 from adrrt_sumo.maneuver.corridor import RouteCorridor
 from adrrt_sumo.maneuver.local_problem import LocalProblemParams, NoLocalProblem, build_local_problem
@@ -266,7 +265,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
                          turns_on_route=sum(1 for t in prepared.route.turns if t.kind != "straight"))
     recorder = RunRecorder(summary, ego_id, scenario.step_length_s)
     t_wall = time.perf_counter()
-    try:
+    with errors_into(summary):
         scripted = out_dir / "scripted.rou.xml"
         write_scripted_routes(scenario, scripted)
         routes = [scripted]
@@ -286,12 +285,6 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
             if write_outputs:
                 _write_replay_files(out_dir, session.args, prepared, driver, fcd_radius_m)
             ClosedLoop(session, prepared, driver, seed, recorder).run()
-    except (AdrrtError, OSError) as exc:
-        summary.outcome, summary.reason = "error", str(exc)
-    except Exception as exc:  # libsumo raises its own types; the run must still report
-        summary.outcome, summary.reason = "error", f"{type(exc).__name__}: {exc}"
-        if os.environ.get("ADRRT_DEBUG"):
-            raise
     summary.wall_time_s = round(time.perf_counter() - t_wall, 3)
     if write_outputs:
         _read_sumo_outputs(out_dir, summary, ego_id)

@@ -15,12 +15,11 @@ metrics (``metrics.fleet``).
 from __future__ import annotations
 
 import logging
-import os
 import time
 from dataclasses import replace
 from pathlib import Path
 
-from adrrt_sumo.errors import AdrrtError, RouteError, ScenarioError
+from adrrt_sumo.errors import AdrrtError, RouteError, ScenarioError, errors_into
 from adrrt_sumo.files import write_text_atomic
 from adrrt_sumo.metrics.fleet import FleetSummary, PairCollisions, fleet_metrics
 from adrrt_sumo.metrics.recorder import RunRecorder
@@ -86,7 +85,7 @@ def run_fleet(scenario: Scenario, out_dir: Path, *, planner: str | None = None, 
     summary = FleetSummary(scenario=scenario.name, driver=driver, seed=seed, share=a.share, count=a.count)
     t_wall = time.perf_counter()
     loop = None
-    try:
+    with errors_into(summary):
         if driver != SUMO_DRIVER:
             warm_up()  # compile or load the planner core before the first vehicle needs it
         routes = []
@@ -105,12 +104,6 @@ def run_fleet(scenario: Scenario, out_dir: Path, *, planner: str | None = None, 
                          **_user_sumo_args(prepared, out_dir, "libsumo")) as session:
             loop = FleetLoop(session, prepared, driver, seed, summary, files)
             loop.run()
-    except (AdrrtError, OSError) as exc:
-        summary.outcome, summary.reason = "error", str(exc)
-    except Exception as exc:  # libsumo raises its own types; the run must still report
-        summary.outcome, summary.reason = "error", f"{type(exc).__name__}: {exc}"
-        if os.environ.get("ADRRT_DEBUG"):
-            raise
     summary.wall_time_s = round(time.perf_counter() - t_wall, 3)
     agents = loop.finished if loop is not None else []
     fleet_metrics(summary, out_dir, agents, loop.collisions if loop is not None else PairCollisions(),
