@@ -108,7 +108,16 @@ def main() -> None:
     parser.add_argument("--planner", default="ad-rrt-star")
     parser.add_argument("--out", default=str(ROOT / "results" / "bench_fleet"))
     parser.add_argument("--report", default=str(ROOT / "analysis" / "fleet"))
+    parser.add_argument("--report-only", action="store_true", help="rebuild the report from its bench_fleet.json")
     args = parser.parse_args()
+    report = Path(args.report)
+    if args.report_only:
+        saved = json.loads((report / "bench_fleet.json").read_text())
+        for key in ("counts", "seed", "rounds", "planner"):
+            setattr(args, key, saved["args"][key])
+        rounds = [{(k if k == "bare" else int(k)): v for k, v in r.items()} for r in saved["rounds"]]
+        write_report(args, rounds, saved["elapsed_s"])
+        return
     out = Path(args.out)
     order = [0, *args.counts]
     rounds: list[dict] = []
@@ -121,6 +130,11 @@ def main() -> None:
                   f"({res[count]['automated']} automated, {res[count]['outcome']})", flush=True)
         res["bare"] = bare_run(res[0]["routes"], args.seed)
         rounds.append(res)
+    write_report(args, rounds, time.perf_counter() - t_start)
+
+
+def write_report(args, rounds: list[dict], elapsed_s: float) -> None:
+    order = [0, *args.counts]
     med = {}
     for key in [*order, "bare"]:
         runs = sorted((r[key] for r in rounds), key=lambda r: r["loop_ms_per_sim_s"])
@@ -129,18 +143,23 @@ def main() -> None:
     first = med[args.counts[0]]["ms_per_automated_step"]
     lines = ["# Fleet speed: wall time per simulated second against the number of automated vehicles", "",
              f"Command: `python analysis/bench_fleet.py --counts {' '.join(map(str, args.counts))} --seed {args.seed} "
-             f"--rounds {args.rounds} --planner {args.planner}` ({time.perf_counter() - t_start:.0f} s)", "",
+             f"--rounds {args.rounds} --planner {args.planner}` ({elapsed_s:.0f} s)", "",
              f"Machine: {describe('eclipse-sumo', 'libsumo', 'numba', 'numpy')}", "",
              "The default grid at the demo's density (15 veh/h/km inserted for 300 s), run until the demand is "
              f"done; the median of {args.rounds} round(s) in alternating order. Loop = SUMO's steps + every "
              "automated vehicle's step. SUMO alone = the same run with no automated vehicle (same outputs); "
              "bare SUMO = libsumo stepping the route file with no outputs.", "",
              "| automated (asked) | driven | at once | arrived | collisions | simulated s | loop ms per simulated s "
-             "| x SUMO alone | SUMO's part ms/s | ms per automated vehicle-step | x the first count's | replans "
-             "| planning p95 ms (worst) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| its range over the rounds | x SUMO alone | SUMO's part ms/s | ms per automated vehicle-step "
+             "| x the first count's | replans | planning p95 ms (worst) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+
+    def spread(key) -> str:
+        v = [r[key]["loop_ms_per_sim_s"] for r in rounds]
+        return f"{min(v):.2f}-{max(v):.2f}"
+
     b = med["bare"]
-    lines.append(f"| bare SUMO | - | - | - | - | {b['sim_s']:.1f} | {b['loop_ms_per_sim_s']:.2f} | "
+    lines.append(f"| bare SUMO | - | - | - | - | {b['sim_s']:.1f} | {b['loop_ms_per_sim_s']:.2f} | {spread('bare')} | "
                  f"{b['loop_ms_per_sim_s'] / base:.2f} | - | - | - | - | - |")
     for count in order:
         r = med[count]
@@ -148,7 +167,7 @@ def main() -> None:
         lines.append(
             f"| {'0 (SUMO alone)' if count == 0 else count} | {r['automated']} | {r['at_once']} | "
             f"{r['automated_arrived']} | {r['collisions']} | {r['sim_s']:.1f} | {r['loop_ms_per_sim_s']:.2f} | "
-            f"{r['loop_ms_per_sim_s'] / base:.2f} | {r['sumo_ms_per_sim_s']:.2f} | "
+            f"{spread(count)} | {r['loop_ms_per_sim_s'] / base:.2f} | {r['sumo_ms_per_sim_s']:.2f} | "
             f"{'-' if per is None else f'{per:.3f}'} | {'-' if per is None else f'{per / first:.2f}'} | "
             f"{r['replans']} | {'-' if r['planning_p95_ms_worst'] is None else r['planning_p95_ms_worst']} |")
     lines += ["", "Where an automated vehicle-step's time goes (ms):", "",
@@ -168,8 +187,9 @@ def main() -> None:
                   f"grows {'at most linearly' if max(per) / per[0] <= 1.25 else 'faster than linearly'} with the count."]
     report = Path(args.report)
     report.mkdir(parents=True, exist_ok=True)
-    (report / "bench_fleet.json").write_text(json.dumps({"args": vars(args), "rounds": rounds, "median": {
-        str(k): v for k, v in med.items()}}, indent=1, default=str) + "\n")
+    (report / "bench_fleet.json").write_text(json.dumps({"args": vars(args), "elapsed_s": elapsed_s, "rounds": rounds,
+                                                         "median": {str(k): v for k, v in med.items()}},
+                                                        indent=1, default=str) + "\n")
     (report / "bench_fleet.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
