@@ -45,6 +45,8 @@ Format (every key but ``net``, ``ego.from`` and ``ego.to`` has a default)::
     vclass = "passenger"             # only vehicles of this vehicle class (a car's turning radius)
     max_lat_accel_mps2 = 2.5         # their limits (their size, acceleration and top speed: their vType's)
     min_turn_radius_m = 5.0
+    routes = "astar"                 # its own A* route between its route's ends, or "demand": the route it
+                                     # has (the same trip as without automation: the driving compared alone)
     # a scenario with [automated] has no [ego]: the automated vehicles are the egos
 
     [planner]
@@ -173,8 +175,12 @@ class AutomatedSpec:
     vclass: str = "passenger"
     max_lat_accel_mps2: float = 2.5
     min_turn_radius_m: float = 5.0
+    routes: str = "astar"  # "astar": its own A* route between its route's ends; "demand": its route as given
 
     def __post_init__(self) -> None:
+        if self.routes not in ("astar", "demand"):
+            raise ScenarioError(f"routes must be 'astar' (its own A* route) or 'demand' (the route it has), "
+                                f"got {self.routes!r}")
         if (self.share is None) == (self.count is None):
             raise ScenarioError("give share (0-1) or count, not both" if self.share is not None else
                                 "give share (0-1) or count (the first vehicles to depart)")

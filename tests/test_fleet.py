@@ -86,3 +86,20 @@ def test_bad_fleet_input_is_one_line_exit_2_and_writes_nothing(tmp_path, args, m
     assert res.returncode == 2, res.stdout + res.stderr
     assert match in res.stderr and "Traceback" not in res.stderr and len(res.stderr.strip().splitlines()) == 1
     assert not out.exists() or not any(out.iterdir())
+
+
+def test_sumos_driver_on_the_chosen_vehicles_and_their_own_routes_is_the_traffic_without_them(tmp_path):
+    """The control group: with ``--planner sumo`` and ``routes = "demand"`` the chosen vehicles are
+    measured but SUMO drives them on the routes they have, so every vehicle's trip is the one it makes
+    at share 0 (with ``routes = "astar"`` they drive our A* routes, which can differ)."""
+    trips = {}
+    for share in (0.0, 0.5):
+        out = tmp_path / f"share{share}"
+        res = adrrt("run", str(SCENARIO), "--planner", "sumo", "--set", f"automated.share={share}",
+                    "--set", "automated.routes='demand'", "--set", "traffic.end_s=80.0", "--out", str(out))
+        assert res.returncode == 0, res.stdout + res.stderr
+        trips[share] = {t.get("id"): (t.get("duration"), t.get("timeLoss"), t.get("routeLength"))
+                        for t in ET.parse(out / "tripinfo.xml").getroot().iter("tripinfo")}
+    s = json.loads((tmp_path / "share0.5" / "summary.json").read_text())
+    assert s["automated"] + s["not_automated"] >= 3 and s["automated"] >= 1 and s["av_replans"] == 0
+    assert trips[0.5] == trips[0.0]

@@ -182,7 +182,8 @@ def _print_fleet(s, out_dir) -> None:
     print(f"{s.scenario} [{s.driver}, {what}, seed {s.seed}]: {s.outcome}{' (' + s.reason + ')' if s.reason else ''}")
     group = "chosen (SUMO drives them, the control group)" if s.driver == "sumo" else "automated"
     print(f"{group}: {s.automated_arrived}/{s.automated} arrived ({s.max_automated_at_once} at once"
-          + (f"; {s.not_automated} left to SUMO: {s.not_automated_reasons}" if s.not_automated else "") + "), "
+          + (f"; {s.not_automated} left to SUMO, e.g. {s.not_automated_reasons.split('; ')[0][:140]}"
+             if s.not_automated else "") + "), "
           f"{_count(s.collisions, 'collision')} (SUMO saw {s.collisions_sumo}, our overlap check {s.collisions_own}), "
           f"planning p95 {f(s.av_planning_time_p95_ms, ' ms')} (worst vehicle), driven lateral accel max "
           f"{f(s.av_max_lat_accel_mps2, ' m/s2')}, min turn radius {f(s.av_min_turn_radius_m, ' m')}")

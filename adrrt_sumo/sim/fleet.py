@@ -260,11 +260,19 @@ class FleetLoop:
         """The closed loop of vehicle ``vid``: its own A* route from where it is to its route's last
         edge, its vType's size, acceleration, deceleration and top speed, the scenario's limits."""
         v = self.session.traci.vehicle
-        origin, destination = v.getRoadID(vid), v.getRoute(vid)[-1]
-        key = (origin, destination)
+        given = tuple(v.getRoute(vid)[v.getRouteIndex(vid):])
+        origin, destination = v.getRoadID(vid), given[-1]
+        demand = self.spec.routes == "demand"
+        key = given if demand else (origin, destination)
         if key not in self._routes:
+            lg = self.prepared.lane_graph
+            forbidden = [e for e in lg.edge_lanes if e not in set(given)] if demand else ()
             try:
-                self._routes[key] = plan_route(self.prepared.lane_graph, parse_place(origin), parse_place(destination))
+                route = plan_route(lg, parse_place(origin), parse_place(destination), forbidden_edges=forbidden)
+                if demand and tuple(route.edges) != given:
+                    raise RouteError(f"its route cannot be driven as one path on the lanes ({' '.join(given[:6])}"
+                                     f"{' ...' if len(given) > 6 else ''})")
+                self._routes[key] = route
             except AdrrtError as exc:
                 self._routes[key] = exc
         route = self._routes[key]
