@@ -103,3 +103,24 @@ def test_sumos_driver_on_the_chosen_vehicles_and_their_own_routes_is_the_traffic
     s = json.loads((tmp_path / "share0.5" / "summary.json").read_text())
     assert s["automated"] + s["not_automated"] >= 3 and s["automated"] >= 1 and s["av_replans"] == 0
     assert trips[0.5] == trips[0.0]
+
+
+@pytest.mark.parametrize("driver", ["rrt-star", "ad-rrt-star:paper"])
+def test_every_planner_drives_a_fleet_and_writes_its_outputs(tmp_path, driver):
+    """The other planners (and AD-RRT* as the paper wrote it) drive automated vehicles too: the same
+    summary, per-vehicle table and trajectories, each naming the planner."""
+    out = tmp_path / "run"
+    scenario = tmp_path / "two.toml"
+    scenario.write_text(SCENARIO.read_text().replace("share = 0.2", "count = 2").replace("end_s = 150.0", "end_s = 40.0"))
+    res = adrrt("run", str(scenario), "--planner", driver, "--out", str(out))
+    assert res.returncode == 0, res.stdout + res.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["driver"] == driver and s["outcome"] == "arrived" and s["automated"] == s["automated_arrived"] == 2
+    assert s["collisions"] == 0 and s["av_replans"] > 0 and s["av_planning_time_p95_ms"] is not None
+    av = pd.read_csv(out / "vehicles.csv")
+    assert set(av.driver) == {driver} and (av.replans > 0).all()
+    if driver == "ad-rrt-star:paper":
+        assert (av.planner_params.str.contains("guide=roads")).all()
+    tr = pd.read_csv(out / "trajectories.csv")
+    assert set(tr.vehicle) == set(av.vehicle) and tr.x_m.notna().all()
+    assert f"[{driver}, count 2, seed 1]: arrived" in res.stdout
