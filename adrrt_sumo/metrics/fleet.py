@@ -10,9 +10,9 @@ from typing import Any
 
 import numpy as np
 
-from adrrt_sumo.metrics.recorder import COLLISION_MERGE_S
+from adrrt_sumo.metrics.recorder import COLLISION_MERGE_S, distinct_crashes
 from adrrt_sumo.metrics.summary import finite_dict
-from adrrt_sumo.metrics.sumo_outputs import read_all_tripinfos, read_ssm_conflicts, read_teleports
+from adrrt_sumo.metrics.sumo_outputs import extreme, read_all_tripinfos, read_ssm_conflicts, read_teleports
 
 __all__ = ["FleetSummary", "PairCollisions", "fleet_metrics"]
 
@@ -102,14 +102,13 @@ class PairCollisions:
             self._last[pair] = time_s
 
 
+def _distinct_pairs(events: list[dict]) -> list[dict]:
+    return distinct_crashes(events, key=lambda e: tuple(sorted(e["pair"])))
+
+
 def _mean(values) -> float | None:
     vals = [v for v in values if v is not None and math.isfinite(v)]
     return round(float(np.mean(vals)), 3) if vals else None
-
-
-def _worst(values, pick) -> float | None:
-    vals = [v for v in values if v is not None]
-    return round(float(pick(vals)), 3) if vals else None
 
 
 def fleet_metrics(s: FleetSummary, out_dir: Path, agents, collisions: PairCollisions, chosen: set[str]) -> None:
@@ -137,11 +136,11 @@ def fleet_metrics(s: FleetSummary, out_dir: Path, agents, collisions: PairCollis
     sumo_av = [dict(e, pair=frozenset((e["collider"], e["victim"]))) for e in collisions.events
                if e["collider"] in av_ids or e["victim"] in av_ids]
     s.collisions_sumo = len(sumo_av)
-    s.collisions_own = len(_distinct(own_crashes))
-    s.collisions = len(_distinct(sumo_av + own_crashes))
+    s.collisions_own = len(_distinct_pairs(own_crashes))
+    s.collisions = len(_distinct_pairs(sumo_av + own_crashes))
     s.traffic_collisions_sumo = len(collisions.events)
     s.collision_events = [{k: v for k, v in e.items() if k != "pair"} for e in sumo_av] + \
-        [{"time_s": e["time_s"], "vehicles": sorted(e["pair"]), "check": "own"} for e in _distinct(own_crashes)]
+        [{"time_s": e["time_s"], "vehicles": sorted(e["pair"]), "check": "own"} for e in _distinct_pairs(own_crashes)]
     # the whole traffic, from tripinfo
     arrived = {vid: t for vid, t in trips.items() if t.arrived}
     s.vehicles_departed, s.vehicles_arrived = len(trips), len(arrived)
@@ -157,13 +156,13 @@ def fleet_metrics(s: FleetSummary, out_dir: Path, agents, collisions: PairCollis
     conflicts = read_ssm_conflicts(out_dir / "ssm.xml")
     s.ssm_conflicts = len(conflicts)
     s.ssm_conflicts_automated = sum(1 for ego, foe, _ in conflicts if ego in group or foe in group)
-    s.ssm_min_ttc_s = _worst((ttc for *_, ttc in conflicts), min)
+    s.ssm_min_ttc_s = extreme((ttc for *_, ttc in conflicts), min)
     # the automated vehicles' own measures
     s.av_travel_time_mean_s = _mean(r["travel_time_s"] for r in rows)
-    s.av_planning_time_p95_ms = _worst((r["planning_time_p95_ms"] for r in rows), max)
-    s.av_max_lat_accel_mps2 = _worst((r["max_lat_accel_mps2"] for r in rows), max)
-    s.av_min_turn_radius_m = _worst((r["min_turn_radius_m"] for r in rows), min)
-    s.av_p95_abs_jerk_mps3 = _worst((r["p95_abs_jerk_mps3"] for r in rows), max)
+    s.av_planning_time_p95_ms = extreme((r["planning_time_p95_ms"] for r in rows), max)
+    s.av_max_lat_accel_mps2 = extreme((r["max_lat_accel_mps2"] for r in rows), max)
+    s.av_min_turn_radius_m = extreme((r["min_turn_radius_m"] for r in rows), min)
+    s.av_p95_abs_jerk_mps3 = extreme((r["p95_abs_jerk_mps3"] for r in rows), max)
     s.av_replans = sum(r["replans"] for r in rows)
     s.av_replans_failed = sum(r["replans_failed"] for r in rows)
     s.av_plans_time_capped = sum(r["plans_time_capped"] for r in rows)
@@ -174,20 +173,10 @@ def fleet_metrics(s: FleetSummary, out_dir: Path, agents, collisions: PairCollis
     _outcome(s, rows)
 
 
-def _distinct(events: list[dict]) -> list[dict]:
-    out, last = [], {}
-    for e in sorted(events, key=lambda e: e["time_s"]):
-        t0 = last.get(e["pair"])
-        if t0 is None or e["time_s"] - t0 > COLLISION_MERGE_S:
-            out.append(e)
-        last[e["pair"]] = e["time_s"]
-    return out
-
-
 def _outcome(s: FleetSummary, rows: list[dict]) -> None:
     if s.outcome == "error" and s.reason:
         return
-    s.arrived = bool(rows) and all(r["arrived"] for r in rows) or not rows
+    s.arrived = all(r["arrived"] for r in rows)
     failed = [r for r in rows if not r["arrived"]]
     if s.collisions:
         first = min(s.collision_events, key=lambda e: e["time_s"])

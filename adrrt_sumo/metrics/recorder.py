@@ -21,21 +21,22 @@ LANE_CHANGE_DWELL_S = 1.0  # a lane change counts once the ego has been this lon
 COLLISION_MERGE_S = 1.0  # events with the same vehicle closer in time than this are one crash
 
 
-def distinct_crashes(events: list[dict], merge_s: float = COLLISION_MERGE_S) -> list[dict]:
-    """One event per crash: events with the same other vehicle within ``merge_s`` of each other (SUMO's
-    report and our overlap check of one crash, or a contact that flickers) count once, in time order.
+def distinct_crashes(events: list[dict], merge_s: float = COLLISION_MERGE_S, key=lambda e: e["other"]) -> list[dict]:
+    """One event per crash: events with the same ``key`` (the other vehicle; a fleet's: the pair) within
+    ``merge_s`` of each other (SUMO's report and our overlap check of one crash, or a contact that
+    flickers) count once, in time order.
 
     >>> len(distinct_crashes([{"time_s": 1.0, "other": "a"}, {"time_s": 1.1, "other": "a", "check": "own"},
     ...                       {"time_s": 5.0, "other": "a"}, {"time_s": 1.0, "other": "b"}]))
     3
     """
     out: list[dict] = []
-    last: dict[str, float] = {}
-    for e in sorted(events, key=lambda e: (e["time_s"], e["other"])):
-        t0 = last.get(e["other"])
+    last: dict = {}
+    for e in sorted(events, key=lambda e: (e["time_s"], key(e))):
+        t0 = last.get(key(e))
         if t0 is None or e["time_s"] - t0 > merge_s:
             out.append(e)
-        last[e["other"]] = e["time_s"]
+        last[key(e)] = e["time_s"]
     return out
 
 

@@ -35,7 +35,8 @@ def _value(el: ET.Element | None) -> float | None:
     return v if math.isfinite(v) else None
 
 
-def _extreme(values, pick) -> float | None:
+def extreme(values, pick) -> float | None:
+    """``pick`` (min or max) of the values that are not None, to 3 decimals; None when there are none."""
     vals = [v for v in values if v is not None]
     return round(pick(vals), 3) if vals else None
 
@@ -54,10 +55,10 @@ def read_ssm(path: Path) -> SsmSummary | None:
         gaps.append(_value(g))
     return SsmSummary(
         conflicts=len(conflicts),
-        min_ttc_s=_extreme((_value(c.find("minTTC")) for c in conflicts), min),
-        max_drac_mps2=_extreme((_value(c.find("maxDRAC")) for c in conflicts), max),
-        min_pet_s=_extreme((_value(c.find("PET")) for c in conflicts), min),
-        min_gap_m=_extreme(gaps, min),
+        min_ttc_s=extreme((_value(c.find("minTTC")) for c in conflicts), min),
+        max_drac_mps2=extreme((_value(c.find("maxDRAC")) for c in conflicts), max),
+        min_pet_s=extreme((_value(c.find("PET")) for c in conflicts), min),
+        min_gap_m=extreme(gaps, min),
     )
 
 

@@ -670,14 +670,13 @@ class ClosedLoop:
         # longitudinal control
         leaders = self.speed.leaders(ego.path, ego.s_m, others)
         gap, ttc = gap_and_ttc(ego.s_m, ego.speed_mps, sc.ego.length_m, leaders)
-        if self.fleet is None:
-            conflict = self.speed.conflict_gap(ego.path, ego.s_m, ego.speed_mps, others, {ld.id for ld in leaders})
-        else:  # automated vehicles that give way to this one are not its conflicts (no deadlock between two)
-            me, hits = self.ego.id, []
-            conflict = self.speed.conflict_gap(ego.path, ego.s_m, ego.speed_mps,
-                                               [v for v in others if not self.fleet.gives_way(v.id, me)],
-                                               {ld.id for ld in leaders}, hits)
-            self.fleet.yielding[me] = frozenset(hits)
+        hits, candidates = None, others
+        if self.fleet is not None:  # automated vehicles that give way to this one are not its conflicts
+            hits, candidates = [], [v for v in others if not self.fleet.gives_way(v.id, self.ego.id)]
+        conflict = self.speed.conflict_gap(ego.path, ego.s_m, ego.speed_mps, candidates, {ld.id for ld in leaders},
+                                           hits)
+        if self.fleet is not None:
+            self.fleet.yielding[self.ego.id] = frozenset(hits)
         v_limit = min(sc.ego.max_speed_mps, self.corridor.speed_limit_at(s_route))
         stop_gap = self.speed.red_light_gap(self.corridor.stop_lines, obstacles, s_route, ego.speed_mps)
         a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, gap, conflict, stop_gap,

@@ -266,7 +266,7 @@ class FleetLoop:
         key = given if demand else (origin, destination)
         if key not in self._routes:
             lg = self.prepared.lane_graph
-            forbidden = [e for e in lg.edge_lanes if e not in set(given)] if demand else ()
+            forbidden = set(lg.edge_lanes).difference(given) if demand else ()
             try:
                 route = plan_route(lg, parse_place(origin), parse_place(destination), forbidden_edges=forbidden)
                 if demand and tuple(route.edges) != given:
