@@ -208,7 +208,8 @@ def test_runs_in_flight_die_with_a_killed_sweep_process(tmp_path, fresh):
 
 
 def test_a_run_over_its_time_limit_is_killed_and_a_failed_row(tmp_path):
-    sweep = write_sweep(tmp_path, densities=(0.0,), seeds=1, planners=("sumo",))
+    # AD-RRT*'s run (1.7 s here) rather than SUMO's driver's (0.4 s, which once finished inside the limit)
+    sweep = write_sweep(tmp_path, densities=(0.0,), seeds=1, planners=("ad-rrt-star",))
     sweep.write_text(sweep.read_text().replace("timeout_s = 300.0", "timeout_s = 0.3"))
     out = tmp_path / "out"
     res = adrrt("sweep", str(sweep), "--out", str(out))
