@@ -130,7 +130,7 @@ def test_shortened_curves_widen_where_there_is_room_and_stay_free(runs):
     """Each planner's lane change and turn, shortened with curves widened up to 60 m: never tighter than
     the plan's radius, still inside the space (exact shapely check), and the lane change (which has room)
     turns gentler than at the plan's radius."""
-    from adrrt_sumo.trajectory.path import LanePath
+    from adrrt_sumo.lane_path import LanePath
     from adrrt_sumo.trajectory.smooth import shorten_curves
     for world, seed, name, problem, r in runs:
         checker = PolygonCollisionChecker.for_problem(problem)

@@ -28,7 +28,7 @@ from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.sim.ego import centre_to_sumo, sumo_to_centre
 from adrrt_sumo.sumo_home import sumo_binary, sumo_environ
 from adrrt_sumo.trajectory.track import PathTracker, TrackerParams
-from adrrt_sumo.trajectory.path import LanePath, fillet
+from adrrt_sumo.lane_path import LanePath, fillet
 from adrrt_sumo.trajectory.speed import IDM, LongitudinalController
 from adrrt_sumo.trajectory.stitch import stitch
 

@@ -11,7 +11,7 @@ import shapely
 from adrrt_sumo.geometry import segments_distance
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.route.route import Route
-from adrrt_sumo.trajectory.path import LanePath, chaikin, fillet, resample
+from adrrt_sumo.lane_path import LanePath, chaikin, fillet, resample
 
 __all__ = ["RouteCorridor", "StopLine"]
 

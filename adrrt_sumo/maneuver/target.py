@@ -12,7 +12,7 @@ import shapely
 
 from adrrt_sumo.maneuver.corridor import RouteCorridor
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet, VehicleState
-from adrrt_sumo.trajectory.path import LanePath, resample
+from adrrt_sumo.lane_path import LanePath, resample
 
 __all__ = ["TargetParams", "Target", "slow_leader", "passing_path", "choose_target", "local_guide"]
 

@@ -111,14 +111,12 @@ def _mean(values) -> float | None:
     return round(float(np.mean(vals)), 3) if vals else None
 
 
-def fleet_metrics(s: FleetSummary, out_dir: Path, agents, collisions: PairCollisions, chosen: set[str]) -> None:
-    """Fill ``s`` from the automated vehicles' loops (``agents``, ``sim.closed_loop.ClosedLoop``), the
+def fleet_metrics(s: FleetSummary, out_dir: Path, vehicles, collisions: PairCollisions, chosen: set[str]) -> None:
+    """Fill ``s`` from the automated vehicles' summaries (``vehicles``: (id, ``RunSummary``) pairs), the
     run's collisions and SUMO's outputs in ``out_dir``."""
     trips = read_all_tripinfos(out_dir / "tripinfo.xml")
     rows, own_crashes, av_ids = [], [], set()
-    for agent in agents:
-        a = agent.rec.summary
-        vid = agent.ego.id
+    for vid, a in vehicles:
         av_ids.add(vid)
         trip = trips.get(vid)
         row = {"vehicle": vid, **{k: v for k, v in a.to_dict().items() if k not in ("collision_events", "scenario")}}

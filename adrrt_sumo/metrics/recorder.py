@@ -134,25 +134,27 @@ class RunRecorder:
         self.rows.append(values)
 
     # plans -------------------------------------------------------------------------------------------------
-    def replan_started(self) -> int:
-        """Count a replan; its number (1, 2, ...)."""
+    def replan_started(self, reason) -> int:
+        """Count a replan and why it started (a ``decision.replan.ReplanReason``); its number (1, 2, ...)."""
         self.summary.replans += 1
+        name = f"replans_by_{reason.value}"
+        setattr(self.summary, name, getattr(self.summary, name) + 1)
         return self.summary.replans
 
-    def replan_failed(self, reason: str) -> None:
-        """A replan that keeps the previous path, by reason (a ``RunSummary.replans_*`` field)."""
-        self.summary.replans_failed += 1
-        log.debug("t=%.1f s: replan keeps the previous path (%s)", self.summary.sim_time_s, reason)
-        name = f"replans_{reason}"
-        setattr(self.summary, name, getattr(self.summary, name) + 1)
-
-    def planned(self, planning_time_s: float, nodes: int, time_capped: bool) -> None:
-        self._plan_times_s.append(planning_time_s)
-        self._plan_nodes.append(nodes)
-        self.summary.plans_time_capped += bool(time_capped)
-
-    def solved(self, cost_m: float) -> None:
-        self._plan_costs_m.append(cost_m)
+    def replanned(self, out) -> None:
+        """What a replan (``maneuver.replanner.Replan``) spent and gave; one that keeps the previous path
+        is counted by its ``PlanRejection`` (a ``RunSummary.replans_<value>`` field)."""
+        if out.planned:
+            self._plan_times_s.append(out.planning_time_s)
+            self._plan_nodes.append(out.nodes)
+            self.summary.plans_time_capped += bool(out.time_capped)
+        if out.cost_m is not None:
+            self._plan_costs_m.append(out.cost_m)
+        if out.rejected is not None:
+            self.summary.replans_failed += 1
+            log.debug("t=%.1f s: replan keeps the previous path (%s)", self.summary.sim_time_s, out.rejected.value)
+            name = f"replans_{out.rejected.value}"
+            setattr(self.summary, name, getattr(self.summary, name) + 1)
 
     # the end -----------------------------------------------------------------------------------------------
     def finish(self, now_s: float) -> RunSummary:

@@ -17,10 +17,15 @@ from typing import Protocol
 import shapely
 
 from adrrt_sumo.geometry import box, box_corners
-from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.drivable import DrivableArea
 
-__all__ = ["VehicleState", "ObstacleSet", "ObstacleSource"]
+__all__ = ["VehicleState", "ObstacleSet", "ObstacleSource", "LaneLines"]
+
+
+class LaneLines(Protocol):
+    """Where a lane runs: its centre line by SUMO lane id (``network.lane_graph.LaneGraph`` is one)."""
+
+    def line_of(self, lane_id: str) -> shapely.LineString: ...
 
 
 @dataclass(frozen=True)
@@ -41,7 +46,7 @@ class VehicleState:
     def footprint(self, grow_length_m: float = 0.0, grow_width_m: float = 0.0) -> shapely.Polygon:
         return box(self.x_m, self.y_m, self.heading_rad, self.length_m + grow_length_m, self.width_m + grow_width_m)
 
-    def predicted(self, horizon_s: float, lane_graph: LaneGraph | None, grow_length_m: float = 0.0,
+    def predicted(self, horizon_s: float, lanes: LaneLines | None, grow_length_m: float = 0.0,
                   accel_mps2: float = 0.0) -> shapely.Polygon:
         """The region it may cover within ``horizon_s`` at its current speed (plus ``accel_mps2`` of
         acceleration), following its lane's centre line when the lane is known (the hull of its boxes at
@@ -50,7 +55,7 @@ class VehicleState:
         if travel <= 0.05:
             return self.footprint(grow_length_m)
         poses = [(self.x_m, self.y_m, self.heading_rad)]
-        line, s0, _ = self._lane_facts(lane_graph)
+        line, s0, _ = self._lane_facts(lanes)
         for frac in (0.5, 1.0):
             if line is not None:
                 if s0 + frac * travel <= line.length:
@@ -69,22 +74,26 @@ class VehicleState:
         """How far it goes within ``horizon_s`` at its speed plus ``accel_mps2``."""
         return self.speed_mps * horizon_s + 0.5 * accel_mps2 * horizon_s ** 2
 
-    def _lane_facts(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float, float]:
+    def _lane_facts(self, lanes: LaneLines | None) -> tuple[shapely.LineString | None, float, float]:
         """Its lane's centre line, the arc length of its centre's projection on it and the centre's
         distance to it (None, 0, 0 when the lane is unknown); remembered for the last lane graph asked
         about."""
         cached = self.__dict__.get("_lane_cache")
-        if cached is not None and cached[0] is lane_graph:
+        if cached is not None and cached[0] is lanes:
             return cached[1:]
-        facts = self._project_on_lane(lane_graph)
-        self.__dict__["_lane_cache"] = (lane_graph, *facts)  # a value, not state: the same answer each time
+        facts = self._project_on_lane(lanes)
+        self.__dict__["_lane_cache"] = (lanes, *facts)  # a value, not state: the same answer each time
         return facts
 
-    def _project_on_lane(self, lane_graph: LaneGraph | None) -> tuple[shapely.LineString | None, float, float]:
-        if lane_graph is None or not self.lane_id:
+    def __getstate__(self) -> dict:
+        """Pickled without the lane cache (it holds the lanes it was asked about): a plain record."""
+        return {k: v for k, v in self.__dict__.items() if k != "_lane_cache"}
+
+    def _project_on_lane(self, lanes: LaneLines | None) -> tuple[shapely.LineString | None, float, float]:
+        if lanes is None or not self.lane_id:
             return None, 0.0, 0.0
         try:
-            line = lane_graph.line_of(self.lane_id)
+            line = lanes.line_of(self.lane_id)
         except (KeyError, IndexError, ValueError, shapely.errors.GEOSException):
             return None, 0.0, 0.0
         if len(line.coords) < 2:
@@ -92,14 +101,14 @@ class VehicleState:
         centre = shapely.Point(self.x_m, self.y_m)
         return line, line.project(centre), line.distance(centre)
 
-    def predicted_reach_m(self, horizon_s: float, lane_graph: LaneGraph | None, grow_length_m: float = 0.0,
+    def predicted_reach_m(self, horizon_s: float, lanes: LaneLines | None, grow_length_m: float = 0.0,
                           accel_mps2: float = 0.0) -> float:
         """An upper bound on how far from its centre ``predicted`` reaches: its travel (a chord is no
         longer than its arc), its distance to its lane, and half its box's diagonal."""
         travel = self.travel_m(horizon_s, accel_mps2)
         lateral = 0.0
         if travel > 0.05:
-            lateral = self._lane_facts(lane_graph)[2]
+            lateral = self._lane_facts(lanes)[2]
         return max(travel, 0.0) + lateral + 0.5 * math.hypot(self.length_m + grow_length_m, self.width_m)
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from adrrt_sumo.geometry import cumulative_length, points_at, polyline_length
-from adrrt_sumo.trajectory.path import LanePath
+from adrrt_sumo.lane_path import LanePath
 
 __all__ = ["cut_polyline", "blend_lanes", "make_reference_path"]
 

@@ -25,7 +25,7 @@ from adrrt_sumo.errors import NoRoute, RouteError
 from adrrt_sumo.network.lane_graph import COST_ATTRIBUTES, LaneGraph
 from adrrt_sumo.route.astar import Weight, astar_multi
 from adrrt_sumo.route.reference_path import blend_lanes, make_reference_path
-from adrrt_sumo.trajectory.path import LanePath
+from adrrt_sumo.lane_path import LanePath
 from adrrt_sumo.route.snapping import DEFAULT_MAX_SNAP_M, Anchor, Place, resolve_place
 
 __all__ = ["Turn", "LaneChange", "Route", "plan_route", "TURN_WORDS"]

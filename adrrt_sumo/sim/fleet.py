@@ -3,8 +3,10 @@
 Each step, after SUMO's step::
 
     SUMO's collisions (whole traffic)  ->  departures: each vehicle the scenario's ``[automated]`` chooses
-    gets its own A* route and its own ``ClosedLoop`` (perception, replanning, write-back, recorder)
-    ->  every automated vehicle's step, in departure order, each seeing the others as SUMO has them
+    gets its own A* route and its own ``Driver`` (``sim.driver``: perception, decisions, write-back, record)
+    ->  one ``StepSnapshot`` of the traffic, shared by every driver
+    ->  every automated vehicle's step, each seeing the others as SUMO has them
+    ->  the fleet's right of way (``decision.right_of_way.YieldLedger``) committed once all have decided
 
 No coordinator: each plan is its own. With ``driver="sumo"`` the same vehicles are chosen and SUMO drives
 them (the control group), measured the same way. The run ends when the demand is done or at
@@ -16,31 +18,27 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import replace
 from pathlib import Path
 
+from adrrt_sumo.decision.right_of_way import FleetRightOfWay, GeometricRightOfWay, YieldLedger
 from adrrt_sumo.errors import AdrrtError, RouteError, ScenarioError, errors_into
-from adrrt_sumo.files import write_text_atomic
 from adrrt_sumo.metrics.fleet import FleetSummary, PairCollisions, fleet_metrics
-from adrrt_sumo.metrics.recorder import RunRecorder
 from adrrt_sumo.metrics.summary import RunSummary
 from adrrt_sumo.planner.names import SUMO_DRIVER
 from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.route.route import plan_route
 from adrrt_sumo.route.snapping import parse_place
 from adrrt_sumo.scenario import EgoSpec, Scenario
-from adrrt_sumo.sim.closed_loop import ClosedLoop, PreparedRun, YieldRegistry, _user_sumo_args, prepare_inputs
-from adrrt_sumo.sim.routes_xml import write_scripted_routes
+from adrrt_sumo.sim.closed_loop import make_driver
+from adrrt_sumo.sim.driver import Driver, DriverSetup
+from adrrt_sumo.sim.inputs import PreparedRun, prepare_inputs
+from adrrt_sumo.sim.run_files import FLEET_OUTPUTS, user_sumo_args, write_demand, write_fleet_outputs
 from adrrt_sumo.sim.session import SumoSession
-from adrrt_sumo.sim.traffic import generate_background_traffic
+from adrrt_sumo.sim.traffic_view import LiveTraffic
 
 __all__ = ["run_fleet", "prepare_fleet", "FleetLoop", "FLEET_OUTPUTS", "choose_listed"]
 
 log = logging.getLogger(__name__)
-
-FLEET_OUTPUTS = ("summary.json", "vehicles.csv", "trajectories.csv", "scripted.rou.xml", "background.rou.xml",
-                 "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
-                 "statistics.xml")
 # the vehicle classes our planner drives: cars, routed on the lanes passenger cars may use
 CAR_CLASSES = ("passenger", "private", "taxi", "evehicle", "hov", "emergency", "authority", "vip", "custom1",
                "custom2")
@@ -88,42 +86,20 @@ def run_fleet(scenario: Scenario, out_dir: Path, *, planner: str | None = None, 
     with errors_into(summary):
         if driver != SUMO_DRIVER:
             warm_up()  # compile or load the planner core before the first vehicle needs it
-        routes = []
-        if scenario.vehicles:
-            routes.append(out_dir / "scripted.rou.xml")
-            write_scripted_routes(scenario, routes[-1])
-        bg = generate_background_traffic(prepared.net_path, out_dir, seed=seed,
-                                         density_veh_per_h_per_km=scenario.traffic.density_veh_per_h_per_km,
-                                         end_s=scenario.traffic.end_s)
-        if bg is not None:
-            routes.append(bg)
+        routes = write_demand(scenario, prepared.net_path, out_dir, seed, with_ego=False)
         files = {str(p): Path(p).name for p in [*prepared.route_files, *routes]}
         with SumoSession(prepared.net_path, route_files=[*prepared.route_files, *routes],
                          step_length_s=scenario.step_length_s, seed=seed, end_s=scenario.duration_s + 1,
                          outputs_dir=out_dir, ssm_vehicles="all", demand_scale=scenario.demand_scale,
-                         **_user_sumo_args(prepared, out_dir, "libsumo")) as session:
+                         **user_sumo_args(prepared, out_dir, "libsumo")) as session:
             loop = FleetLoop(session, prepared, driver, seed, summary, files)
             loop.run()
     summary.wall_time_s = round(time.perf_counter() - t_wall, 3)
-    agents = loop.finished if loop is not None else []
-    fleet_metrics(summary, out_dir, agents, loop.collisions if loop is not None else PairCollisions(),
-                  loop.chosen if loop is not None else set())
-    _write_outputs(out_dir, summary, agents)
+    drivers = loop.finished if loop is not None else []
+    fleet_metrics(summary, out_dir, [(d.vehicle_id, d.summary) for d in drivers],
+                  loop.collisions if loop is not None else PairCollisions(), loop.chosen if loop is not None else set())
+    write_fleet_outputs(out_dir, summary, drivers)
     return summary
-
-
-def _write_outputs(out_dir: Path, summary: FleetSummary, agents: list[ClosedLoop]) -> None:
-    import json
-
-    import pandas as pd
-
-    write_text_atomic(out_dir / "summary.json", json.dumps(summary.to_dict(), indent=2) + "\n")
-    pd.DataFrame(summary.vehicles).to_csv(out_dir / "vehicles.csv", index=False)
-    rows = [{"vehicle": agent.ego.id, **row} for agent in agents for row in agent.rec.rows]
-    table = pd.DataFrame(rows)
-    if "lane_index" in table:
-        table["lane_index"] = table["lane_index"].astype("Int64")
-    table.to_csv(out_dir / "trajectories.csv", index=False)
 
 
 def choose_listed(demand, spec, seed: int) -> tuple[dict[str, str], tuple[frozenset[str], list[str]] | None]:
@@ -147,23 +123,23 @@ def choose_listed(demand, spec, seed: int) -> tuple[dict[str, str], tuple[frozen
 
 
 class FleetLoop:
-    """Steps SUMO; takes over each vehicle the scenario chooses at its departure and steps its
-    ``ClosedLoop`` until it arrives or its run ends. ``files``: route file path -> its name (for the
-    ``route_file`` filter)."""
+    """Steps SUMO; gives each vehicle the scenario chooses a ``Driver`` at its departure and steps it until
+    its trip ends. ``files``: route file path -> its name (for the ``route_file`` filter)."""
 
     def __init__(self, session: SumoSession, prepared: PreparedRun, driver: str, seed: int, summary: FleetSummary,
                  files: dict[str, str]) -> None:
         self.session, self.prepared, self.driver, self.seed, self.summary = session, prepared, driver, seed, summary
         self.sc = prepared.scenario
         self.spec = self.sc.automated
-        self.active: list[ClosedLoop] = []
-        self.finished: list[ClosedLoop] = []
+        self.traffic = LiveTraffic(session.traci)
+        self.active: list[Driver] = []
+        self.finished: list[Driver] = []
         self.chosen: set[str] = set()  # automated (or, with SUMO's driver, the control group)
         self.not_taken: dict[str, str] = {}  # chosen but left to SUMO: why
         self.collisions = PairCollisions()
-        self.registry = YieldRegistry()
+        self.ledger = YieldLedger()
         self._passed = 0  # departed vehicles that passed the filters
-        self._routes: dict[tuple[str, str], object] = {}
+        self._routes: dict[tuple[str, ...], object] = {}
         from adrrt_sumo.sumo_config import read_demand
 
         self._origin_file, self._drawn = choose_listed(read_demand([Path(p) for p in files]), self.spec, seed)
@@ -193,23 +169,7 @@ class FleetLoop:
                 wall["sumo"] += t1 - t0
                 for vid in departed:
                     self._consider(vid, t)
-                for agent in list(self.active):
-                    agent.rec.clock.resume()
-                    try:
-                        ended = agent.step(t, collisions, count)
-                    except AdrrtError as exc:  # this vehicle's run fails
-                        agent.rec.summary.outcome, agent.rec.summary.reason = "error", str(exc)
-                        ended = True
-                    if ended and agent.rec.summary.outcome != "arrived":  # stuck or failed: SUMO drives it on
-                        try:
-                            agent.ego.release()
-                        except traci.TraCIException:
-                            pass  # it has left the network
-                    if ended:
-                        self.registry.leave(agent.ego.id)
-                        agent.end()
-                        self.active.remove(agent)
-                        self.finished.append(agent)
+                self._step_drivers(t, collisions, count)
                 s.automated_steps += len(self.active)
                 wall["automated"] += time.perf_counter() - t1
                 steps += 1
@@ -218,11 +178,11 @@ class FleetLoop:
                     s.sim_time_s = round(t, 3)
                     break
         finally:
-            for agent in self.active:  # still driving when the run ended (an error, or the time limit)
-                if agent.rec.summary.outcome == "error" and not agent.rec.summary.reason:
-                    agent.rec.summary.reason = "still driving when the run ended"
-                agent.end()
-                self.finished.append(agent)
+            for d in self.active:  # still driving when the run ended (an error, or the time limit)
+                if d.summary.outcome == "error" and not d.summary.reason:
+                    d.summary.reason = "still driving when the run ended"
+                d.end()
+                self.finished.append(d)
             self.active = []
             s.steps = steps
             s.wall_sumo_step_s = round(wall["sumo"], 3)
@@ -230,6 +190,30 @@ class FleetLoop:
             s.not_automated = len(self.not_taken)
             s.eligible_departed = self._passed
             s.not_automated_reasons = "; ".join(f"{v}: {r}" for v, r in list(self.not_taken.items())[:5])
+
+    def _step_drivers(self, t: float, collisions, count: int) -> None:
+        """Every active driver's step on one snapshot; then the step's yields become the ledger's."""
+        snapshot = self.traffic.snapshot(t)
+        for d in list(self.active):
+            d.rec.clock.resume()
+            try:
+                ended = d.step(t, snapshot, collisions, count)
+            except AdrrtError as exc:  # this vehicle's run fails
+                d.summary.outcome, d.summary.reason = "error", str(exc)
+                ended = True
+            self.ledger.record(d.vehicle_id, d.last_yield.to)
+            if ended:
+                if d.summary.outcome != "arrived":  # stuck or failed: SUMO drives it on
+                    try:
+                        d.release()
+                    except self.session.traci.TraCIException:
+                        pass  # it has left the network
+                self.ledger.leave(d.vehicle_id)
+                self.traffic.unwatch(d.vehicle_id, d.tls_ids)
+                d.end()
+                self.active.remove(d)
+                self.finished.append(d)
+        self.ledger.commit()
 
     def _consider(self, vid: str, t: float) -> None:
         """A vehicle that departed this step: automated when it passes the filters and the draw."""
@@ -248,17 +232,17 @@ class FleetLoop:
             return
         self.chosen.add(vid)
         try:
-            agent = self._agent(vid, t, rank)
+            driver = self._driver(vid, t, rank)
         except (RouteError, ScenarioError) as exc:
             self.not_taken[vid] = exc.message if hasattr(exc, "message") else str(exc)
             log.info("%s stays with SUMO's driver: %s", vid, self.not_taken[vid])
             return
-        agent.begin(t)
-        self.active.append(agent)
+        driver.begin(t, self.traffic)
+        self.active.append(driver)
 
-    def _agent(self, vid: str, t: float, rank: int) -> ClosedLoop:
-        """The closed loop of vehicle ``vid``: its own A* route from where it is to its route's last
-        edge, its vType's size, acceleration, deceleration and top speed, the scenario's limits."""
+    def _route(self, vid: str):
+        """Vehicle ``vid``'s route: its own A* route from where it is to its route's last edge (or, with
+        ``routes = "demand"``, its demand route as one path on the lanes); computed once per trip."""
         v = self.session.traci.vehicle
         given = tuple(v.getRoute(vid)[v.getRouteIndex(vid):])
         origin, destination = v.getRoadID(vid), given[-1]
@@ -278,26 +262,31 @@ class FleetLoop:
         route = self._routes[key]
         if isinstance(route, Exception):
             raise RouteError(f"no route for it from {origin} to {destination}: {route}")
+        return route
+
+    def _driver(self, vid: str, t: float, rank: int) -> Driver:
+        """The driver of vehicle ``vid``: its route, its vType's size, acceleration, deceleration and top
+        speed, the scenario's limits; SUMO's route made ours, so that others see where it goes."""
+        v = self.session.traci.vehicle
+        route = self._route(vid)
         spec = self.spec
         top = v.getMaxSpeed(vid)
-        ego = EgoSpec(origin, destination, depart_s=t, depart_speed_mps=min(v.getSpeed(vid), top),
+        ego = EgoSpec(route.edges[0], route.edges[-1], depart_s=t, depart_speed_mps=min(v.getSpeed(vid), top),
                       length_m=v.getLength(vid), width_m=v.getWidth(vid), max_speed_mps=top,
                       max_accel_mps2=v.getAccel(vid), comfort_decel_mps2=v.getDecel(vid),
                       max_lat_accel_mps2=spec.max_lat_accel_mps2, min_turn_radius_m=spec.min_turn_radius_m,
                       vehicle_id=vid)
-        scenario = replace(self.sc, ego=ego, automated=None)
-        prepared = replace(self.prepared, scenario=scenario, route=route)
         summary = RunSummary(scenario=self.sc.name, driver=self.driver, seed=self.seed * SEED_STRIDE + rank,
                              route_length_m=route.reference_path.length_m,
                              turns_on_route=sum(1 for tt in route.turns if tt.kind != "straight"))
-        recorder = RunRecorder(summary, vid, self.sc.step_length_s)
-        agent = ClosedLoop(self.session, prepared, self.driver, summary.seed, recorder)
-        agent._s_route = v.getLanePosition(vid)  # where on its first edge it entered
-        agent.say = lambda level, msg, *args: log.debug(f"{vid}: {msg}", *args)  # the summary counts them
+        setup = DriverSetup(vid, ego, route, self.sc.planner, self.driver, summary.seed, self.sc.step_length_s,
+                            self.sc.duration_s, s_start_m=v.getLanePosition(vid))  # where on its first edge it entered
+        say = lambda level, msg, *args: log.debug(f"{vid}: {msg}", *args)  # noqa: E731 - the summary counts them
+        kwargs = {} if self.driver == SUMO_DRIVER else \
+            {"right_of_way": FleetRightOfWay(GeometricRightOfWay(self.prepared.lane_graph), self.ledger)}
+        driver = make_driver(self.session, self.prepared, setup, summary, say=say, **kwargs)
         if self.driver != SUMO_DRIVER:
-            agent.fleet = self.registry
-            self.registry.rank[vid] = rank
-        if tuple(v.getRoute(vid)) != tuple(route.edges):  # SUMO's route made ours, so that others see where it goes
+            self.ledger.rank[vid] = rank
+        if tuple(v.getRoute(vid)) != tuple(route.edges):
             v.setRoute(vid, list(route.edges))
-        return agent
-
+        return driver

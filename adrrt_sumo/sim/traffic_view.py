@@ -1,49 +1,65 @@
-"""Live SUMO traffic as an ``ObstacleSource``: the vehicles around the ego from a context subscription
-(front bumper and navigation angle converted to centre and math heading), and the route's lights."""
+"""Live SUMO traffic as one ``StepSnapshot`` a step: for every watched vehicle (an ego, or each automated
+vehicle of a fleet) a context subscription gives the vehicles within its perception radius (front bumper
+and navigation angle converted to centre and math heading); the watched lights' states are read once."""
 
 from __future__ import annotations
 
-from types import MappingProxyType
-
-from adrrt_sumo.obstacles.drivable import DrivableArea
-from adrrt_sumo.obstacles.obstacle_set import ObstacleSet, VehicleState
+from adrrt_sumo.obstacles.obstacle_set import VehicleState
+from adrrt_sumo.obstacles.snapshot import StepSnapshot
 from adrrt_sumo.sim.ego import sumo_to_centre
 
 __all__ = ["LiveTraffic"]
 
 
 class LiveTraffic:
-    """Every step, the other vehicles within ``radius_m`` of ``ego_id`` and the states of the traffic
-    lights ``tls_ids``; ``drivable`` is passed through unchanged."""
+    """The vehicles around each watched vehicle and the watched lights' states, read from SUMO once a step."""
 
-    def __init__(self, traci, ego_id: str, radius_m: float, *, drivable: DrivableArea | None = None,
-                 tls_ids=()) -> None:
+    def __init__(self, traci) -> None:
         tc = traci.constants
         self._vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_SPEED, tc.VAR_LANE_ID,
                       tc.VAR_LANEPOSITION]
         self._traci = traci
-        self.ego_id = ego_id
-        self._drivable = drivable
-        self._tls = tuple(dict.fromkeys(tls_ids))
-        self.ego_present = True
-        traci.vehicle.subscribeContext(ego_id, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, self._vars)
+        self._watched: list[str] = []
+        self._tls: dict[str, int] = {}  # light -> how many watched vehicles need it
 
-    def vehicles(self) -> tuple[VehicleState, ...]:
-        """The other vehicles now; sets ``ego_present``. The subscription's results usually hold the ego
-        itself, but not in the step after it was moved off its lanes (SUMO then reports the others
-        only), so a miss is confirmed against the vehicle list."""
-        data = self._traci.vehicle.getContextSubscriptionResults(self.ego_id) or {}
-        self.ego_present = self.ego_id in data or self.ego_id in self._traci.vehicle.getIDList()
+    def watch(self, vehicle_id: str, radius_m: float, tls_ids=()) -> None:
+        """Perceive around ``vehicle_id`` within ``radius_m`` from the next step on, and read ``tls_ids``."""
+        tc = self._traci.constants
+        self._traci.vehicle.subscribeContext(vehicle_id, tc.CMD_GET_VEHICLE_VARIABLE, radius_m, self._vars)
+        self._watched.append(vehicle_id)
+        for tls in dict.fromkeys(tls_ids):
+            self._tls[tls] = self._tls.get(tls, 0) + 1
+
+    def unwatch(self, vehicle_id: str, tls_ids=()) -> None:
+        """Stop perceiving around ``vehicle_id`` (its subscription ends with it in SUMO)."""
+        self._watched.remove(vehicle_id)
+        for tls in dict.fromkeys(tls_ids):
+            self._tls[tls] -= 1
+            if not self._tls[tls]:
+                del self._tls[tls]
+
+    def snapshot(self, time_s: float) -> StepSnapshot:
+        """The step's traffic. A subscription's results usually hold the watched vehicle itself, but not in
+        the step after it was moved off its lanes (SUMO then reports the others only), so a miss is
+        confirmed against the vehicle list."""
+        vehicles: dict[str, VehicleState] = {}
+        seen_by, present = {}, set()
+        ids = None
         p, a, ln, w, v, lane, lpos = self._vars
-        out = []
-        for vid, d in data.items():
-            if vid == self.ego_id:  # the subscription's results include the ego itself
-                continue
-            cx, cy, h = sumo_to_centre(d[p][0], d[p][1], d[a], d[ln])
-            out.append(VehicleState(vid, cx, cy, h, d[ln], d[w], d[v], d[lane], d[lpos]))
-        return tuple(out)
-
-    def snapshot(self, time_s: float) -> ObstacleSet:
+        for ego in self._watched:
+            data = self._traci.vehicle.getContextSubscriptionResults(ego) or {}
+            if ego not in data:
+                ids = set(self._traci.vehicle.getIDList()) if ids is None else ids
+            if ego in data or ego in ids:
+                present.add(ego)
+            seen = []
+            for vid, d in data.items():
+                if vid == ego:  # the subscription's results include the vehicle itself
+                    continue
+                if vid not in vehicles:
+                    cx, cy, h = sumo_to_centre(d[p][0], d[p][1], d[a], d[ln])
+                    vehicles[vid] = VehicleState(vid, cx, cy, h, d[ln], d[w], d[v], d[lane], d[lpos])
+                seen.append(vid)
+            seen_by[ego] = tuple(seen)
         get_state = self._traci.trafficlight.getRedYellowGreenState
-        signals = MappingProxyType({tls: get_state(tls) for tls in self._tls})
-        return ObstacleSet(time_s, self.vehicles(), self._drivable, signals)
+        return StepSnapshot(time_s, vehicles, seen_by, frozenset(present), {tls: get_state(tls) for tls in self._tls})

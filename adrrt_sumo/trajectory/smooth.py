@@ -8,7 +8,7 @@ import numpy as np
 from adrrt_sumo.planner.collision import CollisionChecker
 from adrrt_sumo.planner.kernels import dubins as kd
 from adrrt_sumo.planner.smoothing import shortcut
-from adrrt_sumo.trajectory.path import chaikin, resample
+from adrrt_sumo.lane_path import chaikin, resample
 
 __all__ = ["smooth_polyline", "shorten_curves"]
 

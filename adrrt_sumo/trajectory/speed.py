@@ -1,6 +1,7 @@
 """Longitudinal control along the driven path: IDM towards the lane's speed limit, behind the leaders
-in the ego's corridor, short of vehicles predicted to cross or merge into the path, stopping at red
-lights, and capped so that every curve ahead can be reached at the lateral-acceleration bound."""
+in the ego's corridor, short of the point where the right-of-way decision (``decision.right_of_way``) says
+it yields, stopping at red lights, and capped so that every curve ahead can be reached at the
+lateral-acceleration bound."""
 
 from __future__ import annotations
 
@@ -8,12 +9,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import shapely
 
-from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
-from adrrt_sumo.geometry import segments_distance
-from adrrt_sumo.trajectory.path import LanePath
+from adrrt_sumo.lane_path import LanePath
 
 __all__ = ["IDM", "Leader", "SpeedParams", "LongitudinalController"]
 
@@ -63,10 +61,8 @@ class SpeedParams:
     """Units: m, s, m/s^2.
 
     Leaders: vehicles between ``leader_behind_m`` behind and ``leader_ahead_m`` ahead whose centre is
-    within half the two widths plus ``leader_lateral_margin_m`` of the path. Conflicts: the path within
-    the ego's reach (``conflict_horizon_s`` at its speed, its braking distance and ``conflict_extra_m``)
-    against each other vehicle's predicted region over ``conflict_horizon_s`` (at up to
-    ``conflict_accel_mps2``). Lights: looked at within ``light_range_m``; the ego stops
+    within half the two widths plus ``leader_lateral_margin_m`` of the path. Lights: looked at within
+    ``light_range_m``; the ego stops
     ``stop_before_m`` short of the line. Curves: looked at over the braking distance plus
     ``curve_extra_m``; the deceleration that brings the speed down to each point's bound is applied
     as such (IDM alone lets the speed overshoot a lower desired speed), planned to start
@@ -77,10 +73,6 @@ class SpeedParams:
     leader_ahead_m: float = 90.0
     leader_lateral_margin_m: float = 0.2
     leader_search_m: float = 30.0
-    conflict_horizon_s: float = 1.5
-    conflict_extra_m: float = 8.0
-    conflict_search_m: float = 15.0
-    conflict_accel_mps2: float = 1.5
     light_range_m: float = 120.0
     stop_before_m: float = 1.0
     curve_extra_m: float = 15.0
@@ -92,14 +84,12 @@ class LongitudinalController:
     ``width_m`` with the given limits."""
 
     def __init__(self, *, length_m: float, width_m: float, max_accel_mps2: float, comfort_decel_mps2: float,
-                 max_lat_accel_mps2: float, lane_graph: LaneGraph | None = None,
-                 params: SpeedParams = SpeedParams()) -> None:
+                 max_lat_accel_mps2: float, params: SpeedParams = SpeedParams()) -> None:
         self.idm = IDM(max_accel_mps2=max_accel_mps2, comfort_decel_mps2=comfort_decel_mps2)
         self.length_m = length_m
         self.width_m = width_m
         self.comfort_decel_mps2 = comfort_decel_mps2
         self.max_lat_accel_mps2 = max_lat_accel_mps2
-        self.lane_graph = lane_graph
         self.p = params
 
     def leaders(self, path: LanePath, s_m: float, vehicles) -> list[Leader]:
@@ -125,47 +115,6 @@ class LongitudinalController:
             _, _, ph = path.pose_at(s)
             out.append(Leader(v.id, s, v.length_m, v.speed_mps * math.cos(v.heading_rad - ph)))
         return out
-
-    def conflict_gap(self, path: LanePath, s_m: float, speed_mps: float, vehicles,
-                     leader_ids: set[str], hits: list[str] | None = None) -> float | None:
-        """Distance from the ego's front to the first point of its path ahead that another vehicle (not
-        a leader, not behind the ego) may occupy within ``conflict_horizon_s``, else None; the ids of
-        every vehicle that may are appended to ``hits`` when it is given."""
-        cx, cy, ch = path.pose_at(s_m)
-        front = s_m + self.length_m / 2
-        reach = speed_mps * self.p.conflict_horizon_s + speed_mps ** 2 / (2 * self.comfort_decel_mps2) + \
-            self.p.conflict_extra_m
-        ahead = path.piece(front, front + reach)
-        if len(ahead) < 2:
-            return None
-        line = shapely.LineString(ahead)
-        best = None
-        horizon, accel = self.p.conflict_horizon_s, self.p.conflict_accel_mps2
-        near = [v for v in vehicles if v.id not in leader_ids and
-                math.hypot(v.x_m - cx, v.y_m - cy) <= reach + self.p.conflict_search_m]
-        if not near:
-            return None
-        centres_to_path = segments_distance(ahead, np.array([(v.x_m, v.y_m) for v in near]))
-        for v, to_path in zip(near, centres_to_path):
-            rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
-            if rel < -self.length_m / 2:
-                continue  # behind the ego: it must yield to us
-            # the region lies within its reach of its centre: a vehicle farther from the path cannot touch it
-            bound = v.predicted_reach_m(horizon, self.lane_graph, accel_mps2=accel) + self.width_m / 2
-            if to_path > bound + 1e-6:
-                continue
-            predicted = v.predicted(horizon, self.lane_graph, accel_mps2=accel)
-            if line.distance(predicted) > self.width_m / 2 + 1e-9:  # the buffer below lies within that distance
-                continue
-            region = shapely.buffer(predicted, self.width_m / 2)
-            hit = line.intersection(region)
-            if hit.is_empty:
-                continue
-            first = min(line.project(shapely.Point(c)) for g in getattr(hit, "geoms", [hit]) for c in g.coords)
-            best = first if best is None else min(best, first)
-            if hits is not None:
-                hits.append(v.id)
-        return best
 
     def curve_cap(self, path: LanePath, s_m: float, speed_mps: float) -> float:
         """Highest speed from which every point ahead can be reached at its lateral-acceleration bound

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from adrrt_sumo.trajectory.path import LanePath, chaikin, resample
+from adrrt_sumo.lane_path import LanePath, chaikin, resample
 
 __all__ = ["stitch", "END_SLACK_M"]
 

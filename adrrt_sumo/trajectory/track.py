@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from adrrt_sumo.trajectory.path import LanePath
+from adrrt_sumo.lane_path import LanePath
 
 __all__ = ["TrackerParams", "PathTracker", "VERTEX_SPAN_M"]
 

@@ -1,0 +1,188 @@
+"""Our driver: each step, perceive -> decide (replan or not, whom to yield to) -> plan -> track -> write
+back -> record::
+
+    snapshot (obstacles.snapshot)  ->  own collision check (metrics.safety)
+    -> replan trigger (decision.replan): target -> local problem -> plan -> smooth -> stitch
+       (maneuver.replanner)
+    -> right of way (decision.right_of_way) -> speed (trajectory.speed) -> track (trajectory.track)
+    -> write back (sim.ego) -> record (metrics.recorder)
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+
+from adrrt_sumo.decision.replan import ClockOrBlocked, ReplanTrigger
+from adrrt_sumo.decision.right_of_way import EgoOnPath, GeometricRightOfWay, RightOfWay
+from adrrt_sumo.geometry import box
+from adrrt_sumo.maneuver.local_problem import LocalProblemParams
+from adrrt_sumo.maneuver.replanner import ReplanParams, Replanner, VehicleLimits
+from adrrt_sumo.metrics.safety import footprint_overlaps, gap_and_ttc
+from adrrt_sumo.metrics.summary import RunSummary
+from adrrt_sumo.network.lane_graph import LaneGraph
+from adrrt_sumo.obstacles.drivable import DrivableArea
+from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
+from adrrt_sumo.planner.api import make_planner
+from adrrt_sumo.planner.names import split_driver
+from adrrt_sumo.planner.params import params_difference
+from adrrt_sumo.planner.result import Termination
+from adrrt_sumo.planner.warmup import warm_up
+from adrrt_sumo.sim.driver import Driver, DriverSetup, Say, TripParams, log
+from adrrt_sumo.sim.session import SumoSession
+from adrrt_sumo.trajectory.track import PathTracker, TrackerParams
+
+__all__ = ["PlanningDriver", "TIGHT_TURN_FACTOR", "SEED_STRIDE"]
+
+TIGHT_TURN_FACTOR = 1.05  # a route stretch is said to be too tight beyond this share of 1 / min_turn_radius_m
+SEED_STRIDE = 100003  # a replan's planner seed: the driver's seed x this + the replan's number
+
+
+class PlanningDriver(Driver):
+    """A vehicle driven by our planner (``setup.driver``: rrt-star, ad-rrt-star, ad-rrt-star:paper).
+    ``right_of_way`` and ``trigger`` are the decision seams (default: the geometric rule, and the clock
+    or a blocked path)."""
+
+    def __init__(self, session: SumoSession, lane_graph: LaneGraph, setup: DriverSetup, summary: RunSummary, *,
+                 right_of_way: RightOfWay | None = None, trigger: ReplanTrigger | None = None,
+                 trip: TripParams = TripParams(), say: Say = log.log) -> None:
+        super().__init__(session, lane_graph, setup, summary, trip=trip, say=say)
+        e, ps = setup.ego, setup.planner
+        self._drivable = DrivableArea(lane_graph, self.route.edges, self.corridor.junction_entries_m)
+        self.right_of_way = right_of_way or GeometricRightOfWay(lane_graph)
+        self.trigger = trigger or ClockOrBlocked(ps.replan_hz, self.dt, e.width_m)
+        warm_up()  # compile or load the planner core now, not inside the first plan
+        ad = split_driver(setup.driver)[0] == "ad-rrt-star"
+        planner = make_planner(setup.driver, params=dict(ps.ad_rrt_star) if ad else None)
+        if ad:
+            summary.planner_params = params_difference(planner.params)
+        limits = VehicleLimits(e.length_m, e.width_m, e.max_speed_mps, e.max_accel_mps2, e.comfort_decel_mps2,
+                               e.max_lat_accel_mps2, e.min_turn_radius_m)
+        self.replanner = Replanner(planner, self.corridor, lane_graph, limits, self.speed, ReplanParams(
+            lookahead_m=ps.lookahead_m, problem=LocalProblemParams(prediction_horizon_s=ps.prediction_horizon_s),
+            termination=Termination(time_budget_s=ps.time_budget_s, max_samples=ps.max_samples,
+                                    samples_after_first=ps.samples_after_first)))
+        self.tracker: PathTracker | None = None  # from the departure on
+        self._last_plan_s = -math.inf
+
+    def drivable(self) -> DrivableArea:
+        return self._drivable
+
+    def begin(self, t, traffic) -> None:
+        super().begin(t, traffic)
+        self._say_tight_turns()
+
+    def _take(self, t: float) -> None:
+        """SUMO's control ends; the tracker starts on the reference at its heading there (SUMO inserts the
+        vehicle along the lane's first segment, which the reference's rounded corners may leave at an
+        angle: 41 degrees on bs3d)."""
+        self.ego.take_control()
+        e = self.setup.ego
+        cx, cy, _ = self.ego.centre_pose()
+        s0, _ = self.ref.local_coordinates(cx, cy, s_hint=self.s_route_m, window_m=self.trip.route_search_m)
+        self.tracker = PathTracker(self.ref, self.ref.pose_at(s0), self.ego.speed_mps(), TrackerParams(
+            min_turn_radius_m=e.min_turn_radius_m, max_lat_accel_mps2=e.max_lat_accel_mps2,
+            comfort_decel_mps2=e.comfort_decel_mps2), s_hint_m=s0)
+
+    def _drive(self, t: float, obstacles: ObstacleSet) -> tuple[bool, float]:
+        ego, e, rec, clock = self.tracker, self.setup.ego, self.rec, self.rec.clock
+        others = obstacles.vehicles
+        cx, cy, ch = ego.pose()
+        rec.own_overlaps(t, footprint_overlaps(box(cx, cy, ch, e.length_m, e.width_m), others))
+        s_route = self.s_route_m = self._progress(cx, cy, self.s_route_m)
+        rec.summary.turns_made = self.corridor.turns_made(s_route)
+        reason = self.trigger.due(t, self._last_plan_s, ego.path, ego.s_m, (cx, cy), others)
+        clock.lap("collision_check")
+        if reason is not None:
+            self._replan(t, obstacles, s_route, reason)
+            clock.lap("planning")
+        self._control(obstacles, s_route)
+        clock.lap("speed_control")
+        self._write_back(t, s_route, replanned=reason is not None)
+        return s_route + e.length_m / 2 >= self.ref.length_m - self.trip.arrival_m, ego.speed_mps  # its front
+
+    def _replan(self, t: float, obstacles: ObstacleSet, s_route: float, reason) -> None:
+        rec = self.rec
+        number = rec.replan_started(reason)
+        out = self.replanner.replan(self.tracker, obstacles, s_route, seed=self.setup.seed * SEED_STRIDE + number)
+        rec.replanned(out)
+        if out.path is not None:
+            self.tracker.commit(out.path)
+        self._last_plan_s = t
+
+    def _control(self, obstacles: ObstacleSet, s_route: float) -> None:
+        """Leaders, right of way, lights and curves give the acceleration; the tracker advances."""
+        ego, e, rec = self.tracker, self.setup.ego, self.rec
+        others = obstacles.vehicles
+        leaders = self.speed.leaders(ego.path, ego.s_m, others)
+        self._gap, self._ttc = gap_and_ttc(ego.s_m, ego.speed_mps, e.length_m, leaders)
+        self.last_yield = self.right_of_way.decide(
+            EgoOnPath(self.vehicle_id, ego.path, ego.s_m, ego.speed_mps, e.length_m, e.width_m, e.comfort_decel_mps2),
+            others, {ld.id for ld in leaders})
+        v_limit = min(e.max_speed_mps, self.corridor.speed_limit_at(s_route))
+        stop_gap = self.speed.red_light_gap(self.corridor.stop_lines, obstacles, s_route, ego.speed_mps)
+        a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, self._gap, self.last_yield.gap_m,
+                             stop_gap, curvature_now_per_m=ego.curvature_per_m)
+        ego.advance(a, self.dt, e.max_speed_mps)
+        err = abs(ego.lateral_error_m)
+        if rec.summary.max_tracking_error_m is None or err > rec.summary.max_tracking_error_m:
+            rec.summary.max_tracking_error_m = round(err, 3)
+
+    def _write_back(self, t: float, s_route: float, replanned: bool) -> None:
+        """The new pose to SUMO, on the lane SUMO names for its front, and the step's record."""
+        ego, e, rec = self.tracker, self.setup.ego, self.rec
+        nx, ny, nh = ego.pose()
+        s_new = self._progress(nx, ny, s_route)
+        fx, fy = self._front(nx, ny, nh)
+        s_front = s_new + e.length_m / 2
+        (edge, lane_index), hint, step = self.corridor.place(fx, fy, s_front)
+        # at the route's end a pose past it would be mapped onto whatever edge lies there (and SUMO would
+        # give the vehicle that edge as its route): mapped onto the route instead
+        self.ego.write_pose(nx, ny, nh, *hint, t, on_route=s_front > self.ref.length_m - self.trip.arrival_m)
+        self.ego.keep_route(self.route.edges, step)
+        rec.pose(t, nx, ny, nh)
+        rec.clock.lap("write_back")
+        gap, ttc = self._gap, self._ttc
+        rec.ego_step((nx, ny), None if lane_index is None else (edge, lane_index), gap, ttc)
+        rec.row(time_s=round(t, 3), x_m=round(nx, 3), y_m=round(ny, 3), heading_rad=round(nh, 4),
+                speed_mps=round(ego.speed_mps, 3), accel_mps2=round(ego.accel_mps2, 3), route_s_m=round(s_route, 2),
+                edge=edge, lane_index=lane_index, gap_m=round(gap, 2) if math.isfinite(gap) else None,
+                ttc_s=round(ttc, 2) if math.isfinite(ttc) else None, replanned=replanned)
+
+    def _left_early(self) -> bool:
+        slack, ego = self.trip.missing_slack_m, self.tracker
+        return not (ego.path.length_m - ego.s_m < slack or
+                    self.ref.local_coordinates(*ego.pose()[:2])[0] > self.ref.length_m - slack)
+
+    def hand_back(self) -> None:
+        """On arrival (its front within ``arrival_m`` of the route's end): this step's pose (which may lie
+        past the end) is written onto the route, and SUMO's own driver takes the vehicle for its last metre."""
+        super().hand_back()
+        nx, ny, nh = self.tracker.pose()
+        _, hint, _ = self.corridor.place(*self._front(nx, ny, nh), self.ref.length_m)
+        self.ego.write_pose(nx, ny, nh, *hint, self.session.time_s(), on_route=True)
+        self.ego.release()
+
+    def release(self) -> None:
+        self.ego.release()
+
+    def _say_tight_turns(self) -> None:
+        """Stretches of the route tighter than the vehicle can turn are said now (and counted in the
+        summary): the tracker drives them at its radius, a little off the lane's centre."""
+        ref, r_min = self.ref, self.setup.ego.min_turn_radius_m
+        tight = ref.curvature_per_m > TIGHT_TURN_FACTOR / r_min
+        starts = [i for i in range(len(tight)) if tight[i] and (i == 0 or not tight[i - 1])]
+        summary = self.rec.summary
+        summary.tight_turns_on_route = len(starts)
+        if not starts:
+            return
+        summary.tightest_route_radius_m = round(1.0 / float(ref.curvature_per_m.max()), 2)
+        for i in starts:
+            j = i
+            while j + 1 < len(tight) and tight[j + 1]:
+                j += 1
+            k = i + int(ref.curvature_per_m[i:j + 1].argmax())
+            edge, _ = self.corridor.lane_at(float(ref.s_m[k]))
+            self.say(logging.WARNING, "the route turns at radius %.1f m at %.0f m (near %s), tighter than the "
+                     "ego's %g m: the ego drives it at %g m, off the lane's centre", 1.0 / ref.curvature_per_m[k],
+                     ref.s_m[k], edge, r_min, r_min)
