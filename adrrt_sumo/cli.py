@@ -125,7 +125,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
     from adrrt_sumo.planner.api import make_planner, plan
     from adrrt_sumo.planner.names import driver_name, split_driver
-    from adrrt_sumo.planner.problem import load_problem
+    from adrrt_sumo.planning_problem import load_problem
     from adrrt_sumo.planner.result import Termination
     from adrrt_sumo.scenario import parse_override
 

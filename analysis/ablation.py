@@ -52,7 +52,7 @@ def _runs(task: tuple[str, int, int, float, tuple[float, ...]]) -> list[dict]:
     from adrrt_sumo.planner.api import make_planner
     from adrrt_sumo.planner.collision import PolygonCollisionChecker
     from adrrt_sumo.planner.oracle import optimal_path
-    from adrrt_sumo.planner.problem import load_problem
+    from adrrt_sumo.planning_problem import load_problem
     from adrrt_sumo.planner.result import Termination
 
     name, seed, after_first, max_time, budgets = task

@@ -17,7 +17,7 @@ sys.path.insert(0, str(ROOT))
 from adrrt_sumo.planner.ad_rrt_star import SectorRegion  # noqa: E402
 from adrrt_sumo.planner.api import make_planner  # noqa: E402
 from adrrt_sumo.planner.collision import PolygonCollisionChecker  # noqa: E402
-from adrrt_sumo.planner.problem import load_problem  # noqa: E402
+from adrrt_sumo.planning_problem import load_problem  # noqa: E402
 from adrrt_sumo.planner.result import Termination  # noqa: E402
 from adrrt_sumo.report.plots import draw_problem, draw_result, draw_sector, pyplot  # noqa: E402
 from analysis.table1 import SCENARIOS  # noqa: E402

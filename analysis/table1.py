@@ -32,7 +32,7 @@ import pandas as pd  # noqa: E402
 from adrrt_sumo.planner.api import make_planner  # noqa: E402
 from adrrt_sumo.planner.collision import PolygonCollisionChecker  # noqa: E402
 from adrrt_sumo.planner.oracle import optimal_path  # noqa: E402
-from adrrt_sumo.planner.problem import load_problem  # noqa: E402
+from adrrt_sumo.planning_problem import load_problem  # noqa: E402
 from adrrt_sumo.planner.result import Termination  # noqa: E402
 from analysis.machine import describe  # noqa: E402
 

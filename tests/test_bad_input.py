@@ -18,7 +18,7 @@ from adrrt_sumo.metrics.recorder import RunRecorder
 from adrrt_sumo.metrics.summary import RunSummary
 from adrrt_sumo.planner.api import PLANNERS, plan
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
-from adrrt_sumo.planner.problem import load_problem, problem_from_dict
+from adrrt_sumo.planning_problem import load_problem, problem_from_dict
 from adrrt_sumo.planner.result import Termination
 from adrrt_sumo.scenario import EgoSpec, PlannerSpec, Scenario, load_scenario
 from adrrt_sumo.sweep.spec import SweepError, load_sweep

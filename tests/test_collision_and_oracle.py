@@ -12,7 +12,7 @@ import shapely.affinity
 from adrrt_sumo.obstacles.synthetic import corridor_world
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.oracle import optimal_path
-from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.smoothing import max_curvature
 
 

@@ -17,7 +17,7 @@ from adrrt_sumo.errors import InvalidProblem
 from adrrt_sumo.planner.api import PLANNERS, make_planner
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.kernels import dubins as kd
-from adrrt_sumo.planner.problem import PlanningProblem, problem_from_dict, problem_to_dict, save_problem
+from adrrt_sumo.planning_problem import PlanningProblem, problem_from_dict, problem_to_dict, save_problem
 from adrrt_sumo.planner.result import PlanStatus, Termination
 
 CAPPED = Termination(time_budget_s=60.0, max_samples=3000)

@@ -15,7 +15,7 @@ from adrrt_sumo.planner.api import PLANNERS, make_planner, plan
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.oracle import optimal_path
-from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.result import PlanStatus, Termination
 from adrrt_sumo.planner.sampling import sample_informed
 

@@ -9,7 +9,7 @@ import pytest
 from adrrt_sumo.errors import InvalidProblem, InvalidRequest, ProblemFileError
 from adrrt_sumo.obstacles.synthetic import corridor_world
 from adrrt_sumo.planner.api import plan
-from adrrt_sumo.planner.problem import load_problem, problem_from_dict, problem_to_dict, save_problem
+from adrrt_sumo.planning_problem import load_problem, problem_from_dict, problem_to_dict, save_problem
 from adrrt_sumo.planner.result import Termination
 from helpers import adrrt
 

@@ -12,7 +12,7 @@ import shapely
 from adrrt_sumo.errors import AdrrtError, InvalidProblem
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
-from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.planning_problem import PlanningProblem
 
 __all__ = ["LocalProblemParams", "NoLocalProblem", "build_local_problem"]
 

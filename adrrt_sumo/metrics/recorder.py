@@ -142,7 +142,7 @@ class RunRecorder:
         return self.summary.replans
 
     def replanned(self, out) -> None:
-        """What a replan (``maneuver.replanner.Replan``) spent and gave; one that keeps the previous path
+        """What a replan (``trajectory.replanner.Replan``) spent and gave; one that keeps the previous path
         is counted by its ``PlanRejection`` (a ``RunSummary.replans_<value>`` field)."""
         if out.planned:
             self._plan_times_s.append(out.planning_time_s)

@@ -144,7 +144,19 @@ def build_lane_graph(
         raise VehicleClassError(f"unknown vehicle class {vclass!r} (SUMO classes: passenger, truck, bus, ...)")
     if not (lane_change_penalty_m >= 0 and math.isfinite(lane_change_penalty_m)):
         raise ValueError(f"lane_change_penalty_m must be finite and >= 0, got {lane_change_penalty_m!r}")
+    node_rows, lane_ids, edge_lanes, edge_end = _lanes(net, vclass)
     graph = nx.DiGraph()
+    graph.add_nodes_from(node_rows)
+    nodes = dict(node_rows)
+    arcs = _connection_arcs(net, vclass, lane_ids, nodes)
+    arcs.update(_lane_change_arcs(edge_lanes, nodes, lane_change_penalty_m))
+    graph.add_edges_from((u, v, data) for (u, v), data in arcs.items())
+    return LaneGraph(graph, net, vclass, float(lane_change_penalty_m), edge_lanes, edge_end)
+
+
+def _lanes(net: sumolib.net.Net, vclass: str):
+    """The lanes ``vclass`` may use as graph nodes: (node rows, sumolib Lane -> id, edge -> its lane ids,
+    edge -> the end of its first such lane)."""
     edge_lanes: dict[str, tuple[str, ...]] = {}
     edge_end: dict[str, tuple[float, float]] = {}
     lane_ids: dict[Any, str] = {}  # sumolib Lane -> id (Lane.getID() is slow: it searches the edge)
@@ -171,9 +183,11 @@ def build_lane_graph(
     if not node_rows:
         path = getattr(net, "adrrt_path", "the network")
         raise VehicleClassError(f"no lane of {path} allows vehicle class {vclass!r}")
-    graph.add_nodes_from(node_rows)
-    nodes = dict(node_rows)
+    return node_rows, lane_ids, edge_lanes, edge_end
 
+
+def _connection_arcs(net: sumolib.net.Net, vclass: str, lane_ids: dict, nodes: dict) -> dict:
+    """(from lane, to lane) -> the arc of the shortest connection between them ``vclass`` may take."""
     via_cache: dict[str, Any] = {}
     arcs: dict[tuple[str, str], dict[str, Any]] = {}
     for lane, from_id in lane_ids.items():
@@ -195,6 +209,12 @@ def build_lane_graph(
                 "time_s": via_time + to_data["length_m"] / to_data["speed_mps"], "tls": conn.getTLSID() or "",
                 "tl_link": conn.getTLLinkIndex() if conn.getTLSID() else -1,
             }
+    return arcs
+
+
+def _lane_change_arcs(edge_lanes: dict, nodes: dict, penalty_m: float) -> dict:
+    """(lane, adjacent lane) -> the lane change's arc, both ways between neighbours of one edge."""
+    arcs = {}
     for ids in edge_lanes.values():
         by_index = {nodes[lid]["index"]: lid for lid in ids}
         for idx, lid in by_index.items():
@@ -204,11 +224,9 @@ def build_lane_graph(
             for a, b, side in ((lid, left, "left"), (left, lid, "right")):
                 arcs[(a, b)] = {
                     "kind": "lane_change", "dir": side, "junction": "", "via": (), "via_length_m": 0.0,
-                    "length_m": lane_change_penalty_m, "time_s": lane_change_penalty_m / nodes[b]["speed_mps"],
-                    "tls": "", "tl_link": -1,
+                    "length_m": penalty_m, "time_s": penalty_m / nodes[b]["speed_mps"], "tls": "", "tl_link": -1,
                 }
-    graph.add_edges_from((u, v, data) for (u, v), data in arcs.items())
-    return LaneGraph(graph, net, vclass, float(lane_change_penalty_m), edge_lanes, edge_end)
+    return arcs
 
 
 def load_lane_graph(

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from collections import OrderedDict
 
 import numpy as np
 import shapely
@@ -11,6 +11,8 @@ import shapely
 from adrrt_sumo.network.lane_graph import LaneGraph
 
 __all__ = ["DrivableArea"]
+
+UNIONS_KEPT = 64  # a drivable area keeps the unions of this many sets of route steps
 
 
 class DrivableArea:
@@ -38,7 +40,7 @@ class DrivableArea:
             lanes = set(lane_graph.edge_lanes[e])
             if i + 1 < len(edges):
                 for lane in lane_graph.edge_lanes[e]:
-                    for v, data in graph._succ[lane].items():
+                    for v, data in graph.succ[lane].items():
                         if data["kind"] == "connection" and graph.nodes[v]["edge"] == edges[i + 1]:
                             lanes.update(data["via"])
             steps.append(lanes)
@@ -50,11 +52,21 @@ class DrivableArea:
                             for i in range(len(edges))]
         else:
             self._ranges = [(-math.inf, math.inf)] * len(edges)
+        self._unions: OrderedDict[tuple[int, ...], shapely.Geometry] = OrderedDict()  # this area's, least recent first
         self.area = self._union(tuple(range(len(edges))))
         shapely.prepare(self.area)
 
-    @lru_cache(maxsize=64)
     def _union(self, step_ids: tuple[int, ...]) -> shapely.Geometry:
+        """The area of the route's steps ``step_ids`` (the last ``UNIONS_KEPT`` asked for are kept)."""
+        if step_ids in self._unions:
+            self._unions.move_to_end(step_ids)
+            return self._unions[step_ids]
+        area = self._unions[step_ids] = self._build_union(step_ids)
+        if len(self._unions) > UNIONS_KEPT:
+            self._unions.popitem(last=False)
+        return area
+
+    def _build_union(self, step_ids: tuple[int, ...]) -> shapely.Geometry:
         lanes = set().union(*(self._steps[i] for i in step_ids)) if step_ids else set()
         net = self._lane_graph.net
         pieces = []

@@ -16,7 +16,7 @@ import shapely
 from adrrt_sumo.geometry import box_corners
 from adrrt_sumo.obstacles.drivable import DrivableArea
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet, VehicleState
-from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.planning_problem import PlanningProblem
 
 __all__ = ["corridor_world", "PAPER_SCENARIOS", "paper_scenario", "ScriptedTraffic"]
 

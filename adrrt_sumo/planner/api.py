@@ -10,7 +10,7 @@ from adrrt_sumo.planner.names import DRIVERS, PAPER_DRIVER, PLANNER_NAMES, split
 from adrrt_sumo.planner.params import params_from_table
 from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
 from adrrt_sumo.planner.collision import CollisionChecker, PolygonCollisionChecker
-from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.result import PlanResult, PlanStatus, Termination
 from adrrt_sumo.planner.rrt_star import RRTStar
 from adrrt_sumo.planner.warmup import warm_up

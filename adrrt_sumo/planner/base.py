@@ -14,7 +14,7 @@ from adrrt_sumo.planner.kernels import dubins as kd
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels.tree import best_goal, extend_tree
 from adrrt_sumo.planner.collision import CollisionChecker
-from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.result import PlanResult, PlanStatus, Termination
 from adrrt_sumo.planner.tree import Tree
 

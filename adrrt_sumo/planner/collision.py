@@ -19,7 +19,7 @@ import shapely
 
 from adrrt_sumo.planner.kernels import collision as _k
 from adrrt_sumo.errors import InvalidProblem
-from adrrt_sumo.planner.problem import PlanningProblem, check_extent
+from adrrt_sumo.planning_problem import PlanningProblem, check_extent
 
 __all__ = ["CollisionChecker", "PolygonCollisionChecker", "MAX_CELLS_PER_SIDE"]
 

@@ -16,7 +16,7 @@ import numpy as np
 import shapely
 
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
-from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.planning_problem import PlanningProblem
 
 __all__ = ["Optimum", "optimal_path"]
 

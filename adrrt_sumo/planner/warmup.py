@@ -12,7 +12,7 @@ from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels import tree as kt
-from adrrt_sumo.planner.problem import PlanningProblem
+from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.result import Termination
 from adrrt_sumo.planner.rrt_star import RRTStar
 from adrrt_sumo.planner.tree import Tree

@@ -255,10 +255,10 @@ def _weight(lane_graph: LaneGraph, cost, allow_u_turns: bool, forbidden: frozens
     return weight, cost, heuristic
 
 
-def _assemble(lane_graph: LaneGraph, path: list[str], cost: float, cost_kind: str, o: Anchor, d: Anchor) -> Route:
+def _segments(lane_graph: LaneGraph, path: list[str]) -> tuple[list[list[str]], list[dict[str, Any]]]:
+    """The lane path split into per-edge segments (lanes joined by lane changes), and the connection arcs
+    that join the segments."""
     g = lane_graph.graph
-    nodes = g.nodes
-    # Split the lane path into per-edge segments joined by connection arcs.
     segments: list[list[str]] = [[path[0]]]
     connections: list[dict[str, Any]] = []
     for u, v in zip(path, path[1:]):
@@ -268,7 +268,12 @@ def _assemble(lane_graph: LaneGraph, path: list[str], cost: float, cost_kind: st
             segments.append([v])
         else:
             segments[-1].append(v)
+    return segments, connections
 
+
+def _assemble(lane_graph: LaneGraph, path: list[str], cost: float, cost_kind: str, o: Anchor, d: Anchor) -> Route:
+    nodes = lane_graph.graph.nodes
+    segments, connections = _segments(lane_graph, path)
     turns: list[Turn] = []
     lane_changes: list[LaneChange] = []
     pending: list[LaneChange] = []  # waiting for the next real (non-straight) turn to name their reason
@@ -282,8 +287,7 @@ def _assemble(lane_graph: LaneGraph, path: list[str], cost: float, cost_kind: st
         start = (o.pos_m or 0.0) if i == 0 else 0.0
         end = d.pos_m if (i == n - 1 and d.pos_m is not None) else length
         start, end = min(max(start, 0.0), length), min(max(end, 0.0), length)
-        if i == 0 and n == 1:
-            end = max(end, start)
+        end = max(end, start) if i == 0 and n == 1 else end
         driven = end - start
         seg_start_s, seg_end_s = s, s + driven
         speed = min(nodes[lane]["speed_mps"] for lane in seg)
@@ -295,20 +299,18 @@ def _assemble(lane_graph: LaneGraph, path: list[str], cost: float, cost_kind: st
         if i < n - 1:
             data = connections[i]
             to_edge = nodes[segments[i + 1][0]]["edge"]
-            next_turn = Turn(
-                junction=data["junction"], dir=data["dir"], kind=TURN_WORDS.get(data["dir"], data["dir"]),
-                at_m=s, from_edge=edge, to_edge=to_edge, from_lane=seg[-1], to_lane=segments[i + 1][0],
-                via=data["via"], tls=data["tls"], lanes_ok=_lanes_ok(lane_graph, edge, to_edge),
-                tl_link=data["tl_link"],
-            )
+            next_turn = Turn(junction=data["junction"], dir=data["dir"], kind=TURN_WORDS.get(data["dir"], data["dir"]),
+                             at_m=s, from_edge=edge, to_edge=to_edge, from_lane=seg[-1], to_lane=segments[i + 1][0],
+                             via=data["via"], tls=data["tls"], lanes_ok=_lanes_ok(lane_graph, edge, to_edge),
+                             tl_link=data["tl_link"])
             turns.append(next_turn)
             for via in data["via"]:
                 pieces.append(lane_graph.shape_of(via))
             s += data["via_length_m"]
             time_s += data["time_s"] - nodes[segments[i + 1][0]]["length_m"] / nodes[segments[i + 1][0]]["speed_mps"]
-        for a, b in zip(seg, seg[1:]):
-            ia, ib = nodes[a]["index"], nodes[b]["index"]
-            pending.append(LaneChange(edge, ia, ib, "left" if ib > ia else "right", seg_start_s, seg_end_s, ""))
+        pending += [LaneChange(edge, nodes[a]["index"], nodes[b]["index"],
+                               "left" if nodes[b]["index"] > nodes[a]["index"] else "right", seg_start_s, seg_end_s, "")
+                    for a, b in zip(seg, seg[1:])]
         if next_turn is not None and next_turn.kind != "straight":
             reason = f"{next_turn.kind} at junction {next_turn.junction} into {next_turn.to_edge}"
             lane_changes += [replace(c, reason=reason) for c in pending]
@@ -316,11 +318,9 @@ def _assemble(lane_graph: LaneGraph, path: list[str], cost: float, cost_kind: st
     lane_changes += [replace(c, reason="destination lane") for c in pending]
     edges = tuple(nodes[seg[0]]["edge"] for seg in segments)
     net_name = str(lane_graph.net_path) if lane_graph.net_path else ""
-    return Route(
-        net=net_name, vclass=lane_graph.vclass, origin=o, destination=d, edges=edges, lanes=tuple(path),
-        turns=tuple(turns), lane_changes=tuple(lane_changes), reference_path=make_reference_path(pieces),
-        length_m=s, time_s=time_s, cost=cost, cost_kind=cost_kind,
-    )
+    return Route(net=net_name, vclass=lane_graph.vclass, origin=o, destination=d, edges=edges, lanes=tuple(path),
+                 turns=tuple(turns), lane_changes=tuple(lane_changes), reference_path=make_reference_path(pieces),
+                 length_m=s, time_s=time_s, cost=cost, cost_kind=cost_kind)
 
 
 def _lanes_ok(lane_graph: LaneGraph, from_edge: str, to_edge: str) -> tuple[int, ...]:

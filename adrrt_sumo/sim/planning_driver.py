@@ -3,7 +3,7 @@ back -> record::
 
     snapshot (obstacles.snapshot)  ->  own collision check (metrics.safety)
     -> replan trigger (decision.replan): target -> local problem -> plan -> smooth -> stitch
-       (maneuver.replanner)
+       (trajectory.replanner)
     -> right of way (decision.right_of_way) -> speed (trajectory.speed) -> track (trajectory.track)
     -> write back (sim.ego) -> record (metrics.recorder)
 """
@@ -17,7 +17,7 @@ from adrrt_sumo.decision.replan import ClockOrBlocked, ReplanTrigger
 from adrrt_sumo.decision.right_of_way import EgoOnPath, GeometricRightOfWay, RightOfWay
 from adrrt_sumo.geometry import box
 from adrrt_sumo.maneuver.local_problem import LocalProblemParams
-from adrrt_sumo.maneuver.replanner import ReplanParams, Replanner, VehicleLimits
+from adrrt_sumo.trajectory.replanner import ReplanParams, Replanner, VehicleLimits
 from adrrt_sumo.metrics.safety import footprint_overlaps, gap_and_ttc
 from adrrt_sumo.metrics.summary import RunSummary
 from adrrt_sumo.network.lane_graph import LaneGraph

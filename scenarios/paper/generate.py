@@ -15,7 +15,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))
 
 from adrrt_sumo.obstacles.synthetic import PAPER_SCENARIOS, paper_scenario  # noqa: E402
-from adrrt_sumo.planner.problem import save_problem  # noqa: E402
+from adrrt_sumo.planning_problem import save_problem  # noqa: E402
 
 
 def main() -> None:

@@ -28,17 +28,19 @@ def main() -> None:
         traci.simulationStep()
         traci.simulationStep()
         traci.vehicle.setSpeedMode("ego", 0)
-        view = LiveTraffic(traci, "ego", 50.0)
+        view = LiveTraffic(traci)
+        view.watch("ego", 50.0)
         traci.simulationStep()
         x, y = traci.vehicle.getPosition("ego")
         angle = traci.vehicle.getAngle("ego")
         for offset_m in (0.0, 30.0, 30.0, 0.0):
             traci.vehicle.moveToXY("ego", "W_J1", 0, x, y + offset_m, angle, 2)
             traci.simulationStep()
-            others = [v.id for v in view.vehicles()]
+            snapshot = view.snapshot(traci.simulation.getTime())
+            others = [v.id for v in snapshot.around("ego")]
             subscribed = "ego" in (traci.vehicle.getContextSubscriptionResults("ego") or {})
             steps.append({"offset_m": offset_m, "lane_pos_m": traci.vehicle.getLanePosition("ego"),
-                          "in_subscription": subscribed, "ego_present": view.ego_present, "others": others})
+                          "in_subscription": subscribed, "ego_present": "ego" in snapshot.present, "others": others})
     print(json.dumps(steps))
 
 

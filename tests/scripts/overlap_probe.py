@@ -34,7 +34,8 @@ def main() -> None:
         traci.simulationStep()
         traci.simulationStep()
         traci.vehicle.setSpeedMode("ego", 0)
-        view = LiveTraffic(traci, "ego", 50.0)
+        view = LiveTraffic(traci)
+        view.watch("ego", 50.0)
         for _ in range(60):  # let the parked car reach its stop
             traci.simulationStep()
         px, py = traci.vehicle.getPosition("parked")
@@ -48,7 +49,7 @@ def main() -> None:
             traci.simulationStep()
             t = traci.simulation.getTime()
             log.record_sumo(t, traci.simulation.getCollisions())
-            hits = footprint_overlaps(box(cx, cy, heading, 4.5, 1.8), view.vehicles())
+            hits = footprint_overlaps(box(cx, cy, heading, 4.5, 1.8), view.snapshot(t).around("ego"))
             log.record_own(t, hits)
             own_steps += bool(hits)
     print(json.dumps({"sumo": log.sumo_events, "own": log.own_events, "own_steps": own_steps}))

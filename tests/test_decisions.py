@@ -1,0 +1,146 @@
+"""The driver's decision seams without SUMO: right of way (crossing, merging, following, behind the ego,
+beside it, the fleet's tie-break and its independence of the vehicles' order), the replan trigger, and the
+step snapshot as a plain, small message."""
+
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+from adrrt_sumo.decision.replan import ClockOrBlocked, ReplanReason
+from adrrt_sumo.decision.right_of_way import EgoOnPath, FleetRightOfWay, GeometricRightOfWay, Yield, YieldLedger
+from adrrt_sumo.lane_path import LanePath
+from adrrt_sumo.trajectory.replanner import PlanRejection
+from adrrt_sumo.metrics.summary import RunSummary
+from adrrt_sumo.obstacles.obstacle_set import VehicleState
+from adrrt_sumo.obstacles.snapshot import StepSnapshot
+
+EAST = LanePath.from_points(np.array([(-50.0, 0.0), (100.0, 0.0)]))
+NORTH_AT_15 = LanePath.from_points(np.array([(15.0, -60.0), (15.0, 60.0)]))
+
+
+def ego_on(path: LanePath, xy=(0.0, 0.0), speed_mps=10.0, vid="ego") -> EgoOnPath:
+    s, _ = path.local_coordinates(*xy)
+    return EgoOnPath(vid, path, s, speed_mps, 4.5, 1.8, 3.0)
+
+
+def car(vid, x, y, heading_rad, speed_mps) -> VehicleState:
+    return VehicleState(vid, x, y, heading_rad, 4.5, 1.8, speed_mps)
+
+
+RULE = GeometricRightOfWay(lanes=None)
+
+
+def test_a_car_crossing_the_path_ahead_is_yielded_to_short_of_where_it_crosses():
+    y = RULE.decide(ego_on(EAST), [car("c", 20.0, -10.0, math.pi / 2, 8.0)], set())
+    assert y.to == {"c"}
+    # it crosses at x = 20 (1.8 m wide, plus half the ego's width): the ego's front (x = 2.25) stops short
+    assert 20.0 - 2.25 - 2.0 < y.gap_m < 20.0 - 2.25
+
+
+def test_a_car_merging_into_the_path_ahead_is_yielded_to():
+    y = RULE.decide(ego_on(EAST), [car("m", 15.0, 3.5, -0.3, 10.0)], set())
+    assert y.to == {"m"} and y.gap_m is not None
+
+
+def test_a_leader_is_followed_not_yielded_to_but_the_same_car_unfollowed_is_a_conflict():
+    ahead = car("l", 20.0, 0.0, 0.0, 5.0)
+    assert RULE.decide(ego_on(EAST), [ahead], {"l"}) == Yield()
+    assert RULE.decide(ego_on(EAST), [ahead], set()).to == {"l"}
+
+
+def test_a_car_behind_the_ego_must_yield_to_it():
+    assert RULE.decide(ego_on(EAST), [car("b", -10.0, 0.0, 0.0, 15.0)], set()) == Yield()
+
+
+def test_a_car_beside_in_its_own_lane_or_far_away_is_no_conflict():
+    beside = car("n", 10.0, 3.5, 0.0, 10.0)
+    far = car("f", 90.0, -10.0, math.pi / 2, 8.0)  # crosses, but beyond the ego's reach
+    assert RULE.decide(ego_on(EAST), [beside, far], set()) == Yield()
+
+
+def test_an_empty_road_and_the_path_s_end_give_no_conflict():
+    assert RULE.decide(ego_on(EAST), [], set()) == Yield()
+    assert RULE.decide(ego_on(EAST, xy=(100.0, 0.0)), [car("c", 101.0, -5.0, math.pi / 2, 8.0)], set()) == Yield()
+
+
+def _fleet_step(ledger: YieldLedger, order: list[str]) -> dict[str, Yield]:
+    """One fleet step: A drives east from (0, 0), B north on x = 15 from (15, -15); each sees the other."""
+    a, b = ego_on(EAST, (0.0, 0.0), 8.0, "A"), ego_on(NORTH_AT_15, (15.0, -15.0), 8.0, "B")
+    states = {"A": car("A", 0.0, 0.0, 0.0, 8.0), "B": car("B", 15.0, -15.0, math.pi / 2, 8.0)}
+    egos = {"A": (a, [states["B"]]), "B": (b, [states["A"]])}
+    rule = FleetRightOfWay(RULE, ledger)
+    out = {}
+    for vid in order:
+        ego, others = egos[vid]
+        out[vid] = rule.decide(ego, others, set())
+        ledger.record(vid, out[vid].to)
+    ledger.commit()
+    return out
+
+
+@pytest.mark.parametrize("order", [["A", "B"], ["B", "A"]])
+def test_two_automated_vehicles_yielding_to_each_other_the_earlier_departed_goes_whatever_the_order(order):
+    ledger = YieldLedger(rank={"A": 0, "B": 1})
+    first = _fleet_step(ledger, order)
+    assert first["A"].to == {"B"} and first["B"].to == {"A"}  # each sees the other on its path
+    second = _fleet_step(ledger, order)
+    assert second["A"] == Yield()  # B gave way to it, and A departed first
+    assert second["B"].to == {"A"}  # B keeps yielding
+    third = _fleet_step(ledger, order)
+    assert third == second
+
+
+def test_a_vehicle_that_left_the_fleet_no_longer_gives_way():
+    ledger = YieldLedger(rank={"A": 0, "B": 1})
+    ledger.record("B", frozenset({"A"}))
+    ledger.commit()
+    assert ledger.gives_way("B", "A") and not ledger.gives_way("A", "B")
+    ledger.leave("B")
+    assert ledger.gives_way("B", "A")  # until the step's end
+    ledger.commit()
+    assert not ledger.gives_way("B", "A")
+    assert not ledger.gives_way("X", "A")  # not automated: never
+
+
+TRIGGER = ClockOrBlocked(replan_hz=5.0, step_s=0.1, width_m=1.8)
+
+
+def test_the_clock_replans_at_its_rate_and_never_twice_in_a_step():
+    path = EAST
+    assert TRIGGER.due(1.0, 0.8, path, 50.0, (0.0, 0.0), []) is ReplanReason.CLOCK
+    assert TRIGGER.due(0.9, 0.8, path, 50.0, (0.0, 0.0), []) is None
+    moving = car("m", 10.0, 0.0, math.pi, 5.0)
+    assert TRIGGER.due(0.85, 0.8, path, 50.0, (0.0, 0.0), [moving]) is None  # within the step of the last plan
+
+
+def test_a_moving_car_on_the_path_just_ahead_blocks_it_a_stopped_or_distant_one_does_not():
+    s0 = 50.0  # the ego at x = 0 on EAST
+    assert TRIGGER.due(0.95, 0.8, EAST, s0, (0.0, 0.0), [car("m", 10.0, 0.0, math.pi, 5.0)]) is ReplanReason.BLOCKED
+    assert TRIGGER.due(0.95, 0.8, EAST, s0, (0.0, 0.0), [car("s", 10.0, 0.0, math.pi, 0.0)]) is None
+    assert TRIGGER.due(0.95, 0.8, EAST, s0, (0.0, 0.0), [car("f", 10.0, 8.0, math.pi, 5.0)]) is None  # beside
+    assert TRIGGER.due(0.95, 0.8, EAST, s0, (-40.0, 0.0), [car("d", 10.0, 0.0, math.pi, 5.0)]) is None  # 50 m off
+
+
+def test_every_reason_and_rejection_has_its_counter_in_the_summary():
+    fields = RunSummary.__dataclass_fields__
+    assert all(f"replans_by_{r.value}" in fields for r in ReplanReason)
+    assert all(f"replans_{r.value}" in fields for r in PlanRejection)
+
+
+def test_a_step_snapshot_is_a_small_plain_message():
+    vehicles = {f"v{i}": VehicleState(f"v{i}", float(i), 2.0 * i, 0.1 * i, 4.5, 1.8, 10.0, f"e{i}_0", 3.0)
+                for i in range(60)}
+    for v in vehicles.values():  # a prediction caches the lanes it was asked about: not part of the message
+        v.__dict__["_lane_cache"] = (object(), None, 0.0, 0.0)
+    snap = StepSnapshot(12.5, vehicles, {"ego": ("v3", "v1")}, frozenset({"ego"}), {"J1": "GGrr"})
+    data = pickle.dumps(snap)
+    back = pickle.loads(data)
+    assert [v.id for v in back.around("ego")] == ["v3", "v1"]
+    assert back.around("v1") == ()
+    assert back.vehicles["v7"] == vehicles["v7"] and "_lane_cache" not in back.vehicles["v7"].__dict__
+    assert len(data) < 150 * 60  # ~100 bytes a vehicle
+    obstacles = back.obstacles_for("ego", None, ("J1", "J9"))
+    assert obstacles.signal("J1", 2) == "r" and obstacles.signal("J9", 0) == "G"  # unknown light: go
+    assert [v.id for v in obstacles.vehicles] == ["v3", "v1"]
