@@ -18,7 +18,8 @@ RUN_DESCRIPTION = "Exit code 0: arrived without collision; 1: not; 2: bad input.
 
 def add_run_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("scenario", metavar="SCENARIO.toml", nargs="?",
-                   help="our scenario file (or give --sumocfg, --from and --to instead)")
+                   help="a scenario file, or a shipped scenario's name (adrrt scenarios lists them); or give "
+                        "--sumocfg instead")
     p.add_argument("--sumocfg", metavar="FILE", help="run in your own SUMO configuration (its network, demand, "
                    "additional files and options) without a scenario file")
     p.add_argument("--from", dest="origin", metavar="EDGE", help="with --sumocfg: where the ego starts "
@@ -28,6 +29,9 @@ def add_run_arguments(p: argparse.ArgumentParser) -> None:
                    "the configuration's begin + 2 s)")
     p.add_argument("--ego-id", metavar="VEH", help="take over this vehicle of the demand at its departure: it keeps "
                    "its vType's size and limits and drives its own route (--from / --to not needed)")
+    p.add_argument("--lights", choices=("auto", "fixed", "as-is"), help="traffic-light programs: auto (default: "
+                   "fixed-time copies of programs that hold a phase for more than 300 s, as the SUMO wheel's game "
+                   "scenarios do), fixed (copies of every light's, at most 30 s a phase) or as-is")
     p.add_argument("--planner", help="ad-rrt-star, ad-rrt-star:paper (Algorithm 1 as written), rrt-star, or sumo "
                                      "(SUMO's own driver)")
     p.add_argument("--seed", type=int)
@@ -129,8 +133,9 @@ def run_command(args: argparse.Namespace) -> int:
     # are replaced
     prepare_out_dir(out, owned=RUN_OUTPUTS, force=getattr(args, "force", False) or not args.out)
     interface = "gui" if getattr(args, "gui", False) else "traci" if getattr(args, "traci", False) else "libsumo"
-    summary = run_scenario(scenario, out, planner=planner, seed=seed, prepared=prepared, fcd_radius_m=fcd_radius,
-                           interface=interface)
+    # SUMO resolves a relative path inside a file against that file's folder: the run's paths are absolute
+    summary = run_scenario(scenario, out.resolve(), planner=planner, seed=seed, prepared=prepared,
+                           fcd_radius_m=fcd_radius, interface=interface)
     _print_summary(summary, out, scenario.ego)
     if args.baseline and planner != SUMO_DRIVER:
         # libsumo runs one simulation per process (a second start in the same process can crash), so the
@@ -166,7 +171,7 @@ def _run_fleet_command(args: argparse.Namespace, scenario, planner: str) -> int:
     if "--" in str(out.resolve()):
         raise ScenarioError(f"--out {out}: SUMO cannot write outputs under a path that contains '--'")
     prepare_out_dir(out, owned=FLEET_OUTPUTS, force=getattr(args, "force", False) or not args.out)
-    s = run_fleet(scenario, out, planner=planner, seed=seed, prepared=prepared)
+    s = run_fleet(scenario, out.resolve(), planner=planner, seed=seed, prepared=prepared)
     _print_fleet(s, out)
     return 0 if s.outcome == "arrived" else 1
 
@@ -214,12 +219,14 @@ def _scenario_of(args: argparse.Namespace, overrides: dict):
         overrides = {**overrides, "ego.id": ego_id}
     if args.scenario and cfg_path:
         raise ScenarioError("give a scenario file or --sumocfg, not both (a scenario file may name its sumocfg)")
+    if getattr(args, "lights", None) is not None:
+        overrides = {**overrides, "lights": args.lights}
     if args.scenario:
         for flag in ("origin", "destination", "depart"):
             if getattr(args, flag, None) is not None:
                 raise ScenarioError(f"--{ {'origin': 'from', 'destination': 'to'}.get(flag, flag)} goes with --sumocfg; "
                                     "a scenario file says it in [ego]")
-        return load_scenario(args.scenario, overrides)
+        return load_scenario(_scenario_path(args.scenario), overrides)
     if not cfg_path:
         raise ScenarioError("give a scenario file (SCENARIO.toml) or --sumocfg FILE --from EDGE --to EDGE")
     if not (args.origin and args.destination) and ego_id is None:
@@ -235,11 +242,28 @@ def _scenario_of(args: argparse.Namespace, overrides: dict):
     return scenario_from_dict(raw, cfg_path, Path.cwd())
 
 
+def _scenario_path(text: str) -> str:
+    """A scenario file's path, or the shipped scenario ``text`` names (``arterial_overtake``); a name
+    that is neither is an error listing the shipped ones."""
+    from adrrt_sumo.errors import ScenarioError
+    from adrrt_sumo.scenario_catalog import find_scenario, shipped_scenarios
+
+    shipped = find_scenario(text)
+    if shipped is not None:
+        return str(shipped)
+    if not os.path.exists(text) and not text.endswith(".toml") and os.sep not in text:
+        names = ", ".join(s.name for s in shipped_scenarios())
+        raise ScenarioError(f"no scenario file {text!r} and no shipped scenario of that name (shipped: {names}; "
+                            "`adrrt scenarios` lists them)")
+    return text
+
+
 def _scenario_args(args: argparse.Namespace) -> list[str]:
     """The arguments that name the same scenario again (for the baseline's own process)."""
+    lights = ["--lights", args.lights] if getattr(args, "lights", None) else []
     if args.scenario:
-        return [str(args.scenario)] + (["--ego-id", args.ego_id] if getattr(args, "ego_id", None) else [])
-    out = ["--sumocfg", str(args.sumocfg)]
+        return [str(args.scenario)] + (["--ego-id", args.ego_id] if getattr(args, "ego_id", None) else []) + lights
+    out = ["--sumocfg", str(args.sumocfg)] + lights
     out += ["--from", args.origin] if args.origin else []
     out += ["--to", args.destination] if args.destination else []
     out += ["--ego-id", args.ego_id] if getattr(args, "ego_id", None) else []

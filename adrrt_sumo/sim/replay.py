@@ -13,6 +13,7 @@ from pathlib import Path
 
 from adrrt_sumo.errors import ScenarioError, SimulationError
 from adrrt_sumo.sim.ego import centre_to_sumo
+from adrrt_sumo.sim.session import start_sumo
 from adrrt_sumo.sumo_home import sumo_binary, sumo_environ
 
 __all__ = ["replay_run", "REPLAY_META"]
@@ -50,7 +51,7 @@ def replay_run(run_dir: Path, out_dir: Path, *, gui: bool = False) -> Path:
     if gui:
         args += ["--start", "true", "--quit-on-end", "true"]
     try:
-        traci.start(args)
+        start_sumo(traci, args)
     except (traci.TraCIException, traci.FatalTraCIError, OSError) as exc:
         raise SimulationError(f"SUMO did not start for the replay: {exc}") from None
     try:

@@ -12,11 +12,26 @@ import libsumo
 from adrrt_sumo.errors import SimulationError
 from adrrt_sumo.sumo_home import sumo_binary, sumo_environ
 
-__all__ = ["SumoSession"]
+__all__ = ["SumoSession", "start_sumo"]
 
 log = logging.getLogger(__name__)
 
 SSM_TTC_S = 10.0  # SSM conflicts are recorded below this time to collision (SUMO's default 3 s misses most)
+
+
+def start_sumo(traci, args: list[str]) -> None:
+    """``traci.start(args)`` with what the TraCI client prints while it waits for SUMO's port (" Retrying
+    in 1 seconds") sent to the log, not to stdout (which a user's script may parse)."""
+    import contextlib
+    import io
+
+    said = io.StringIO()
+    try:
+        with contextlib.redirect_stdout(said):
+            traci.start(args)
+    finally:
+        if said.getvalue().strip():
+            log.debug("while SUMO started: %s", " ".join(said.getvalue().split()))
 
 
 class SumoSession:
@@ -96,7 +111,7 @@ class SumoSession:
             os.environ.setdefault(key, value)
         log.info("starting SUMO: %s", " ".join(self.args))
         try:
-            self.traci.start(self.args)
+            start_sumo(self.traci, self.args)
         except (self.traci.TraCIException, self.traci.FatalTraCIError) as exc:
             raise SimulationError(f"SUMO did not start: {exc}") from None
         self._open = True
