@@ -9,6 +9,7 @@ file's folder, as in SUMO.
 
 from __future__ import annotations
 
+import gzip
 import os
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -16,7 +17,8 @@ from pathlib import Path
 
 from adrrt_sumo.errors import ScenarioError
 
-__all__ = ["SumoConfig", "read_sumocfg", "loop_options", "LOOP_NEEDS", "SESSION_OPTIONS", "output_options",
+__all__ = ["SumoConfig", "read_sumocfg", "open_xml", "FlowSpec", "LightPrograms", "light_programs",
+           "write_fixed_time_lights", "loop_options", "LOOP_NEEDS", "SESSION_OPTIONS", "output_options",
            "redirect_additional_outputs", "Demand", "DemandVehicle", "read_demand"]
 
 # what the loop cannot run without: SUMO must report collisions and leave the vehicles where they are,
@@ -43,6 +45,22 @@ _ADDITIONAL_OUTPUTS = {
     "output": {"calibrator", "routeProbe"},
 }
 _PATH_LIST_OPTIONS = ("route-files", "additional-files")
+
+
+def open_xml(path: str | os.PathLike[str]):
+    """A binary file object of an XML file, gzipped or not (told by its first bytes, as SUMO does: SUMO
+    reads ``.gz`` network, route and additional files everywhere)."""
+    f = open(path, "rb")
+    if f.read(2) == b"\x1f\x8b":
+        f.close()
+        return gzip.open(path, "rb")
+    f.seek(0)
+    return f
+
+
+def _parse(path: Path) -> ET.ElementTree:
+    with open_xml(path) as f:
+        return ET.parse(f)
 
 
 @dataclass(frozen=True)
@@ -80,8 +98,8 @@ def read_sumocfg(path: str | os.PathLike[str]) -> SumoConfig:
     if not p.is_file():
         raise ScenarioError(f"SUMO configuration not found: {p}" if not p.exists() else f"{p} is not a file")
     try:
-        root = ET.parse(p).getroot()
-    except ET.ParseError as exc:
+        root = _parse(p).getroot()
+    except (ET.ParseError, EOFError, gzip.BadGzipFile) as exc:
         raise ScenarioError(f"{p} is not valid XML: {exc}") from None
     except OSError as exc:
         raise ScenarioError(f"{p}: {exc.strerror}") from None
@@ -141,8 +159,8 @@ def redirect_additional_outputs(files: tuple[Path, ...], out_dir: Path) -> tuple
     loaded, moved = [], []
     for k, f in enumerate(files):
         try:
-            tree = ET.parse(f)
-        except ET.ParseError as exc:
+            tree = _parse(f)
+        except (ET.ParseError, EOFError, gzip.BadGzipFile) as exc:
             raise ScenarioError(f"additional file {f} is not valid XML: {exc}") from None
         changed = False
         for el in tree.getroot().iter():
@@ -150,13 +168,15 @@ def redirect_additional_outputs(files: tuple[Path, ...], out_dir: Path) -> tuple
                 continue
             for attr, value in list(el.attrib.items()):
                 if attr in _ADDITIONAL_OUTPUTS and el.tag in _ADDITIONAL_OUTPUTS[attr] and value:
-                    el.set(attr, str(out_dir / Path(value).name))
+                    # absolute: SUMO resolves a relative path in a file against that file's folder
+                    el.set(attr, str((out_dir / Path(value).name).resolve()))
                     moved.append(Path(value).name)
                     changed = True
                 elif value and "," not in value and not os.path.isabs(value) and (f.parent / value).is_file():
                     el.set(attr, str((f.parent / value).resolve()))
         if changed:
-            copy = out_dir / f"additional{k}.{f.name}"
+            name = f.name[:-3] if f.name.endswith(".gz") else f.name  # written uncompressed
+            copy = out_dir / f"additional{k}.{name}"
             tree.write(copy, encoding="UTF-8", xml_declaration=True)
             loaded.append(copy)
         else:
@@ -202,6 +222,37 @@ class DemandVehicle:
 
 
 @dataclass(frozen=True)
+class FlowSpec:
+    """A ``<flow>`` of a route file: SUMO names its vehicles ``ID.0``, ``ID.1``, ... Its departures
+    (s): ``begin`` and every ``period_s`` after (``period``, ``vehsPerHour`` or ``number`` over
+    ``[begin, end]``; None for a random ``probability`` or Poisson flow), at most ``number`` of them."""
+
+    id: str
+    file: Path
+    type_id: str
+    edges: tuple[str, ...]
+    is_trip: bool
+    begin_s: float
+    end_s: float | None
+    period_s: float | None
+    number: int | None
+
+    def vehicle(self, k: int) -> DemandVehicle | str:
+        """Its ``k``-th vehicle (``ID.k``), with its departure where the flow fixes it (its first
+        possible one, ``begin``, where it is random); or why there is none."""
+        if self.number is not None and k >= self.number:
+            return f"flow {self.id!r} makes {self.number} vehicles ({self.id}.0 to {self.id}.{self.number - 1})"
+        if self.period_s is None:
+            depart = self.begin_s
+        else:
+            depart = self.begin_s + k * self.period_s
+            if self.end_s is not None and depart > self.end_s + 1e-9:
+                last = int((self.end_s - self.begin_s) / self.period_s)
+                return f"flow {self.id!r} ends at {self.end_s:g} s, after its vehicle {self.id}.{last}"
+        return DemandVehicle(f"{self.id}.{k}", self.file, depart, self.type_id, self.edges, self.is_trip)
+
+
+@dataclass(frozen=True)
 class Demand:
     """What a set of route files holds: vehicles and trips by id, vTypes by id (their attributes), and
     each edge they name with the first place that names it."""
@@ -210,17 +261,63 @@ class Demand:
     vtypes: dict[str, dict[str, str]]
     edges: dict[str, str]
     flows: dict[str, Path] = field(default_factory=dict)  # flow id -> its file (its vehicles are "ID.k")
+    flow_specs: dict[str, FlowSpec] = field(default_factory=dict)
+
+    def vehicle(self, vid: str) -> DemandVehicle | None:
+        """The vehicle ``vid``: one the files name, or a flow's as SUMO names it (``FLOWID.N``); None
+        when there is none (``why_not`` says why)."""
+        v = self.vehicles.get(vid)
+        if v is not None:
+            return v
+        found = self._flow_vehicle(vid)
+        return found if isinstance(found, DemandVehicle) else None
+
+    def why_not(self, vid: str) -> str | None:
+        """Why ``vid`` is not a vehicle of the demand, when it names a flow's vehicle that does not exist."""
+        found = self._flow_vehicle(vid)
+        return found if isinstance(found, str) else None
+
+    def _flow_vehicle(self, vid: str) -> DemandVehicle | str | None:
+        fid, dot, k = vid.rpartition(".")
+        spec = self.flow_specs.get(fid) if dot else None
+        if spec is None:
+            return None
+        if not k.isdigit():
+            return f"a vehicle of flow {fid!r} is named {fid}.N (N = 0, 1, ...)"
+        return spec.vehicle(int(k))
+
+
+def _flow_spec(el, f: Path, edges: tuple[str, ...], is_trip: bool) -> FlowSpec:
+    def num(key):
+        try:
+            return float(el.get(key)) if el.get(key) is not None else None
+        except ValueError:
+            return None
+
+    begin = _time(el.get("begin", "0"), "begin", f"{f}: flow {el.get('id', '')!r}")
+    end = _time(el.get("end"), "end", f"{f}: flow {el.get('id', '')!r}") if el.get("end") else None
+    number = int(num("number")) if num("number") is not None else None
+    period = None
+    if el.get("period") is not None and not el.get("period").startswith("exp("):
+        period = num("period")
+    elif num("vehsPerHour"):
+        period = 3600.0 / num("vehsPerHour")
+    elif number and end is not None and el.get("probability") is None:
+        period = (end - begin) / number
+    return FlowSpec(el.get("id", ""), f, el.get("type", "DEFAULT_VEHTYPE"), edges, is_trip, begin, end, period,
+                    number)
 
 
 def read_demand(files) -> Demand:
-    """Scan route files (vehicles, trips, flows, routes, vTypes); raises ``ScenarioError`` naming a file
-    that is not XML."""
+    """Scan route files (vehicles, trips, flows, routes, vTypes; gzipped or not); raises
+    ``ScenarioError`` naming a file that is not XML."""
     vehicles: dict[str, DemandVehicle] = {}
     vtypes: dict[str, dict[str, str]] = {}
     edges: dict[str, str] = {}
     routes: dict[str, tuple[str, ...]] = {}
     pending: list[tuple[str, Path, float | None, str, str]] = []  # vehicles naming a route by id
     flows: dict[str, Path] = {}
+    flow_els: dict[str, tuple] = {}  # flow id -> (its attributes, file, its edges, is a trip, route id)
 
     def used(es, what):
         for e in es:
@@ -229,70 +326,134 @@ def read_demand(files) -> Demand:
     for f in files:
         f = Path(f)
         current = None  # the vehicle whose <route> child comes next
+        flow = None  # the flow whose <route> child comes next
         try:
-            for event, el in ET.iterparse(f, events=("start", "end")):
-                tag = el.tag
-                if event == "start":
-                    if tag in ("vehicle", "trip"):
-                        dep = el.get("depart", "0")
-                        try:
-                            depart = float(dep)
-                        except ValueError:
-                            depart = None
-                        current = (el.get("id", ""), depart, el.get("type", "DEFAULT_VEHTYPE"), tag == "trip")
-                        ends = tuple(x for x in (el.get("from"), *(el.get("via") or "").split(), el.get("to")) if x)
-                        if ends:
-                            used(ends, f"{f.name}: {tag} {current[0]!r}")
-                            vehicles[current[0]] = DemandVehicle(current[0], f, depart, current[2], ends, True)
-                        elif el.get("route"):
-                            pending.append((current[0], f, depart, current[2], el.get("route")))
+            with open_xml(f) as stream:
+                for event, el in ET.iterparse(stream, events=("start", "end")):
+                    tag = el.tag
+                    if event == "start":
+                        if tag in ("vehicle", "trip"):
+                            dep = el.get("depart", "0")
+                            try:
+                                depart = float(dep)
+                            except ValueError:
+                                depart = None
+                            current = (el.get("id", ""), depart, el.get("type", "DEFAULT_VEHTYPE"), tag == "trip")
+                            ends = tuple(x for x in (el.get("from"), *(el.get("via") or "").split(), el.get("to"))
+                                         if x)
+                            if ends:
+                                used(ends, f"{f.name}: {tag} {current[0]!r}")
+                                vehicles[current[0]] = DemandVehicle(current[0], f, depart, current[2], ends, True)
+                            elif el.get("route"):
+                                pending.append((current[0], f, depart, current[2], el.get("route")))
+                        elif tag == "flow":
+                            fid = el.get("id", "")
+                            flows[fid] = f
+                            flow = fid
+                            ends = tuple(x for x in (el.get("from"), *(el.get("via") or "").split(), el.get("to"))
+                                         if x)
+                            used(ends, f"{f.name}: flow {fid!r}")
+                            flow_els[fid] = (dict(el.attrib), f, ends, bool(ends), el.get("route"))
+                        continue
+                    if tag == "vType":
+                        vtypes[el.get("id", "")] = dict(el.attrib)
+                    elif tag == "route":
+                        es = tuple((el.get("edges") or "").split())
+                        if current is not None and el.get("id") is None:
+                            used(es, f"{f.name}: vehicle {current[0]!r}")
+                            vid, depart, vtype, _ = current
+                            vehicles[vid] = DemandVehicle(vid, f, depart, vtype, es)
+                        elif flow is not None and el.get("id") is None:
+                            used(es, f"{f.name}: flow {flow!r}")
+                            attrs, ff, _, _, _ = flow_els[flow]
+                            flow_els[flow] = (attrs, ff, es, False, None)
+                        else:
+                            used(es, f"{f.name}: route {el.get('id', '')!r}")
+                            routes[el.get("id", "")] = es
+                    elif tag in ("vehicle", "trip"):
+                        current = None
+                        el.clear()
                     elif tag == "flow":
-                        flows[el.get("id", "")] = f
-                        ends = tuple(x for x in (el.get("from"), *(el.get("via") or "").split(), el.get("to")) if x)
-                        used(ends, f"{f.name}: flow {el.get('id', '')!r}")
-                    continue
-                if tag == "vType":
-                    vtypes[el.get("id", "")] = dict(el.attrib)
-                elif tag == "route":
-                    es = tuple((el.get("edges") or "").split())
-                    if current is not None and el.get("id") is None:
-                        used(es, f"{f.name}: vehicle {current[0]!r}")
-                        vid, depart, vtype, _ = current
-                        vehicles[vid] = DemandVehicle(vid, f, depart, vtype, es)
-                    else:
-                        used(es, f"{f.name}: route {el.get('id', '')!r}")
-                        routes[el.get("id", "")] = es
-                elif tag in ("vehicle", "trip"):
-                    current = None
-                    el.clear()
-        except ET.ParseError as exc:
+                        flow = None
+        except (ET.ParseError, EOFError, gzip.BadGzipFile) as exc:
             raise ScenarioError(f"route file {f} is not valid XML: {exc}") from None
     for vid, f, depart, vtype, rid in pending:
         vehicles[vid] = DemandVehicle(vid, f, depart, vtype, routes.get(rid, ()))
-    return Demand(vehicles, vtypes, edges, flows)
+    specs = {}
+    for fid, (attrs, f, es, is_trip, rid) in flow_els.items():
+        if rid is not None:
+            es = routes.get(rid, ())
+        el = ET.Element("flow", attrs)
+        specs[fid] = _flow_spec(el, f, es, is_trip)
+    return Demand(vehicles, vtypes, edges, flows, specs)
 
 
-def write_fixed_time_lights(net_path: Path, out_path: Path, max_phase_s: float = 30.0) -> int:
-    """An additional file that gives every traffic light of the network a fixed-time copy of its own
-    program, each phase at most ``max_phase_s`` long (the SUMO wheel's game scenarios hold one phase for
-    1,000-10,000 s). SUMO runs the program loaded last, so loading it replaces the network's. Returns the
-    number of lights written."""
+@dataclass(frozen=True)
+class LightPrograms:
+    """The traffic-light programs a simulation runs (the one loaded last per light: the network's, or
+    an additional file's): ``programs`` light id -> (its offset, its phases as (duration s, state))."""
+
+    programs: dict[str, tuple[str, tuple[tuple[float, str], ...]]]
+
+    def long_phases(self, longer_than_s: float) -> dict[str, float]:
+        """The lights that hold a phase longer than ``longer_than_s``, with their longest phase (s)."""
+        out = {}
+        for tls, (_, phases) in self.programs.items():
+            longest = max((d for d, _ in phases), default=0.0)
+            if longest > longer_than_s:
+                out[tls] = longest
+        return out
+
+
+def light_programs(net_path: Path, additional_files=()) -> LightPrograms:
+    """Read the programs SUMO runs: every ``tlLogic`` of the network, then of the additional files in
+    order (a light's later program replaces its earlier one, as in SUMO; gzipped files too). Raises
+    ``ScenarioError`` naming a file that is not XML."""
+    programs: dict[str, tuple[str, tuple[tuple[float, str], ...]]] = {}
+    for path in (net_path, *additional_files):
+        seen: set[str] = set()
+        try:
+            with open_xml(path) as stream:
+                for _, el in ET.iterparse(stream):
+                    if el.tag != "tlLogic":
+                        if el.tag in ("edge", "junction", "connection", "lane", "request"):
+                            el.clear()
+                        continue
+                    tls = el.get("id", "")
+                    if path == net_path and tls in seen:  # a light with several programs: its first one
+                        continue
+                    seen.add(tls)
+                    phases = []
+                    for phase in el.iter("phase"):
+                        try:
+                            phases.append((float(phase.get("duration", "0")), phase.get("state", "")))
+                        except ValueError:
+                            raise ScenarioError(f"{path}: traffic light {tls!r} has a phase duration "
+                                                f"{phase.get('duration')!r}, not a number") from None
+                    if phases:
+                        programs[tls] = (el.get("offset", "0"), tuple(phases))
+                    el.clear()
+        except (ET.ParseError, EOFError, gzip.BadGzipFile) as exc:
+            raise ScenarioError(f"{path} is not valid XML: {exc}") from None
+    return LightPrograms(programs)
+
+
+def write_fixed_time_lights(net_path: Path, out_path: Path, max_phase_s: float = 30.0, *,
+                            additional_files=(), only=None) -> int:
+    """An additional file that gives every traffic light of the network (or the lights in ``only``) a
+    fixed-time copy of the program it runs (``light_programs``: the network's, or the additional files'
+    that replace it), each phase at most ``max_phase_s`` long (the SUMO wheel's game scenarios hold one
+    phase for 1,000-10,000 s). SUMO runs the program loaded last, so loading it after the others replaces
+    theirs. Gzipped inputs are read too. Returns the number of lights written."""
+    programs = light_programs(Path(net_path), additional_files).programs
     root = ET.Element("additional")
     n = 0
-    seen: set[str] = set()
-    for _, el in ET.iterparse(net_path):
-        if el.tag != "tlLogic":
-            if el.tag in ("edge", "junction", "connection"):
-                el.clear()
+    for tls, (offset, phases) in programs.items():
+        if only is not None and tls not in only:
             continue
-        if el.get("id", "") in seen:  # a light with several programs: a copy of its first one
-            continue
-        seen.add(el.get("id", ""))
-        logic = ET.SubElement(root, "tlLogic", id=el.get("id", ""), type="static", programID="adrrt_fixed",
-                              offset=el.get("offset", "0"))
-        for phase in el.iter("phase"):
-            dur = min(float(phase.get("duration", "0")), max_phase_s)
-            ET.SubElement(logic, "phase", duration=f"{dur:g}", state=phase.get("state", ""))
+        logic = ET.SubElement(root, "tlLogic", id=tls, type="static", programID="adrrt_fixed", offset=offset)
+        for dur, state in phases:
+            ET.SubElement(logic, "phase", duration=f"{min(dur, max_phase_s):g}", state=state)
         n += 1
     ET.indent(root, space="    ")
     ET.ElementTree(root).write(out_path, encoding="UTF-8", xml_declaration=True)
@@ -336,8 +497,9 @@ def write_run_config(args: list[str], path: Path) -> dict[str, str]:
         if options.get(name):
             files = []
             for item in options[name].split(","):
-                p = Path(item)
-                files.append(str(p.relative_to(here)) if p.is_absolute() and p.is_relative_to(here) else item)
+                # the command line's paths are the working folder's; a .sumocfg's are its own folder's
+                p = Path(item).resolve()
+                files.append(str(p.relative_to(here)) if p.is_relative_to(here) else str(p))
             options[name] = ",".join(files)
         else:
             options.pop(name, None)
@@ -355,7 +517,7 @@ def runnable_config(cfg: SumoConfig, out_dir: Path, gui: bool) -> Path:
     path in it pointing back to the original's folder; with one, the file itself."""
     if gui:
         return cfg.path
-    tree = ET.parse(cfg.path)
+    tree = _parse(cfg.path)
     root = tree.getroot()
     for section in list(root):
         if section.tag == "gui_only":
