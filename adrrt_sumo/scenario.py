@@ -8,6 +8,8 @@ Format (every key but ``net``, ``ego.from`` and ``ego.to`` has a default)::
     step_length_s = 0.1
     duration_s = 150.0               # simulated time limit
     seed = 1                         # SUMO's and the traffic generator's seed (``--seed`` overrides)
+    lights = "auto"                  # "auto": fixed-time copies of programs that hold a phase > 300 s;
+                                     # "fixed": of every light's; "as-is" (sim/lights.py; ``--lights``)
 
     [ego]
     from = "W_J1"                    # edge id, lane id or "x,y" (as for `adrrt route`)
@@ -81,6 +83,7 @@ SEED_MAX = 2 ** 31 - 1  # SUMO's --seed is a 32-bit integer
 STEP_LENGTH_RANGE_S = (0.001, 1.0)
 DURATION_MAX_S = 1.0e6
 RESERVED_IDS = ("ego",)  # the loop's own vehicle
+LIGHTS_MODES = ("auto", "fixed", "as-is")  # see sim/lights.py
 
 
 def _positive(obj, *names: str) -> None:
@@ -283,6 +286,7 @@ class Scenario:
     begin_s: float = 0.0
     demand_scale: float = 1.0  # SUMO's --scale on every route file (the user's demand, any background traffic)
     automated: AutomatedSpec | None = None  # a share of the traffic driven by our planner (then no ego)
+    lights: str = "auto"  # traffic-light programs: "auto", "fixed" or "as-is" (sim.lights)
 
     def __post_init__(self) -> None:
         where = self.source or self.name
@@ -305,6 +309,8 @@ class Scenario:
                 raise ScenarioError(f"ego.depart_s {self.ego.depart_s:g} is before the simulation begins "
                                     f"({self.begin_s:g} s)")
             _positive(self, "demand_scale")
+            if self.lights not in LIGHTS_MODES:
+                raise ScenarioError(f"lights must be one of {', '.join(LIGHTS_MODES)}, got {self.lights!r}")
             if self.demand_scale != 1.0 and self.vehicles:
                 raise ScenarioError("demand_scale scales every route file, the scripted [[vehicles]] too; "
                                     "use it with the user's own demand only")
@@ -467,7 +473,8 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
 
 
 TOP_KEYS = {"name", "description", "net", "step_length_s", "duration_s", "seed", "ego", "traffic", "vehicles",
-            "planner", "sumocfg", "route_files", "additional_files", "sumo_options", "demand_scale", "automated"}
+            "planner", "sumocfg", "route_files", "additional_files", "sumo_options", "demand_scale", "automated",
+            "lights"}
 
 
 def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
@@ -478,7 +485,7 @@ def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
 
     unknown = sorted(set(raw) - TOP_KEYS)
     if unknown:
-        raise ScenarioError(f"{name}: unknown key(s) {', '.join(unknown)}")
+        raise ScenarioError(f"{name}: unknown key(s) {', '.join(unknown)} (known: {', '.join(sorted(TOP_KEYS))})")
     sumo = _sumo_input(raw, base, name)
     cfg = read_sumocfg(sumo.config) if sumo.config else None
     raw = dict(raw)
@@ -533,7 +540,10 @@ def scenario_from_dict(raw: dict, name: str, base: Path) -> Scenario:
                 raise ScenarioError(f"{name}: {key} must be a positive {'number' if kind is float else 'integer'},"
                                     f" got {v!r}")
             scalars[key] = kind(v)
-    return Scenario(name=str(raw.get("name", Path(name).stem)), net=net, ego=ego,
+    lights = raw.get("lights", "auto")
+    if lights not in LIGHTS_MODES:
+        raise ScenarioError(f"{name}: lights must be one of {', '.join(LIGHTS_MODES)}, got {lights!r}")
+    return Scenario(name=str(raw.get("name", Path(name).stem)), net=net, ego=ego, lights=lights,
                     description=str(raw.get("description", "")), traffic=traffic, vehicles=scripted,
                     planner=planner, source=name, sumo=sumo, begin_s=cfg.begin_s if cfg else 0.0, automated=automated,
                     **scalars)
