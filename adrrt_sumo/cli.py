@@ -48,6 +48,65 @@ def _cmd_nets(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_scenarios(args: argparse.Namespace) -> int:
+    from adrrt_sumo.scenario_catalog import shipped_scenarios
+
+    for sc in shipped_scenarios():
+        print(f"{sc.name:<20} {sc.kind:<8} {sc.description}")
+    print("(adrrt run NAME runs one from any folder; or give a scenario file's path)")
+    return 0
+
+
+def _parse_xy(text: str, flag: str) -> tuple[float, float]:
+    parts = text.split(",")
+    try:
+        x, y = (float(v) for v in parts)
+    except ValueError:
+        raise AdrrtError(f"{flag} {text!r} must be x,y in network metres, e.g. {flag} 120.5,80") from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise AdrrtError(f"{flag} {text!r} must be finite numbers")
+    return x, y
+
+
+def _cmd_edges(args: argparse.Namespace) -> int:
+    from adrrt_sumo.network.reading import read_network
+
+    if not (math.isfinite(args.radius) and args.radius > 0):
+        raise AdrrtError(f"--radius must be a positive number of metres, got {args.radius:g}")
+    xy = _parse_xy(args.near, "--near") if args.near is not None else None
+    net = read_network(args.net, with_internal=False)
+    if xy is not None:
+        import warnings
+
+        with warnings.catch_warnings():  # sumolib without the rtree module: a brute-force search, as fast here
+            warnings.simplefilter("ignore")
+            near = net.getNeighboringEdges(*xy, args.radius)
+        found = sorted(((d, e) for e, d in near), key=lambda de: (de[0], de[1].getID()))
+    else:
+        found = [(None, e) for e in net.getEdges(withInternal=False)]
+    if args.vclass:
+        found = [(d, e) for d, e in found if e.allows(args.vclass)]
+    rows = []
+    for d, e in found:
+        rows.append({"id": e.getID(), "distance_m": None if d is None else round(d, 1), "lanes": e.getLaneNumber(),
+                     "length_m": round(e.getLength(), 1), "from": e.getFromNode().getID(),
+                     "to": e.getToNode().getID(), "name": e.getName() or ""})
+    if args.json:
+        print(json.dumps(rows, indent=1))
+        return 0
+    if not rows:
+        where = f" within {args.radius:g} m of {args.near}" if args.near is not None else ""
+        print(f"no edge{' the ' + args.vclass + ' class may use' if args.vclass else ''}{where}")
+        return 0
+    for r in rows:
+        dist = "" if r["distance_m"] is None else f"{r['distance_m']:7.1f} m  "
+        print(f"{dist}{r['id']:<24} {r['lanes']} lane(s) {r['length_m']:8.1f} m  {r['from']} -> {r['to']}"
+              + (f"  {r['name']}" if r["name"] else ""))
+    x0, y0, x1, y1 = net.getBoundary()
+    print(f"{len(rows)} edge(s); the network spans x {x0:.0f}..{x1:.0f}, y {y0:.0f}..{y1:.0f} m")
+    return 0
+
+
 def _cmd_route(args: argparse.Namespace) -> int:
     from adrrt_sumo.network.lane_graph import load_lane_graph
     from adrrt_sumo.errors import NoRoute
@@ -288,6 +347,18 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("nets", help="list the networks known by name")
     p.set_defaults(func=_cmd_nets)
+
+    p = sub.add_parser("scenarios", help="list the shipped scenarios (adrrt run NAME)")
+    p.set_defaults(func=_cmd_scenarios)
+
+    p = sub.add_parser("edges", help="the edges of a network near a point (ids for --from / --to)")
+    p.add_argument("--net", default="grid", help="network name (see `adrrt nets`) or .net.xml(.gz) path")
+    p.add_argument("--near", metavar="X,Y", help="only edges within --radius of this point (network metres)")
+    p.add_argument("--radius", type=float, default=50.0, metavar="M", help="with --near (default 50 m)")
+    p.add_argument("--vclass", default="passenger",
+                   help="only edges this vehicle class may use (default passenger; '' for every edge)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_edges)
 
     p = sub.add_parser("route", help="lane-level A* route with turns and lane changes")
     p.add_argument("--net", default="grid", help="network name (see `adrrt nets`) or .net.xml path")
