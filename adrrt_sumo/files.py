@@ -23,7 +23,8 @@ def prepare_out_dir(path: str | os.PathLike[str], *, owned: tuple[str, ...] = ()
                     flag: str = "--out") -> Path:
     """Make ``path`` a folder to write into, or raise ``OutputError`` naming it. When it already holds
     any of the ``owned`` output files (an earlier run's), refuse unless ``force``, which deletes them
-    (and nothing else) first."""
+    (and nothing else) first. With ``owned``, a folder that holds other files and none of those (someone's
+    folder, not a run's) is refused unless ``force``, which writes beside them."""
     out = Path(path)
     for parent in (out, *out.parents):
         if parent.exists() and not parent.is_dir():
@@ -35,6 +36,12 @@ def prepare_out_dir(path: str | os.PathLike[str], *, owned: tuple[str, ...] = ()
     if not os.access(out, os.W_OK | os.X_OK):
         raise OutputError(f"{flag} {out} is not writable")
     stale = [name for name in owned if (out / name).exists()]
+    if owned and not stale and not force:  # someone's folder, not a run's: nothing is written beside their files
+        foreign = sorted(p.name for p in out.iterdir() if not p.name.startswith("."))
+        if foreign:
+            raise OutputError(f"{flag} {out} holds files that are not a run's outputs ({foreign[0]}"
+                              f"{f' and {len(foreign) - 1} more' if len(foreign) > 1 else ''}); use an empty or new "
+                              f"folder, or --force to write beside them")
     if stale and not force:
         raise OutputError(f"{flag} {out} already holds an earlier run's outputs ({stale[0]}); use another "
                           f"folder, or --force to replace them")

@@ -276,7 +276,8 @@ def execute_job(job: RunJob) -> dict[str, Any]:
             if row.get("share") is None and share is not None:  # a fleet scenario run at its own share
                 row["share"] = share
             row.update({k: v for k, v in summary.items() if k not in row})
-            row["status"] = "failed" if summary.get("outcome") == "error" else "ok"
+            # an interrupted run (Ctrl-C reached it) is not a result: run again with the sweep
+            row["status"] = "failed" if summary.get("outcome") in ("error", "interrupted") else "ok"
             row["failure"] = summary.get("reason", "") if row["status"] == "failed" else ""
         if job.artifacts.kind == "return" and run_dir.is_dir():
             row[RETURNED] = _collect(run_dir)

@@ -91,13 +91,31 @@ def _write_row(results_dir: Path, row: dict[str, Any]) -> None:
     write_atomic(results_dir / f"{row['run_id']}.parquet", lambda tmp: pq.write_table(_row_table(row), tmp))
 
 
+def _not_a_sweep(folder: Path) -> str:
+    """Why ``folder`` has no sweep results, in one line."""
+    what = "a folder `adrrt sweep --out` wrote, or a planner benchmark's with benchmark.json"
+    if not folder.exists():
+        return f"{folder} does not exist (give {what})"
+    if not folder.is_dir():
+        return f"{folder} is a file, not a sweep's folder (give {what})"
+    if (folder / "results").is_dir():
+        return f"{folder} is a sweep's folder with no finished run yet ({folder / 'results'} is empty)"
+    runs = sorted(p.name for p in folder.iterdir() if (p / "summary.json").is_file())
+    if (folder / "summary.json").is_file():
+        return f"{folder} is one run's folder, not a sweep's (its summary.json is the run's result; give {what})"
+    if runs:
+        return (f"{folder} holds run folders ({runs[0]}{f' and {len(runs) - 1} more' if len(runs) > 1 else ''}), "
+                f"not a sweep: adrrt report reads {what}")
+    return f"{folder} is not a sweep's folder (no results/ in it; give {what})"
+
+
 def load_results(out_dir: str | os.PathLike[str]) -> pd.DataFrame:
     """Every finished run's row of a sweep folder (its ``results`` dataset) as one DataFrame."""
-    results = Path(out_dir) / "results"
+    folder = Path(out_dir)
+    results = folder / "results"
     files = sorted(results.glob("*.parquet"))
     if not files:
-        raise SweepError(f"no results in {results} (neither a sweep folder nor a planner benchmark with "
-                         f"benchmark.json)")
+        raise SweepError(_not_a_sweep(folder))
     frames = []
     for f in files:
         try:
