@@ -126,12 +126,29 @@ def run_guarded(command: Callable[..., int], *args) -> int:
         return 141
 
 
+INTERRUPTED = "interrupted"  # a run's outcome after Ctrl-C (exit code 130)
+
+
+def _how_far(summary) -> str:
+    """'Ctrl-C at 35.2 s simulated, 210 m driven of 1200 m' from what a summary holds so far."""
+    parts = [f"Ctrl-C at {summary.sim_time_s:g} s simulated" if getattr(summary, "sim_time_s", None) else "Ctrl-C"]
+    if getattr(summary, "distance_m", None) is not None and getattr(summary, "route_length_m", None):
+        parts.append(f"{summary.distance_m:.0f} m driven of the route's {summary.route_length_m:.0f} m")
+    if getattr(summary, "automated", None):
+        parts.append(f"{getattr(summary, 'automated_arrived', 0)} of {summary.automated} automated vehicles arrived")
+    return ", ".join(parts)
+
+
 @contextmanager
 def errors_into(summary) -> Iterator[None]:
     """A failure inside the block ends a run with ``summary.outcome = "error"`` and its reason (libsumo
-    raises its own exception types, so every exception counts; ``ADRRT_DEBUG=1`` re-raises them)."""
+    raises its own exception types, so every exception counts; ``ADRRT_DEBUG=1`` re-raises them); Ctrl-C
+    (``KeyboardInterrupt``) with ``"interrupted"`` and how far the run got, so that its outputs are
+    written."""
     try:
         yield
+    except KeyboardInterrupt:
+        summary.outcome, summary.reason = "interrupted", _how_far(summary)
     except (AdrrtError, OSError) as exc:
         summary.outcome, summary.reason = "error", str(exc)
     except Exception as exc:  # noqa: BLE001 - the run must still report

@@ -65,9 +65,10 @@ def test_demo_runs_the_main_job_on_the_default_network(tmp_path):
 
 
 def test_readme_python_examples_run(monkeypatch):
-    """Every ```python block of the README runs as written (from the checkout's root)."""
+    """Every ```python block of the README runs as written (from the checkout's root); the Python API's
+    block writes a run folder, so tests/test_first_hour.py runs it from a user's folder instead."""
     text = (ROOT / "README.md").read_text()
-    blocks = re.findall(r"```python\n(.+?)\n```", text, flags=re.S)
+    blocks = [b for b in re.findall(r"```python\n(.+?)\n```", text, flags=re.S) if "api.run(" not in b]
     assert blocks
     monkeypatch.chdir(ROOT)
     for code in blocks:

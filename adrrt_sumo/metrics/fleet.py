@@ -172,7 +172,7 @@ def fleet_metrics(s: FleetSummary, out_dir: Path, vehicles, collisions: PairColl
 
 
 def _outcome(s: FleetSummary, rows: list[dict]) -> None:
-    if s.outcome == "error" and s.reason:
+    if s.outcome in ("error", "interrupted") and s.reason:
         return
     s.arrived = all(r["arrived"] for r in rows)
     failed = [r for r in rows if not r["arrived"]]

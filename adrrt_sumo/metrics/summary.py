@@ -12,7 +12,8 @@ __all__ = ["RunSummary", "finite_dict"]
 
 @dataclass
 class RunSummary:
-    """What a run reports (units in the names). ``outcome``: arrived, timeout, blocked, collision, error."""
+    """What a run reports (units in the names). ``outcome``: arrived, timeout, blocked, collision, error,
+    interrupted (Ctrl-C: the outputs hold the run so far)."""
 
     scenario: str
     driver: str

@@ -22,6 +22,15 @@ __all__ = ["warm_up"]
 _WARM = [False]
 
 
+def _compiled_before() -> bool:
+    """Whether numba's on-disk cache holds the kernels (wherever numba keeps it: beside the package, or
+    in its user cache folder when the package's is read-only)."""
+    try:
+        return all(Path(f._cache._cache_file._index_path).is_file() for f in (kt.extend_tree, kg.grid_astar))
+    except AttributeError:  # another numba's internals: look beside the package
+        return any((Path(kg.__file__).parent / "__pycache__").glob("*.nbi"))
+
+
 def warm_up() -> None:
     """Run every kernel on a tiny problem, then one short run of each planner, so that no planner's
     timed run pays for compilation. Cheap after the first call in a process (``make_planner`` and the
@@ -29,9 +38,9 @@ def warm_up() -> None:
     if _WARM[0]:
         return
     _WARM[0] = True
-    cache = Path(kg.__file__).parent / "__pycache__"
-    if not any(cache.glob("*.nbi")) and sys.stderr.isatty():
-        print("adrrt: compiling the planner core (numba, once, about half a minute)...", file=sys.stderr, flush=True)
+    if not _compiled_before():  # said on stderr whatever it is (a terminal, a log): the wait is long
+        print("adrrt: compiling the planner core (first run only, about half a minute)...", file=sys.stderr,
+              flush=True)
     space = shapely.Polygon([(0, 0), (10, 0), (10, 10), (0, 10)]).buffer(-0.1)
     checker = PolygonCollisionChecker((0, 0, 10, 10), [shapely.box(4, 4, 6, 6)], space=space)
     cd = checker.kernel_data()

@@ -18,6 +18,7 @@ from adrrt_sumo.scenario import Scenario
 from adrrt_sumo.sim.driver import Driver, DriverSetup
 from adrrt_sumo.sim.ego import EGO_ID
 from adrrt_sumo.sim.inputs import PreparedRun, prepare_run
+from adrrt_sumo.sim.insertion import never_inserted_reason
 from adrrt_sumo.sim.planning_driver import PlanningDriver
 from adrrt_sumo.sim.run_files import (RUN_OUTPUTS, read_sumo_outputs, user_sumo_args, write_demand,
                                       write_replay_files, write_run_outputs)
@@ -109,8 +110,10 @@ class SingleEgoLoop:
             self.driver.rec.tick(t)
             if self.driver.ego.departed_now():
                 return t
-            if t > self.driver.setup.duration_s:
-                raise SimulationError("the ego was never inserted")
+            if t > self.driver.setup.duration_s:  # SUMO tried each step until now (as for its own vehicles)
+                setup = self.driver.setup
+                raise SimulationError(never_inserted_reason(self.session.traci, setup.vehicle_id, setup.ego.depart_s,
+                                                            t, setup.route.edges[0] if setup.route.edges else None))
 
     def _drive_out(self, limit_s: float = 3.0) -> None:
         """After the hand-back: SUMO drives the ego its last metre, so that SUMO arrives it and its

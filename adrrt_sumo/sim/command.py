@@ -137,7 +137,7 @@ def run_command(args: argparse.Namespace) -> int:
     summary = run_scenario(scenario, out.resolve(), planner=planner, seed=seed, prepared=prepared,
                            fcd_radius_m=fcd_radius, interface=interface)
     _print_summary(summary, out, scenario.ego)
-    if args.baseline and planner != SUMO_DRIVER:
+    if args.baseline and planner != SUMO_DRIVER and summary.outcome != "interrupted":
         # libsumo runs one simulation per process (a second start in the same process can crash), so the
         # baseline runs in a child process
         import subprocess
@@ -146,6 +146,8 @@ def run_command(args: argparse.Namespace) -> int:
         sets = [x for o in (getattr(args, "set", None) or []) for x in ("--set", o)]
         subprocess.run([sys.executable, "-m", "adrrt_sumo.sim.command", *_scenario_args(args), "--planner",
                         SUMO_DRIVER, "--seed", str(seed), "--out", str(base_out), "--force", *sets], check=False)
+    if summary.outcome == "interrupted":  # its outputs so far are written; the baseline is not run
+        return 130
     return 0 if summary.outcome == "arrived" else 1  # a run with a collision has outcome "collision"
 
 
@@ -173,7 +175,7 @@ def _run_fleet_command(args: argparse.Namespace, scenario, planner: str) -> int:
     prepare_out_dir(out, owned=FLEET_OUTPUTS, force=getattr(args, "force", False) or not args.out)
     s = run_fleet(scenario, out.resolve(), planner=planner, seed=seed, prepared=prepared)
     _print_fleet(s, out)
-    return 0 if s.outcome == "arrived" else 1
+    return 130 if s.outcome == "interrupted" else 0 if s.outcome == "arrived" else 1
 
 
 def _print_fleet(s, out_dir) -> None:

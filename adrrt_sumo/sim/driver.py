@@ -17,6 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from adrrt_sumo.decision.right_of_way import Yield
+from adrrt_sumo.decision.stall import StallClock, red_ahead
 from adrrt_sumo.maneuver.corridor import RouteCorridor
 from adrrt_sumo.metrics.recorder import RunRecorder
 from adrrt_sumo.metrics.summary import RunSummary
@@ -44,7 +45,8 @@ class TripParams:
 
     Route progress is the position's projection on the reference within ``route_back_m`` behind the
     progress before and at most ``route_search_m`` ahead. The vehicle is stuck when its progress grew by
-    less than ``stall_progress_m`` in ``stall_s``; a light phase longer than ``long_phase_s`` on the route
+    less than ``stall_progress_m`` in ``stall_s``, not counting the time the next light of its route, at
+    most ``red_queue_m`` ahead, said stop (``decision.stall``); a light phase longer than ``long_phase_s`` on the route
     is said at the start. It has arrived within ``arrival_m`` of the reference's end with its front (in any
     lane, as SUMO arrives), or within ``missing_slack_m`` when SUMO removed it."""
 
@@ -52,6 +54,7 @@ class TripParams:
     route_back_m: float = 5.0
     stall_s: float = 60.0
     stall_progress_m: float = 0.5
+    red_queue_m: float = 150.0
     long_phase_s: float = 300.0
     arrival_m: float = 1.0
     missing_slack_m: float = 5.0
@@ -95,7 +98,7 @@ class Driver(ABC):
         self.s_route_m = setup.s_start_m
         self.depart_s: float | None = None
         self.last_yield = Yield()  # whom it yielded to at its last step (SUMO's driver: unknown, none)
-        self._mark_t = self._mark_s = 0.0  # when and where the vehicle last made progress
+        self._stall = StallClock(self.trip.stall_progress_m)  # time without progress, a red of its route not counted
 
     # what a loop sees --------------------------------------------------------------------------------------
     @property
@@ -129,7 +132,7 @@ class Driver(ABC):
         self.rec.departed(t)
         traffic.watch(self.vehicle_id, self.setup.planner.perception_radius_m, self.tls_ids)
         self._take(t)
-        self._mark_t, self._mark_s = t, self.s_route_m
+        self._stall.start(t, self.s_route_m)
         self._say_long_lights()
 
     def step(self, t: float, snapshot: StepSnapshot, collisions, vehicle_count: int) -> bool:
@@ -144,21 +147,21 @@ class Driver(ABC):
             self._finish_missing(t)
             return True
         done, speed = self._drive(t, obstacles)
-        if self.s_route_m > self._mark_s + self.trip.stall_progress_m:
-            self._mark_t, self._mark_s = t, self.s_route_m
+        self._stall.update(t, self.s_route_m, self._waiting_for_red(obstacles))
+        waited = self._stall.stalled_s(t)
         if done:
             self._arrived(t)
             self.hand_back()
             return True
         if t >= setup.duration_s:
             rec.summary.outcome = "timeout"
-            rec.summary.reason = f"not arrived after {setup.duration_s:g} s{self._waiting_at(obstacles, t - self._mark_t)}"
+            rec.summary.reason = f"not arrived after {setup.duration_s:g} s{self._waiting_at(obstacles, waited)}"
             return True
-        if t - self._mark_t > self.trip.stall_s:
+        if waited > self.trip.stall_s:
             rec.summary.outcome = "blocked"
             rec.summary.reason = (f"no progress along the route for {self.trip.stall_s:g} s (at "
                                   f"{self.s_route_m:.0f} m of {self.ref.length_m:.0f} m, reporting "
-                                  f"{speed:.1f} m/s){self._waiting_at(obstacles, t - self._mark_t)}")
+                                  f"{speed:.1f} m/s){self._waiting_at(obstacles, waited)}")
             return True
         return False
 
@@ -220,6 +223,14 @@ class Driver(ABC):
             self.say(logging.WARNING, "traffic light %s on the route holds phase%s %s", light,
                      "s" if len(phases) > 1 else "", ", ".join(phases))
 
+    def _waiting_for_red(self, obstacles: ObstacleSet) -> bool:
+        """Whether the next light of the route, within ``red_queue_m``, says stop (the stall clock stands)."""
+        nxt = self.speed.next_stop_line(self.corridor.stop_lines, self.s_route_m)
+        if nxt is None:
+            return False
+        stop, dist = nxt
+        return red_ahead(dist, obstacles.signal(stop.tls_id, stop.link_index), self.trip.red_queue_m)
+
     def _waiting_at(self, obstacles: ObstacleSet, waited_s: float) -> str:
         """', waiting ... before traffic light X' when the next stop line ahead is close and its light says
         stop; ``waited_s`` is how long the vehicle has made no progress."""
@@ -228,7 +239,8 @@ class Driver(ABC):
             return ""
         stop, dist = nxt
         if dist <= 30.0 and obstacles.signal(stop.tls_id, stop.link_index) in "rRuyY":
-            return f", waiting {dist:.0f} m before traffic light {stop.tls_id}, red, for the last {waited_s:.0f} s"
+            return f", waiting {dist:.0f} m before traffic light {stop.tls_id}, red" + \
+                (f", no progress for the last {waited_s:.0f} s besides its red time" if waited_s >= 1 else "")
         return ""
 
     def _arrived(self, t: float) -> None:

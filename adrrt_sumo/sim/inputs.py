@@ -96,10 +96,14 @@ def _take_over(scenario: Scenario, demand, route_files, where: str):
     ends (unless the scenario gives them) and its vType's length, width, acceleration, deceleration and
     top speed (SUMO's defaults where the vType leaves them out); and that vehicle."""
     vid = scenario.ego.vehicle_id
-    v = demand.vehicles.get(vid) if demand is not None else None
+    v = demand.vehicle(vid) if demand is not None else None  # a flow's too, by the id SUMO gives it (FLOW.N)
     if v is None:
         files = ", ".join(Path(f).name for f in route_files) or "no route files"
-        raise ScenarioError(f"{where}: ego id {vid!r} is not a vehicle or trip of the demand ({files})")
+        why = demand.why_not(vid) if demand is not None else None
+        raise ScenarioError(f"{where}: ego id {vid!r} is not a vehicle or trip of the demand ({files})"
+                            + (f": {why}" if why else "") + (f"; its flows name their vehicles FLOWID.N, e.g. "
+                            f"{next(iter(demand.flow_specs))}.0" if demand is not None and demand.flow_specs
+                            and not why else ""))
     if v.depart_s is None or not v.edges:
         raise ScenarioError(f"{where}: vehicle {vid!r} has no fixed departure time or no route to take over")
     vt = demand.vtypes.get(v.type_id, {})

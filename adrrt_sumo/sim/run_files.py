@@ -17,6 +17,7 @@ from adrrt_sumo.planner.names import SUMO_DRIVER
 from adrrt_sumo.scenario import Scenario
 from adrrt_sumo.sim.ego import EGO_ID
 from adrrt_sumo.sim.inputs import PreparedRun
+from adrrt_sumo.sim.lights import LIGHTS_FILE, fixed_lights
 from adrrt_sumo.sim.routes_xml import write_scripted_routes
 from adrrt_sumo.sim.traffic import generate_background_traffic
 from adrrt_sumo.sumo_config import LOOP_NEEDS, loop_options, output_options, redirect_additional_outputs, \
@@ -30,10 +31,10 @@ log = logging.getLogger(__name__)
 # the files a run writes into its folder (an earlier run's are replaced only when asked)
 RUN_OUTPUTS = ("summary.json", "trajectory.csv", "fcd.xml", "path.png", "scripted.rou.xml", "background.rou.xml",
                "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
-               "statistics.xml", "run.sumocfg", "replay.json", "user.sumocfg")
+               "statistics.xml", "run.sumocfg", "replay.json", "user.sumocfg", LIGHTS_FILE)
 FLEET_OUTPUTS = ("summary.json", "vehicles.csv", "trajectories.csv", "scripted.rou.xml", "background.rou.xml",
                  "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
-                 "statistics.xml")
+                 "statistics.xml", LIGHTS_FILE)
 
 
 def write_demand(scenario: Scenario, net_path: Path, out_dir: Path, seed: int, *, with_ego: bool) -> list[Path]:
@@ -56,9 +57,10 @@ def user_sumo_args(prepared: PreparedRun, out_dir: Path, interface: str) -> dict
     """The SumoSession arguments for the user's own SUMO files and options (none for our own scenarios):
     the .sumocfg, the additional files (a copy in ``out_dir`` for those that write outputs), the loop's
     options and the user's, each change said once."""
-    if not (prepared.sumo_config or prepared.additional_files or prepared.sumo_options):
-        return {}
     where = prepared.scenario.source or prepared.scenario.name
+    lights = fixed_lights(prepared.scenario.lights, prepared.net_path, prepared.additional_files, out_dir, where)
+    if not (prepared.sumo_config or prepared.additional_files or prepared.sumo_options):
+        return {} if lights is None else {"additional_files": [lights]}
     options = dict(prepared.sumo_options)
     extra, notes = loop_options(options, out_dir, where)
     given = dict(prepared.scenario.sumo.options)
@@ -66,6 +68,7 @@ def user_sumo_args(prepared: PreparedRun, out_dir: Path, interface: str) -> dict
         if name not in LOOP_NEEDS and name not in output_options(given):
             extra += [f"--{name}", value]
     additional, moved = redirect_additional_outputs(prepared.additional_files, out_dir)
+    additional += [lights] if lights is not None else []  # loaded last: its programs replace the others' 
     if moved:
         notes.append(f"the additional files' outputs ({', '.join(moved)}) in the run folder")
     lateral = None if "lateral-resolution" in options else 0.8

@@ -105,6 +105,25 @@ class SumoSession:
         if end_s is not None:
             self.args += ["--end", f"{end_s:g}"]
         self._open = False
+        self._end_s = end_s
+        self._bar = None
+
+    def _start_progress(self) -> None:
+        """A bar of simulated time on stderr, for a run that lasts (shown after 3 s), and only when stderr
+        is a terminal: never in a log, a pipe or the stdout a script parses."""
+        import sys
+
+        if self._end_s is None or not sys.stderr.isatty() or os.environ.get("ADRRT_NO_PROGRESS"):
+            return
+        try:
+            from tqdm import tqdm
+        except ImportError:
+            return
+        begin = self.time_s()
+        self._bar = tqdm(total=round(self._end_s - begin, 1), initial=0, unit="s", unit_scale=False, delay=3.0,
+                         desc="simulated", file=sys.stderr, leave=False, dynamic_ncols=True,
+                         bar_format="{desc} {n:.0f}/{total:.0f} s |{bar}| {elapsed}<{remaining}")
+        self._bar_t = begin
 
     def __enter__(self):
         for key, value in sumo_environ().items():
@@ -115,9 +134,13 @@ class SumoSession:
         except (self.traci.TraCIException, self.traci.FatalTraCIError) as exc:
             raise SimulationError(f"SUMO did not start: {exc}") from None
         self._open = True
+        self._start_progress()
         return self
 
     def __exit__(self, *exc) -> None:
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
         if self._open:
             try:
                 self.traci.close()
@@ -128,7 +151,11 @@ class SumoSession:
     def step(self) -> float:
         """Advance one step; the simulation time (s) after it."""
         self.traci.simulationStep()
-        return self.traci.simulation.getTime()
+        t = self.traci.simulation.getTime()
+        if self._bar is not None and t - self._bar_t >= 1.0:  # a second of simulated time at a time
+            self._bar.update(round(t - self._bar_t, 3))
+            self._bar_t = t
+        return t
 
     def time_s(self) -> float:
         return self.traci.simulation.getTime()

@@ -1,0 +1,179 @@
+"""A SUMO user's first hour (issue 25): their own scenario as they type it, from a folder outside the
+checkout, with relative paths: the SUMO wheel's game scenarios (A10KW by --ego-id, fokr_bs_demo's
+gzipped demand, cross's flows and held lights), each run replayed from another folder, a shipped
+scenario by name, the README's Python example, and Ctrl-C during a run.
+
+Runs are short (a few tens of simulated seconds, egos that depart early); nothing depends on timing."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from adrrt_sumo.decision.stall import StallClock
+from adrrt_sumo.sumo_config import read_demand, read_sumocfg, write_fixed_time_lights
+from adrrt_sumo.sumo_home import sumo_home
+
+ROOT = Path(__file__).resolve().parents[1]
+GAME = Path(sumo_home()) / "tools" / "game"
+
+
+def adrrt(cwd: Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+    """``adrrt ARGS`` typed in ``cwd`` (the package is installed; the checkout is not the folder)."""
+    return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
+                          timeout=timeout, cwd=cwd)
+
+
+@pytest.fixture(scope="module")
+def user(tmp_path_factory) -> Path:
+    """The user's working folder, outside the checkout; a relative path to the wheel's game folder."""
+    home = tmp_path_factory.mktemp("user")
+    (home / "game").symlink_to(GAME)
+    return home
+
+
+@pytest.fixture(scope="module")
+def elsewhere(tmp_path_factory) -> Path:
+    return tmp_path_factory.mktemp("elsewhere")
+
+
+# the three configurations, each with a vehicle that departs early and a short run
+RUNS = {
+    "A10KW": ("game/A10KW.sumocfg", "veh2", "duration_s=40", "results/A10KW-ad-rrt-star-seed1"),
+    "fokr_bs_demo": ("game/fokr_bs_demo.sumocfg", "1695567604691660", "duration_s=54030",
+                     "results/fokr_bs_demo-ad-rrt-star-seed1"),
+    "cross": ("game/cross.sumocfg", "1_left.0", "duration_s=60", "results/cross-ad-rrt-star-seed1"),
+}
+
+
+@pytest.mark.parametrize("name", list(RUNS))
+def test_own_sumocfg_with_relative_paths_and_its_replay(user, elsewhere, name):
+    """``adrrt run --sumocfg game/X.sumocfg --ego-id V`` with the default (relative) ``--out``, then
+    ``adrrt replay results/... --headless`` from another folder: both work, run.sumocfg's paths are its
+    own folder's or absolute, nothing on stdout says "Retrying"."""
+    cfg, vid, duration, out = RUNS[name]
+    res = adrrt(user, "run", "--sumocfg", cfg, "--ego-id", vid, "--set", duration)
+    assert res.returncode in (0, 1), res.stdout + res.stderr
+    summary = json.loads((user / out / "summary.json").read_text())
+    assert summary["outcome"] != "error", summary["reason"]
+    assert summary["travel_time_s"] is not None or summary["outcome"] in ("timeout", "blocked")
+    assert "Retrying" not in res.stdout
+    if name in ("A10KW", "cross"):  # the game's held lights are replaced, said in one line
+        assert "fixed-time copies" in res.stderr and (user / out / "fixed_lights.add.xml").is_file()
+    folder = user / out
+    for item in re.findall(r'value="([^"]+)"', (folder / "run.sumocfg").read_text()):
+        for path in item.split(","):
+            if path.endswith(".xml") or path.endswith(".gz"):
+                p = Path(path)
+                assert (p if p.is_absolute() else folder / p).is_file(), (path, "in run.sumocfg")
+    rep = adrrt(elsewhere, "replay", str(folder.relative_to(elsewhere, walk_up=True))
+                if sys.version_info >= (3, 12) else os.path.relpath(folder, elsewhere), "--headless")
+    assert rep.returncode == 0, rep.stdout + rep.stderr
+    assert "Retrying" not in rep.stdout
+    assert (folder / "replay" / "fcd.xml").stat().st_size > 0
+
+
+def test_shipped_scenario_by_name_from_any_folder(user):
+    listed = adrrt(user, "scenarios")
+    assert listed.returncode == 0 and "arterial_overtake" in listed.stdout
+    res = adrrt(user, "run", "arterial_overtake", "--set", "duration_s=15", "--out", "overtake")
+    assert res.returncode in (0, 1), res.stdout + res.stderr
+    assert json.loads((user / "overtake" / "summary.json").read_text())["scenario"] == "arterial-overtake"
+    bad = adrrt(user, "run", "arterial_overtak")
+    assert bad.returncode == 2 and "arterial_overtake" in bad.stderr and len(bad.stderr.splitlines()) == 1
+    edges = adrrt(user, "edges", "--net", "arterial", "--near", "150,250", "--radius", "10")
+    assert edges.returncode == 0 and "W_J1" in edges.stdout, edges.stdout + edges.stderr
+
+
+def test_readme_python_api_example(user):
+    """The README's Python API block, run as written in the user's folder."""
+    text = (ROOT / "README.md").read_text()
+    section = text.split("## Python API", 1)[1].split("\n## ", 1)[0]
+    code = re.findall(r"```python\n(.+?)\n```", section, flags=re.S)[0]
+    cwd = os.getcwd()
+    os.chdir(user)
+    try:
+        scope: dict = {}
+        exec(compile(code, "README.md", "exec"), scope)
+    finally:
+        os.chdir(cwd)
+    result = scope["result"]
+    assert result.summary.scenario == "arterial-overtake" and len(result.trajectory) > 10
+    assert {"time_s", "x_m", "y_m", "speed_mps"} <= set(result.trajectory.columns)
+
+
+def test_ctrl_c_leaves_an_interrupted_summary(user):
+    """SIGINT once the run's SUMO has started (its run.sumocfg exists): exit code 130, summary.json
+    with outcome ``interrupted`` saying how far it got, and trajectory.csv."""
+    out = user / "interrupted"
+    proc = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", "run", "arterial_overtake", "--out",
+                             str(out)], cwd=user, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 300
+        while not (out / "run.sumocfg").is_file() and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert proc.poll() is None, proc.communicate()
+        proc.send_signal(signal.SIGINT)
+        stdout, stderr = proc.communicate(timeout=300)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, stdout + stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["outcome"] == "interrupted" and "Ctrl-C" in summary["reason"], summary["reason"]
+    assert (out / "trajectory.csv").is_file()
+    assert "interrupted" in stdout
+
+
+def test_small_things(user, tmp_path):
+    """Bad input is one line and exit code 2, nothing written: someone's folder as --out, a misspelled
+    key (the known keys listed), a flow's vehicle that does not exist; report on a run folder."""
+    theirs = user / "theirs"
+    theirs.mkdir()
+    (theirs / "notes.txt").write_text("mine\n")
+    res = adrrt(user, "run", "arterial_overtake", "--out", "theirs")
+    assert res.returncode == 2 and "notes.txt" in res.stderr and len(res.stderr.splitlines()) == 1
+    assert sorted(p.name for p in theirs.iterdir()) == ["notes.txt"]
+    scenario = user / "typo.toml"
+    scenario.write_text('net = "arterial"\nduraton_s = 10\n[ego]\nfrom = "W_J1"\nto = "J2_E"\n')
+    res = adrrt(user, "run", "typo.toml", "--out", "typo")
+    assert res.returncode == 2 and "duraton_s" in res.stderr and "duration_s" in res.stderr
+    assert not (user / "typo").exists()
+    res = adrrt(user, "run", "--sumocfg", "game/cross.sumocfg", "--ego-id", "1_left.x", "--out", "nope")
+    assert res.returncode == 2 and "1_left.N" in res.stderr and not (user / "nope").exists(), res.stderr
+    (user / "runs" / "one").mkdir(parents=True)
+    (user / "runs" / "one" / "summary.json").write_text("{}")
+    res = adrrt(user, "report", "runs", "--out", "report")
+    assert res.returncode == 2 and "not a sweep" in res.stderr and len(res.stderr.splitlines()) == 1, res.stderr
+
+
+def test_gzipped_inputs_and_flows_read_as_sumo_reads_them(tmp_path):
+    cfg = read_sumocfg(GAME / "fokr_bs_demo.sumocfg")
+    demand = read_demand(cfg.route_files)
+    assert demand.vehicles["1695567604691660"].edges == ("-3", "5")
+    assert write_fixed_time_lights(GAME / "fkk_in" / "ingolstadt.net.xml.gz", tmp_path / "l.add.xml") > 0
+    cross = read_demand(read_sumocfg(GAME / "cross.sumocfg").route_files)
+    v = cross.vehicle("1_left.2")
+    assert v is not None and v.depart_s == 90.0 and v.edges
+    assert cross.vehicle("1_left.x") is None and "1_left.N" in cross.why_not("1_left.x")
+
+
+def test_a_red_light_stops_the_stall_clock():
+    clock = StallClock(progress_m=0.5)
+    clock.start(0.0, 100.0)
+    for k in range(1, 901):  # 90 s at a red, not moving
+        clock.update(k * 0.1, 100.0, waiting_for_red=True)
+    assert clock.stalled_s(90.0) < 1e-6
+    for k in range(901, 1502):  # then 60 s stuck at a green
+        clock.update(k * 0.1, 100.0, waiting_for_red=False)
+    assert abs(clock.stalled_s(150.1) - 60.1) < 1e-6
+    clock.update(150.2, 101.0, waiting_for_red=False)
+    assert clock.stalled_s(150.2) == 0.0
