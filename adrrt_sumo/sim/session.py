@@ -12,11 +12,26 @@ import libsumo
 from adrrt_sumo.errors import SimulationError
 from adrrt_sumo.sumo_home import sumo_binary, sumo_environ
 
-__all__ = ["SumoSession"]
+__all__ = ["SumoSession", "start_sumo"]
 
 log = logging.getLogger(__name__)
 
 SSM_TTC_S = 10.0  # SSM conflicts are recorded below this time to collision (SUMO's default 3 s misses most)
+
+
+def start_sumo(traci, args: list[str]) -> None:
+    """``traci.start(args)`` with what the TraCI client prints while it waits for SUMO's port (" Retrying
+    in 1 seconds") sent to the log, not to stdout (which a user's script may parse)."""
+    import contextlib
+    import io
+
+    said = io.StringIO()
+    try:
+        with contextlib.redirect_stdout(said):
+            traci.start(args)
+    finally:
+        if said.getvalue().strip():
+            log.debug("while SUMO started: %s", " ".join(said.getvalue().split()))
 
 
 class SumoSession:
@@ -90,19 +105,42 @@ class SumoSession:
         if end_s is not None:
             self.args += ["--end", f"{end_s:g}"]
         self._open = False
+        self._end_s = end_s
+        self._bar = None
+
+    def _start_progress(self) -> None:
+        """A bar of simulated time on stderr, for a run that lasts (shown after 3 s), and only when stderr
+        is a terminal: never in a log, a pipe or the stdout a script parses."""
+        import sys
+
+        if self._end_s is None or not sys.stderr.isatty() or os.environ.get("ADRRT_NO_PROGRESS"):
+            return
+        try:
+            from tqdm import tqdm
+        except ImportError:
+            return
+        begin = self.time_s()
+        self._bar = tqdm(total=round(self._end_s - begin, 1), initial=0, unit="s", unit_scale=False, delay=3.0,
+                         desc="simulated", file=sys.stderr, leave=False, dynamic_ncols=True,
+                         bar_format="{desc} {n:.0f}/{total:.0f} s |{bar}| {elapsed}<{remaining}")
+        self._bar_t = begin
 
     def __enter__(self):
         for key, value in sumo_environ().items():
             os.environ.setdefault(key, value)
         log.info("starting SUMO: %s", " ".join(self.args))
         try:
-            self.traci.start(self.args)
+            start_sumo(self.traci, self.args)
         except (self.traci.TraCIException, self.traci.FatalTraCIError) as exc:
             raise SimulationError(f"SUMO did not start: {exc}") from None
         self._open = True
+        self._start_progress()
         return self
 
     def __exit__(self, *exc) -> None:
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
         if self._open:
             try:
                 self.traci.close()
@@ -113,7 +151,11 @@ class SumoSession:
     def step(self) -> float:
         """Advance one step; the simulation time (s) after it."""
         self.traci.simulationStep()
-        return self.traci.simulation.getTime()
+        t = self.traci.simulation.getTime()
+        if self._bar is not None and t - self._bar_t >= 1.0:  # a second of simulated time at a time
+            self._bar.update(round(t - self._bar_t, 3))
+            self._bar_t = t
+        return t
 
     def time_s(self) -> float:
         return self.traci.simulation.getTime()
