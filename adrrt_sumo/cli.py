@@ -156,9 +156,9 @@ def _cmd_plan(args: argparse.Namespace) -> int:
             print(f"cost {result.cost_m:.3f} m (straight line {problem.straight_line_m:.3f} m), "
                   f"{len(result.path)} waypoints")
             if args.smooth:
-                print(f"shortcut {result.extras['smoothed_cost_m']:.3f} m, max curvature "
-                      f"{result.extras['max_curvature_per_m']:.3f} -> "
-                      f"{result.extras['smoothed_max_curvature_per_m']:.3f} 1/m")
+                sm = result.smoothing
+                print(f"shortcut {sm.cost_m:.3f} m, max curvature {sm.max_curvature_per_m:.3f} -> "
+                      f"{sm.smoothed_max_curvature_per_m:.3f} 1/m")
         ttf = "-" if result.time_to_first_s is None else f"{result.time_to_first_s * 1000:.2f} ms"
         print(f"nodes {result.nodes}, samples {result.samples}, first solution {ttf}, "
               f"elapsed {result.elapsed_s * 1000:.1f} ms, seed {result.seed}")

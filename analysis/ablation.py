@@ -62,10 +62,11 @@ def _runs(task: tuple[str, int, int, float, tuple[float, ...]]) -> list[dict]:
         for rule, term in (("table1", Termination(time_budget_s=max_time, samples_after_first=after_first)),
                            ("budget", Termination(time_budget_s=max(budgets)))):
             r = make_planner(planner, variant=variant, params=params).solve(problem, checker, term, seed=seed)
-            first = r.extras["samples_to_first"]
+            first = r.samples_to_first
             base = {"scenario": name, "config": label, "seed": seed, "nodes": r.nodes,
-                    "nodes_grown": r.extras["nodes_grown"], "samples": r.samples, "samples_to_first": first,
-                    "widenings": r.extras.get("widenings", 0), "lengthenings": r.extras.get("lengthenings", 0),
+                    "nodes_grown": r.nodes_grown, "samples": r.samples, "samples_to_first": first,
+                    "widenings": r.ad_rrt_star.widenings if r.ad_rrt_star else 0,
+                    "lengthenings": r.ad_rrt_star.lengthenings if r.ad_rrt_star else 0,
                     "optimum_m": optimum}
             if rule == "table1":
                 rows.append({**base, "rule": "table1", "solved": r.solved, "time_s": r.elapsed_s,

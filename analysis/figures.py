@@ -36,11 +36,12 @@ def scenario_figure(name: str, seed: int, after_first: int, out: Path) -> Path:
             ax = axes[row, col]
             draw_problem(ax, problem)
             draw_result(ax, result)
-            for _, region in result.extras.get("regions", []):
+            search = result.ad_rrt_star
+            for _, region in search.regions if search is not None else ():
                 if isinstance(region, SectorRegion):
                     draw_sector(ax, region, lw=0.8, alpha=0.7)
-            if result.extras.get("guide"):
-                ax.plot(*zip(*result.extras["guide"]), color="tab:green", lw=1.2, ls=":", label="guide (A*)")
+            if search is not None and len(search.guide):
+                ax.plot(*search.guide.T, color="tab:green", lw=1.2, ls=":", label="guide (A*)")
             ax.set_title(f"{planner} {when}: {result.cost_m:.1f} m, {result.nodes} nodes", fontsize=9)
             ax.legend(loc="lower right", fontsize=7)
     fig.suptitle(problem.name, fontsize=11)

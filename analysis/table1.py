@@ -64,10 +64,10 @@ def run(runs: int, after_first: int, max_time: float) -> pd.DataFrame:
             for planner, algo in planners.items():
                 r = algo.solve(problem, checker, term, seed=seed)
                 rows.append({"scenario": name, "obstacles": len(problem.obstacles), "planner": planner, "seed": seed,
-                             "solved": r.solved, "nodes": r.nodes, "nodes_grown": r.extras["nodes_grown"],
+                             "solved": r.solved, "nodes": r.nodes, "nodes_grown": r.nodes_grown,
                              "samples": r.samples, "time_s": r.elapsed_s, "time_to_first_s": r.time_to_first_s,
-                             "samples_to_first": r.extras["samples_to_first"], "cost_m": r.cost_m,
-                             "optimum_m": optimum, "widenings": r.extras.get("widenings", 0)})
+                             "samples_to_first": r.samples_to_first, "cost_m": r.cost_m,
+                             "optimum_m": optimum, "widenings": r.ad_rrt_star.widenings if r.ad_rrt_star else 0})
     return pd.DataFrame(rows)
 
 

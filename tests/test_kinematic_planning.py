@@ -114,11 +114,11 @@ def test_every_planner_drives_curves_the_ego_can_turn(runs):
         first = math.atan2(*(path[1] - path[0])[::-1])
         last = math.atan2(*(path[-1] - path[-2])[::-1])
         # chords of an arc: the first chord is half the chord step's angle off the start's heading
-        tol = r.extras["chord_step_m"] / problem.min_turn_radius_m
+        tol = r.dubins.chord_step_m / problem.min_turn_radius_m
         assert abs(first - problem.start_heading_rad) <= tol and abs(last - problem.goal_heading_rad) <= tol, where
         seg = np.diff(path, axis=0)
         lengths = np.hypot(seg[:, 0], seg[:, 1])
-        assert turn_within_radius(path, problem.min_turn_radius_m, r.extras["chord_step_m"]), where
+        assert turn_within_radius(path, problem.min_turn_radius_m, r.dubins.chord_step_m), where
         # independently (shapely): the chords stay in the space and touch no grown obstacle
         line = shapely.LineString(path)
         assert shapely.covers(problem.space, line) and not any(line.intersects(g) for g in problem.grown_obstacles)
@@ -134,16 +134,16 @@ def test_shortened_curves_widen_where_there_is_room_and_stay_free(runs):
     from adrrt_sumo.trajectory.smooth import shorten_curves
     for world, seed, name, problem, r in runs:
         checker = PolygonCollisionChecker.for_problem(problem)
-        args = (r.extras["poses"], checker, problem.min_turn_radius_m, r.extras["chord_step_m"])
+        args = (r.dubins.poses, checker, problem.min_turn_radius_m, r.dubins.chord_step_m)
         tight, wide = shorten_curves(*args, step_m=0.25), shorten_curves(*args, step_m=0.25, relaxed_radius_m=60.0)
         for path in (tight, wide):
             assert np.allclose(path[0], problem.start) and np.allclose(path[-1], problem.goal, atol=1e-6)
             line = shapely.LineString(path)
             assert shapely.covers(problem.space, line) and not any(line.intersects(g) for g in problem.grown_obstacles)
         cd = checker.kernel_data()
-        poses = np.ascontiguousarray(r.extras["poses"])
-        kept = np.ascontiguousarray(poses[kd.shortcut_poses(cd, poses, problem.min_turn_radius_m, r.extras["chord_step_m"])])
-        radii = kd.relax_radii(cd, kept, problem.min_turn_radius_m, 60.0, r.extras["chord_step_m"], 1.1)
+        poses = np.ascontiguousarray(r.dubins.poses)
+        kept = np.ascontiguousarray(poses[kd.shortcut_poses(cd, poses, problem.min_turn_radius_m, r.dubins.chord_step_m)])
+        radii = kd.relax_radii(cd, kept, problem.min_turn_radius_m, 60.0, r.dubins.chord_step_m, 1.1)
         assert len(radii) == len(kept) - 1 and radii.min() >= problem.min_turn_radius_m, (world, seed, name)
         k_tight = LanePath.from_points(tight).curvature_per_m.max()
         k_wide = LanePath.from_points(wide).curvature_per_m.max()

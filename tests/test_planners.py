@@ -87,6 +87,39 @@ def test_same_seed_same_path(pname):
     assert not np.array_equal(a.path, c.path)
 
 
+def _run_record(r) -> tuple:
+    """A result without its timings: to_dict's other fields and the tree, exactly."""
+    d = {k: v for k, v in r.to_dict().items() if k not in ("elapsed_s", "time_to_first_s")}
+    d["cost_trace"] = [c for _, c in d["cost_trace"]]
+    return d, r.tree.xy.tolist(), r.tree.parent.tolist()
+
+
+@pytest.mark.parametrize("pname", [*PLANNERS, "ad-rrt-star:paper"])
+def test_one_instance_solves_one_problem_after_another_as_fresh_ones_do(pname):
+    """A planner keeps no run's state: one instance solving A, then B (curvature-bounded), then A again,
+    and two threads solving on it at once, give exactly what a fresh instance gives for each."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    road = [(-5.0, -1.75), (75.0, -1.75), (75.0, 5.25), (-5.0, 5.25)]
+    curved = PlanningProblem.create((-5.0, -1.75, 75.0, 5.25), (0.0, 0.0), (65.0, 3.5),
+                                    [[(30.0, -1.0), (34.5, -1.0), (34.5, 1.0), (30.0, 1.0)]], robot_radius_m=1.2,
+                                    guide=[(0.0, 0.0), (20.0, 0.0), (40.0, 3.5), (65.0, 3.5)], drivable=road,
+                                    min_turn_radius_m=5.0, start_heading_rad=0.0, goal_heading_rad=0.0)
+    term = Termination(time_budget_s=120.0, max_samples=3000, samples_after_first=1000)
+    cases = [(paper_scenario("S1", 0), 1), (curved, 2), (paper_scenario("S6", 1), 3)]
+    cases = [(p, PolygonCollisionChecker.for_problem(p), seed) for p, seed in cases]
+    fresh = [_run_record(make_planner(pname).solve(p, c, term, seed=s)) for p, c, s in cases]
+    assert all(r[0]["status"] == "solved" for r in fresh)
+    shared = make_planner(pname)
+    order = [0, 1, 2, 1, 0]
+    assert [_run_record(shared.solve(*cases[i][:2], term, seed=cases[i][2])) for i in order] == \
+        [fresh[i] for i in order]
+    with ThreadPoolExecutor(2) as pool:
+        together = list(pool.map(lambda i: _run_record(shared.solve(*cases[i][:2], term, seed=cases[i][2])),
+                                 order * 2))
+    assert together == [fresh[i] for i in order * 2]
+
+
 def _in_informed_ellipse(problem, pts, c_best):
     d = np.hypot(*(pts - np.asarray(problem.start)).T) + np.hypot(*(pts - np.asarray(problem.goal)).T)
     return d <= c_best * (1 + 1e-9) + 1e-9
@@ -105,7 +138,7 @@ def test_every_drawn_ad_rrt_star_sample_lies_in_its_region(variant, world):
     params = VARIANTS[variant]
     goal = np.asarray(problem.goal)
     sector_batches = informed = 0
-    for pts, label in planner.recorded:
+    for pts, label in result.ad_rrt_star.recorded:
         at_goal = np.all(pts == goal, axis=1) if not params.goal_bias_in_region else np.zeros(len(pts), bool)
         if isinstance(label, SectorRegion):
             sector_batches += 1
@@ -121,10 +154,10 @@ def test_every_drawn_ad_rrt_star_sample_lies_in_its_region(variant, world):
         else:
             assert kind == "sector" and not params.informed
             assert (where.contains(pts[rest]) | at_goal[rest]).all()
-    assert sector_batches >= 3 and len(result.extras["regions"]) >= 2  # the region moved or widened
+    assert sector_batches >= 3 and len(result.ad_rrt_star.regions) >= 2  # the region moved or widened
     assert (informed > 0) == params.informed, "refinement phase reached"
     if params.goal_bias_in_region:
-        assert any(not r.contains(goal)[0] for _, r in result.extras["regions"]), "a region without the goal"
+        assert any(not r.contains(goal)[0] for _, r in result.ad_rrt_star.regions), "a region without the goal"
 
 
 def test_informed_samples_lie_in_the_ellipse():
@@ -158,7 +191,7 @@ def test_each_addition_switches_off_alone_and_still_solves(switch):
     assert [f for f in ADDITIONS if getattr(params, f) != getattr(VARIANTS["ours"], f)] == [switch]
     r = ADRRTStar(params=params).solve(problem, checker, Termination(time_budget_s=60.0, max_samples=8000), seed=3)
     assert r.solved and independent_path_check(problem, r.path)
-    assert r.extras["params"] == params
+    assert r.ad_rrt_star.params == params
 
 
 def test_paper_variant_prunes_once_at_return_and_ours_after_each_improvement():
@@ -168,12 +201,12 @@ def test_paper_variant_prunes_once_at_return_and_ours_after_each_improvement():
     paper = ADRRTStar(params=VARIANTS["paper"]).solve(problem, checker, term, seed=1)
     ours = ADRRTStar(params=variant_params("ours", prune="off")).solve(problem, checker, term, seed=1)
     assert paper.solved and ours.solved
-    assert paper.nodes + paper.extras["pruned"] == paper.extras["nodes_grown"]
-    assert ours.extras["pruned"] == 0 and ours.nodes == ours.extras["nodes_grown"]
+    assert paper.nodes + paper.ad_rrt_star.pruned == paper.nodes_grown
+    assert ours.ad_rrt_star.pruned == 0 and ours.nodes == ours.nodes_grown
     # after the prune, every node can still lie on a path cheaper than the one returned
     xy = paper.tree.xy
-    assert len(xy) < paper.extras["nodes_grown"]
-    assert paper.extras["guide_source"].startswith("roads")
+    assert len(xy) < paper.nodes_grown
+    assert paper.ad_rrt_star.guide_source.startswith("roads")
 
 
 def test_bad_ad_rrt_star_parameters_are_refused():
@@ -209,10 +242,10 @@ def test_smoothing_shortens_and_stays_valid():
     problem = corridor_world(100, 1)
     r = plan(problem, "rrt-star", termination=DETERMINISTIC, smooth=True)
     assert r.solved
-    short = np.asarray(r.extras["smoothed_path"])
+    short = r.smoothing.path
     assert independent_path_check(problem, short)
-    assert r.extras["smoothed_cost_m"] <= r.cost_m + 1e-6
-    assert r.extras["smoothed_max_curvature_per_m"] <= r.extras["max_curvature_per_m"] + 1e-9
+    assert r.smoothing.cost_m <= r.cost_m + 1e-6
+    assert r.smoothing.smoothed_max_curvature_per_m <= r.smoothing.max_curvature_per_m + 1e-9
 
 
 def test_checker_rejecting_the_start_gives_invalid_problem():

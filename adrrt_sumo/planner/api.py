@@ -2,16 +2,18 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from adrrt_sumo.errors import InvalidRequest
 from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
 from adrrt_sumo.planner.names import DRIVERS, PAPER_DRIVER, PLANNER_NAMES, split_driver
-from adrrt_sumo.planner.params import params_from_table
-from adrrt_sumo.planner.base import CoreParams, SamplingPlanner
+from adrrt_sumo.planner.params import CoreParams, params_from_table
+from adrrt_sumo.planner.base import SamplingPlanner
 from adrrt_sumo.planner.collision import CollisionChecker, PolygonCollisionChecker
 from adrrt_sumo.planner.problem import PlanningProblem
-from adrrt_sumo.planner.result import PlanResult, PlanStatus, Termination
+from adrrt_sumo.planner.result import PlanResult, PlanStatus, Smoothing, Termination
 from adrrt_sumo.planner.rrt_star import RRTStar
 from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.planner.smoothing import max_curvature, path_length, shortcut
@@ -57,8 +59,8 @@ def plan(
 
     Stops at ``time_budget_s`` or ``max_nodes`` (or ``termination``) and returns the best path so far.
     A start or goal that the checker rejects gives status ``INVALID_PROBLEM`` (a checker for live traffic
-    may reject what the problem file allowed). With ``smooth``, ``extras`` holds the shortcut path
-    (``smoothed_path``, ``smoothed_cost_m``) and ``max_curvature_per_m`` of both.
+    may reject what the problem file allowed). With ``smooth``, a solved result's ``smoothing`` holds the
+    shortcut path, its length and the largest curvature of both paths.
 
     Raises ``InvalidRequest`` for an unknown planner or a bad budget.
     """
@@ -75,7 +77,6 @@ def plan(
     result = algo.solve(problem, checker, term, seed=seed)
     if smooth and result.solved:
         short = shortcut(result.path, checker)
-        result.extras.update(smoothed_path=short.tolist(), smoothed_cost_m=path_length(short),
-                             max_curvature_per_m=max_curvature(result.path),
-                             smoothed_max_curvature_per_m=max_curvature(short))
+        result = replace(result, smoothing=Smoothing(short, path_length(short), max_curvature(result.path),
+                                                     max_curvature(short)))
     return result

@@ -1,24 +1,32 @@
 """The run loop shared by every sampling planner: batches of samples go through the compiled RRT*
-core; planners differ only in where they sample and in what they do between batches."""
+core; planners differ only in where they sample and in what they do between batches.
+
+A planner holds its parameters only. Each ``solve`` makes its own ``Run`` (the problem, the steering
+chosen for it, the tree and the best path so far) and the planner's own per-run state (``_begin``), and
+hands both to every hook, so one instance can solve any number of problems, one after another or from
+several threads, each as a fresh instance would.
+"""
 
 from __future__ import annotations
 
 import math
 import time
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Generic, TypeVar
 
 import numpy as np
 
-from adrrt_sumo.planner.kernels import dubins as kd
-from adrrt_sumo.planner.kernels import guide as kg
-from adrrt_sumo.planner.kernels.tree import best_goal, extend_tree
 from adrrt_sumo.planner.collision import CollisionChecker
+from adrrt_sumo.planner.params import CoreParams
 from adrrt_sumo.planner.problem import PlanningProblem
-from adrrt_sumo.planner.result import PlanResult, PlanStatus, Termination
+from adrrt_sumo.planner.result import ADRRTStarReport, PlanResult, PlanStatus, StopReason, Termination
+from adrrt_sumo.planner.steering import Steering, steering_for
 from adrrt_sumo.planner.tree import Tree
 
-__all__ = ["SamplingPlanner", "CoreParams", "near_gamma"]
+__all__ = ["SamplingPlanner", "CoreParams", "Run", "near_gamma"]
+
+StateT = TypeVar("StateT")
 
 
 def near_gamma(free_area_m2: float, factor: float) -> float:
@@ -27,37 +35,58 @@ def near_gamma(free_area_m2: float, factor: float) -> float:
     return factor * 2.0 * math.sqrt(1.5) * math.sqrt(max(free_area_m2, 1e-9) / math.pi)
 
 
-@dataclass(frozen=True)
-class CoreParams:
-    """Parameters of the RRT* core.
+@dataclass(eq=False)
+class Run:
+    """One ``solve``'s state, shared by the loop and the hooks: the problem, its steering, the tree, the
+    cheapest goal node after the last batch (``best_node``, -1: none) and the best cost so far (m), the
+    samples drawn, and when the first path came (``time_first_s`` from ``t0``, ``samples_at_first``)."""
 
-    step_m: Steer's delta_q (None: 1/40 of the map's larger side). gamma_factor: multiple of the
-    near-radius bound (> 1 keeps asymptotic optimality). goal_bias: share of samples at the goal point.
-    For problems with a turning radius (Dubins steering): ``chord_tol_m``, how far an arc may leave the
-    chords it is checked (and returned) as; ``goal_radius_turns``, the distance from the goal, in turning
-    radii, within which a node tries a curve to the goal pose; ``step_turns``, Steer's step in turning
-    radii when that is longer than ``step_m`` (a curve much shorter than its radius can barely turn:
-    almost every sample would need a loop); ``max_detour_turns``, how much longer than its chord (in
-    turning radii) a curve may be and still be tried (longer ones are loops); ``near_k_factor``: ChooseParent
-    checks at most k log(n) candidates, the cheapest first (k-nearest RRT* takes k > e (1 + 1/3) = 3.6
-    neighbours in the three dimensions of a pose); a sample's heading is the guide's (the
-    problem's guide, else the straight line from start to goal) at the sample's projection on it, plus
-    a normal jitter of ``heading_jitter_rad``, and the goal's own heading for goal-bias samples.
-    """
+    problem: PlanningProblem
+    checker: CollisionChecker
+    rng: np.random.Generator
+    step_m: float
+    steering: Steering
+    tree: Tree
+    t0: float
+    best_node: int = -1
+    best_cost: float = math.inf
+    samples_done: int = 0
+    samples_at_first: int | None = None
+    time_first_s: float | None = None
+    trace: list[tuple[float, float]] = field(default_factory=list)
 
-    step_m: float | None = None
-    gamma_factor: float = 1.1
-    goal_bias: float = 0.05
-    chord_tol_m: float = 0.01
-    goal_radius_turns: float = 2.0
-    step_turns: float = 2.0
-    max_detour_turns: float = math.pi
-    near_k_factor: float = 4.0
-    heading_jitter_rad: float = 0.1
+    def goal_path(self, node: int) -> np.ndarray:
+        """The path (n, 2) from the root through ``node`` to the exact goal (for curves, their chords)."""
+        return self.steering.goal_path(self.tree, node)[0]
 
 
-class SamplingPlanner(ABC):
-    """A planner sees a problem (start, goal, bounds, guide) and a collision checker, never obstacles."""
+def _limit_reached(term: Termination, run: Run) -> StopReason | None:
+    """The limit of ``term`` the run has reached before its next batch, if any."""
+    if time.perf_counter() - run.t0 >= term.time_budget_s:
+        return StopReason.TIME
+    if run.tree.n_alive >= term.max_nodes:
+        return StopReason.NODES
+    if term.max_samples is not None and run.samples_done >= term.max_samples:
+        return StopReason.SAMPLES
+    if run.samples_at_first is not None and term.samples_after_first is not None and \
+            run.samples_done - run.samples_at_first >= term.samples_after_first:
+        return StopReason.SAMPLES_AFTER_FIRST
+    return None
+
+
+def _batch_size(term: Termination, run: Run, batch: int) -> int:
+    """The next batch: ``batch`` samples, no more than any limit of ``term`` leaves (at least one)."""
+    k = batch
+    if term.max_samples is not None:
+        k = min(k, term.max_samples - run.samples_done)
+    if run.samples_at_first is not None and term.samples_after_first is not None:
+        k = min(k, term.samples_after_first - (run.samples_done - run.samples_at_first))
+    return max(1, min(k, term.max_nodes - run.tree.n_alive))
+
+
+class SamplingPlanner(ABC, Generic[StateT]):
+    """A planner sees a problem (start, goal, bounds, guide) and a collision checker, never obstacles.
+    Subclasses say where samples come from; their per-run state (``StateT``) is made by ``_begin``."""
 
     name = "sampling"
 
@@ -66,77 +95,36 @@ class SamplingPlanner(ABC):
 
     # hooks ------------------------------------------------------------------------------------------------
     @abstractmethod
-    def _begin(self, problem: PlanningProblem, checker: CollisionChecker, rng: np.random.Generator,
-               step_m: float) -> None:
-        """Set up the sampling region (may take time: it counts in the planner's time)."""
+    def _begin(self, run: Run) -> StateT:
+        """This run's sampling state (may take time: it counts in the planner's time)."""
 
     @abstractmethod
-    def _draw(self, rng: np.random.Generator, k: int) -> np.ndarray:
+    def _draw(self, run: Run, state: StateT, k: int) -> np.ndarray:
         """k samples (k, 2) from the current region."""
 
-    def _after_batch(self, tree: Tree, samples: np.ndarray, accepted: np.ndarray, best_cost: float,
+    def _after_batch(self, run: Run, state: StateT, samples: np.ndarray, accepted: np.ndarray,
                      improved: bool) -> None:
         """Update the region after a batch (AD-RRT*'s connectivity region)."""
 
-    def _place_goal_samples(self, samples: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    def _place_goal_samples(self, run: Run, state: StateT, samples: np.ndarray, mask: np.ndarray) -> np.ndarray:
         """The core's goal bias: ``samples[mask]`` become the goal point. Returns which samples are the
         goal (they get the goal's heading)."""
-        samples[mask] = self._goal
+        samples[mask] = run.problem.goal
         return mask
 
-    def _batch_cap(self) -> int | None:
+    def _batch_cap(self, state: StateT) -> int | None:
         """The most samples the next batch may hold (None: the core's doubling schedule alone)."""
         return None
 
-    def _drawn(self, samples: np.ndarray) -> None:
+    def _drawn(self, state: StateT, samples: np.ndarray) -> None:
         """Every batch as the core gets it (goal-bias samples placed), before headings are added."""
 
-    def _before_return(self, tree: Tree, best_cost: float) -> None:
+    def _before_return(self, run: Run, state: StateT) -> None:
         """Last work on the tree before the result is read from it."""
 
-    def _extras(self) -> dict:
-        return {}
-
-    def _steering(self, problem: PlanningProblem) -> dict:
-        if not self._kinematic:
-            return {}
-        out = {"steering": f"Dubins curves of radius {problem.min_turn_radius_m:g} m, chords within "
-                           f"{self.core.chord_tol_m:g} m", "chord_step_m": self._chord_m}
-        if getattr(self, "_poses", None) is not None:
-            out["poses"] = self._poses  # the path's tree nodes and the goal: (k, 3) x, y, heading
-        return out
-
-    def _sample_headings(self, rng: np.random.Generator, pts: np.ndarray, goal_mask: np.ndarray) -> np.ndarray:
-        """Poses (k, 3) for samples ``pts`` (see ``CoreParams``)."""
-        s = kg.project_polyline(self._hguide, self._hcum, np.ascontiguousarray(pts))[0]
-        seg = np.clip(np.searchsorted(self._hcum, s, side="right") - 1, 0, len(self._hheading) - 1)
-        h = self._hheading[seg]
-        if self.core.heading_jitter_rad > 0:
-            h = h + rng.normal(0.0, self.core.heading_jitter_rad, len(h))
-        h[goal_mask] = self._goal_heading
-        return np.column_stack([pts, h])
-
-    def _best_goal(self, tree: Tree) -> tuple[int, float]:
-        """(node, cost to the goal) of the cheapest path in the tree, or (-1, inf)."""
-        if self._kinematic:
-            node, cost = kd.best_goal_dubins(tree.arrays, tree.goal_len)
-        else:
-            node, cost = best_goal(tree.arrays, *self._goal)
-        return int(node), float(cost)
-
-    def _goal_path(self, tree: Tree, node: int, problem: PlanningProblem) -> np.ndarray:
-        """The path (n, 2) from the root through ``node`` to the exact goal: the tree's segments, or for
-        Dubins steering the chord points of its curves."""
-        if self._kinematic:
-            poses = np.vstack([tree.path_to(node, with_heading=True),
-                               [[*problem.goal, problem.goal_heading_rad]]])
-            self._poses = poses
-            radii = np.full(len(poses) - 1, problem.min_turn_radius_m)
-            return kd.path_points(np.ascontiguousarray(poses), radii, self._chord_m)[:, :2]
-        path = tree.path_to(node)
-        if math.dist(path[-1], problem.goal) > 0:
-            path = np.vstack([path, problem.goal])
-        return path
+    def _report(self, run: Run, state: StateT) -> ADRRTStarReport | None:
+        """The planner's own part of the result."""
+        return None
 
     # the loop -------------------------------------------------------------------------------------------
     def solve(self, problem: PlanningProblem, checker: CollisionChecker,
@@ -148,109 +136,81 @@ class SamplingPlanner(ABC):
         gamma = near_gamma(checker.free_area_m2, self.core.gamma_factor)
         t0 = time.perf_counter()
         xmin, ymin, xmax, ymax = problem.bounds
-        size = max(xmax - xmin, ymax - ymin)
-        step = self.core.step_m or size / 40.0
-        gx, gy = problem.goal
-        tol = problem.goal_tolerance_m
-        cd = checker.kernel_data()
-        self._kinematic = problem.kinematic
-        # the tree's buckets: Steer's step, or for curves a quarter of theirs (their Near radius is long:
-        # buckets of the short step would have each query scan thousands of empty cells)
-        cell = max(step, self.core.step_turns * problem.min_turn_radius_m / 4) if self._kinematic else step
-        tree = Tree(np.asarray(problem.start, dtype=float), problem.bounds, cell_m=cell, capacity=4096)
-        self._poses = None
-        self._goal = (gx, gy)
-        if self._kinematic:
-            rho = float(problem.min_turn_radius_m)
-            tree.TH[0] = problem.start_heading_rad
-            self._chord_m = float(kd.chord_step(rho, self.core.chord_tol_m))
-            goal_radius = max(tol, self.core.goal_radius_turns * rho)
-            kin_step = max(step, self.core.step_turns * rho)
-            self._goal_heading = float(problem.goal_heading_rad)
-            g = np.asarray(problem.guide if problem.guide is not None else (problem.start, problem.goal), dtype=float)
-            keep = np.concatenate([[True], np.hypot(*np.diff(g, axis=0).T) > 1e-9])
-            g = g[keep] if keep.sum() >= 2 else np.array([problem.start, problem.goal], dtype=float)
-            self._hguide = np.ascontiguousarray(g)
-            self._hcum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(g, axis=0).T))])
-            self._hheading = np.arctan2(*np.diff(g, axis=0)[:, ::-1].T)
-        self._begin(problem, checker, rng, step)
-        best_node, best_cost = -1, math.inf
-        trace: list[tuple[float, float]] = []
-        time_first = None
-        samples_done = 0
-        samples_at_first = None
+        step = self.core.step_m or max(xmax - xmin, ymax - ymin) / 40.0
+        steering = steering_for(problem, self.core, step)
+        run = Run(problem, checker, rng, step, steering, steering.new_tree(), t0)
+        state = self._begin(run)
+        stopped_by = self._grow(run, state, term, gamma)
+        self._before_return(run, state)
+        return self._result(run, state, stopped_by, seed)
+
+    def _grow(self, run: Run, state: StateT, term: Termination, gamma: float) -> StopReason:
+        """Batches until a limit of ``term`` is reached; returns which."""
+        cd = run.checker.kernel_data()
         batch = 32
         accepted = np.zeros(1024, dtype=np.int64)
-        stopped_by = "first"
         while True:
-            elapsed = time.perf_counter() - t0
-            if elapsed >= term.time_budget_s:
-                stopped_by = "time"
-                break
-            if tree.n_alive >= term.max_nodes:
-                stopped_by = "nodes"
-                break
-            if term.max_samples is not None and samples_done >= term.max_samples:
-                stopped_by = "samples"
-                break
-            if samples_at_first is not None and term.samples_after_first is not None and \
-                    samples_done - samples_at_first >= term.samples_after_first:
-                stopped_by = "samples_after_first"
-                break
-            k = batch
-            if term.max_samples is not None:
-                k = min(k, term.max_samples - samples_done)
-            if samples_at_first is not None and term.samples_after_first is not None:
-                k = min(k, term.samples_after_first - (samples_done - samples_at_first))
-            k = max(1, min(k, term.max_nodes - tree.n_alive))
-            samples = self._draw(rng, k)
-            goal_mask = rng.random(k) < self.core.goal_bias if self.core.goal_bias > 0 else np.zeros(k, bool)
-            goal_mask = self._place_goal_samples(samples, goal_mask)
-            self._drawn(samples)
-            if self._kinematic:
-                samples = self._sample_headings(rng, samples, goal_mask)
-            samples = np.ascontiguousarray(samples)
-            tree.ensure_capacity(k + 1)
-            if self._kinematic:
-                kd.extend_tree_dubins(tree.arrays, tree.TH, tree.goal_len, cd, samples, kin_step, gamma, rho,
-                                      self._chord_m, gx, gy, problem.goal_heading_rad, goal_radius,
-                                      self.core.max_detour_turns * rho, self.core.near_k_factor, accepted[:k])
-            else:
-                extend_tree(tree.arrays, cd, samples, step, gamma, gx, gy, tol, accepted[:k])
-            samples_done += k
-            node, cost = self._best_goal(tree)
-            improved = node >= 0 and cost < best_cost - 1e-12
-            if improved:
-                best_node, best_cost = int(node), float(cost)
-                t = time.perf_counter() - t0
-                trace.append((t, best_cost))
-                if time_first is None:
-                    time_first = t
-                    samples_at_first = samples_done
-                    if term.stop_at_first:
-                        break
-            elif node >= 0:
-                best_node = int(node)
-            self._best_node = best_node  # the tree's cheapest goal node after this batch (-1: none)
-            self._after_batch(tree, samples, accepted[:k], best_cost, improved)
-            batch = min(1024, batch * 2) if time_first is not None or samples_done > 512 else 32
-            cap = self._batch_cap()
+            stop = _limit_reached(term, run)
+            if stop is not None:
+                return stop
+            k = _batch_size(term, run, batch)
+            samples = self._batch(run, state, k)
+            run.tree.ensure_capacity(k + 1)
+            run.steering.extend(run.tree, cd, samples, gamma, accepted[:k])
+            run.samples_done += k
+            improved, first = self._take_best(run)
+            if first and term.stop_at_first:
+                return StopReason.FIRST
+            self._after_batch(run, state, samples, accepted[:k], improved)
+            batch = min(1024, batch * 2) if run.time_first_s is not None or run.samples_done > 512 else 32
+            cap = self._batch_cap(state)
             if cap is not None:
                 batch = min(batch, cap)
-        self._before_return(tree, best_cost)
-        elapsed = time.perf_counter() - t0
+
+    def _batch(self, run: Run, state: StateT, k: int) -> np.ndarray:
+        """k samples as the core takes them: drawn, goal bias placed, headed by the steering."""
+        samples = self._draw(run, state, k)
+        goal_bias = self.core.goal_bias
+        goal_mask = run.rng.random(k) < goal_bias if goal_bias > 0 else np.zeros(k, bool)
+        goal_mask = self._place_goal_samples(run, state, samples, goal_mask)
+        self._drawn(state, samples)
+        return np.ascontiguousarray(run.steering.headed(run.rng, samples, goal_mask))
+
+    @staticmethod
+    def _take_best(run: Run) -> tuple[bool, bool]:
+        """Read the tree's cheapest goal node into ``run``; whether the cost improved, and whether this is
+        the first path."""
+        node, cost = run.steering.best_goal(run.tree)
+        improved = node >= 0 and cost < run.best_cost - 1e-12
+        first = improved and run.time_first_s is None
+        if improved:
+            run.best_node, run.best_cost = node, cost
+            t = time.perf_counter() - run.t0
+            run.trace.append((t, cost))
+            if run.time_first_s is None:
+                run.time_first_s = t
+                run.samples_at_first = run.samples_done
+        elif node >= 0:
+            run.best_node = node
+        return improved, first
+
+    def _result(self, run: Run, state: StateT, stopped_by: StopReason, seed: int) -> PlanResult:
+        tree = run.tree
+        elapsed = time.perf_counter() - run.t0
+        best_node, best_cost = run.best_node, run.best_cost
         if best_node >= 0:
-            best_node, best_cost = self._best_goal(tree)
+            best_node, best_cost = run.steering.best_goal(tree)
+        poses = None
         if best_node >= 0:
-            path = self._goal_path(tree, best_node, problem)
+            path, poses = run.steering.goal_path(tree, best_node)
             status = PlanStatus.SOLVED
         else:
             path = np.zeros((0, 2))
             status = PlanStatus.NO_SOLUTION
         return PlanResult(
             planner=self.name, status=status, path=path, cost_m=best_cost, nodes=tree.n_alive,
-            samples=samples_done, time_to_first_s=time_first, elapsed_s=elapsed, cost_trace=tuple(trace),
-            seed=seed, tree=tree.snapshot(), extras=self._extras() | self._steering(problem) | {"nodes_grown": tree.n_total,
-                                                                    "samples_to_first": samples_at_first},
-            stopped_by=stopped_by,
+            samples=run.samples_done, time_to_first_s=run.time_first_s, elapsed_s=elapsed,
+            cost_trace=tuple(run.trace), seed=seed, tree=tree.snapshot(), stopped_by=stopped_by,
+            nodes_grown=tree.n_total, samples_to_first=run.samples_at_first, dubins=run.steering.report(poses),
+            ad_rrt_star=self._report(run, state),
         )

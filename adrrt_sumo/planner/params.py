@@ -1,5 +1,6 @@
-"""AD-RRT*'s parameters and its named variants (``ours``, ``paper``); importing this loads no planner
-(``ad_rrt_star.py``'s docstring says where each parameter enters Algorithm 1)."""
+"""The planners' parameters: the RRT* core's (``CoreParams``), and AD-RRT*'s with its named variants
+(``ours``, ``paper``); importing this loads no planner (``ad_rrt_star.py``'s docstring says where each
+AD-RRT* parameter enters Algorithm 1)."""
 
 from __future__ import annotations
 
@@ -8,11 +9,40 @@ from dataclasses import dataclass, fields, replace
 
 from adrrt_sumo.errors import InvalidRequest
 
-__all__ = ["ADRRTStarParams", "ADDITIONS", "VARIANTS", "GUIDES", "PRUNE_MODES", "variant_params", "params_from_table",
-           "params_difference"]
+__all__ = ["CoreParams", "ADRRTStarParams", "ADDITIONS", "VARIANTS", "GUIDES", "PRUNE_MODES", "variant_params",
+           "params_from_table", "params_difference"]
 
 GUIDES = ("obstacles", "roads")
 PRUNE_MODES = ("every_improvement", "at_return", "off")
+
+
+@dataclass(frozen=True)
+class CoreParams:
+    """Parameters of the RRT* core.
+
+    step_m: Steer's delta_q (None: 1/40 of the map's larger side). gamma_factor: multiple of the
+    near-radius bound (> 1 keeps asymptotic optimality). goal_bias: share of samples at the goal point.
+    For problems with a turning radius (Dubins steering): ``chord_tol_m``, how far an arc may leave the
+    chords it is checked (and returned) as; ``goal_radius_turns``, the distance from the goal, in turning
+    radii, within which a node tries a curve to the goal pose; ``step_turns``, Steer's step in turning
+    radii when that is longer than ``step_m`` (a curve much shorter than its radius can barely turn:
+    almost every sample would need a loop); ``max_detour_turns``, how much longer than its chord (in
+    turning radii) a curve may be and still be tried (longer ones are loops); ``near_k_factor``: ChooseParent
+    checks at most k log(n) candidates, the cheapest first (k-nearest RRT* takes k > e (1 + 1/3) = 3.6
+    neighbours in the three dimensions of a pose); a sample's heading is the guide's (the
+    problem's guide, else the straight line from start to goal) at the sample's projection on it, plus
+    a normal jitter of ``heading_jitter_rad``, and the goal's own heading for goal-bias samples.
+    """
+
+    step_m: float | None = None
+    gamma_factor: float = 1.1
+    goal_bias: float = 0.05
+    chord_tol_m: float = 0.01
+    goal_radius_turns: float = 2.0
+    step_turns: float = 2.0
+    max_detour_turns: float = math.pi
+    near_k_factor: float = 4.0
+    heading_jitter_rad: float = 0.1
 
 
 @dataclass(frozen=True)

@@ -4,19 +4,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from adrrt_sumo.planner.base import SamplingPlanner
+from adrrt_sumo.planner.base import Run, SamplingPlanner
 from adrrt_sumo.planner.sampling import sample_box
 
 __all__ = ["RRTStar"]
 
 
-class RRTStar(SamplingPlanner):
+class RRTStar(SamplingPlanner[None]):
     """The baseline: the shared RRT* core with uniform sampling over the problem's bounds."""
 
     name = "rrt-star"
 
-    def _begin(self, problem, checker, rng, step_m) -> None:
-        self._bounds = problem.bounds
+    def _begin(self, run: Run) -> None:
+        return None
 
-    def _draw(self, rng: np.random.Generator, k: int) -> np.ndarray:
-        return sample_box(rng, k, self._bounds)
+    def _draw(self, run: Run, state: None, k: int) -> np.ndarray:
+        return sample_box(run.rng, k, run.problem.bounds)

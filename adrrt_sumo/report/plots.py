@@ -121,15 +121,13 @@ def plot_plan(problem, result, out_path, title: str | None = None) -> None:
     fig, ax = plt.subplots(figsize=(w, max(3.0, w * (ymax - ymin) / (xmax - xmin)) + 0.8))
     draw_problem(ax, problem)
     draw_result(ax, result)
-    guide = result.extras.get("guide")
-    if guide:
-        ax.plot(*zip(*guide), color="tab:green", lw=1, ls=":", label="guide (global path)")
-    regions = result.extras.get("regions")
-    if regions:
-        draw_sector(ax, regions[-1][1], label="last connectivity region")
-    smoothed = result.extras.get("smoothed_path")
-    if smoothed:
-        ax.plot(*zip(*smoothed), color="orange", lw=1.5, label=f"shortcut: {result.extras['smoothed_cost_m']:.2f} m")
+    search = result.ad_rrt_star
+    if search is not None and len(search.guide):
+        ax.plot(*search.guide.T, color="tab:green", lw=1, ls=":", label="guide (global path)")
+    if search is not None and search.regions:
+        draw_sector(ax, search.regions[-1][1], label="last connectivity region")
+    if result.smoothing is not None:
+        ax.plot(*result.smoothing.path.T, color="orange", lw=1.5, label=f"shortcut: {result.smoothing.cost_m:.2f} m")
     ax.set_title(title or f"{problem.name or 'problem'}: {result.planner} ({result.status.value})")
     ax.legend(loc="upper left", fontsize=8)
     ax.set_xlabel("x [m]")

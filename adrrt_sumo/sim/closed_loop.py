@@ -769,8 +769,8 @@ class ClosedLoop:
         rec.solved(result.cost_m)
         # a curvature-bounded plan is driven as planned (a shortcut would cut its curves)
         if problem.kinematic:
-            smooth = shorten_curves(result.extras["poses"], checker, problem.min_turn_radius_m,
-                                    result.extras["chord_step_m"], relaxed_radius_m=self._comfortable_radius(ego))
+            smooth = shorten_curves(result.dubins.poses, checker, problem.min_turn_radius_m,
+                                    result.dubins.chord_step_m, relaxed_radius_m=self._comfortable_radius(ego))
         else:
             smooth = smooth_polyline(result.path, checker, step_m=1.0)
         bend = LanePath.from_points(smooth).curvature_per_m.max() if len(smooth) > 2 else 0.0
