@@ -82,6 +82,61 @@ MAX_EXTENT_M = 1.0e6  # the collision checker's limit: a side of the map (1,000 
 MAX_COORDINATE_M = 1.0e9  # beyond this, metre-scale geometry loses its precision in doubles
 
 
+def _bounds(bounds) -> tuple[float, float, float, float]:
+    try:
+        b = tuple(float(v) for v in bounds)
+    except (TypeError, ValueError, OverflowError):
+        raise InvalidProblem(f"bounds must be [xmin, ymin, xmax, ymax], got {bounds!r}") from None
+    if len(b) != 4 or not all(math.isfinite(v) for v in b):
+        raise InvalidProblem(f"bounds must be 4 finite numbers [xmin, ymin, xmax, ymax], got {bounds!r}")
+    if not (b[0] < b[2] and b[1] < b[3]):
+        raise InvalidProblem(f"bounds {list(b)} are empty: need xmin < xmax and ymin < ymax")
+    check_extent(b)
+    return b
+
+
+def _obstacle(value: Any, i: int) -> tuple[tuple[tuple[float, float], ...], shapely.Polygon]:
+    """Obstacle ``i``'s ring and polygon; raises ``InvalidProblem`` unless it is a simple polygon."""
+    ring = _ring(value, f"obstacle {i}", 3)
+    poly = shapely.Polygon(ring)
+    if poly.area <= 1e-6:  # a polygon with more area than this has points off any one line
+        pts = np.asarray(ring)
+        if np.linalg.matrix_rank(pts - pts.mean(axis=0), tol=1e-9) < 2:
+            raise InvalidProblem(f"obstacle {i} is degenerate (all its points on one line)")
+    if not poly.is_valid:
+        raise InvalidProblem(f"obstacle {i} is not a simple polygon: {explain_validity(poly)}")
+    if poly.area <= 1e-12:
+        raise InvalidProblem(f"obstacle {i} is degenerate (zero area)")
+    return ring, poly
+
+
+def _drivable(value: Any) -> tuple[tuple[float, float], ...]:
+    dr = _ring(value, "drivable", 3)
+    dpoly = shapely.Polygon(dr)
+    if not dpoly.is_valid or dpoly.area <= 0:
+        raise InvalidProblem(f"drivable area is not a simple polygon: {explain_validity(dpoly)}")
+    return dr
+
+
+def _turning(min_turn_radius_m, start_heading_rad, goal_heading_rad) -> tuple[float | None, list[float | None]]:
+    """The turning radius (m) and the [start, goal] headings (rad), all None for a point robot."""
+    heads: list[float | None] = [None, None]
+    if min_turn_radius_m is None:
+        if start_heading_rad is not None or goal_heading_rad is not None:
+            raise InvalidProblem("start_heading_rad and goal_heading_rad need min_turn_radius_m")
+        return None, heads
+    turn = _number(min_turn_radius_m, "min_turn_radius_m")
+    if not (math.isfinite(turn) and turn > 0):
+        raise InvalidProblem(f"min_turn_radius_m must be finite and > 0, got {min_turn_radius_m!r}")
+    for i, (what, v) in enumerate((("start_heading_rad", start_heading_rad), ("goal_heading_rad", goal_heading_rad))):
+        if v is None:
+            raise InvalidProblem(f"{what} is needed with min_turn_radius_m")
+        heads[i] = _number(v, what)
+        if not math.isfinite(heads[i]):
+            raise InvalidProblem(f"{what} must be finite, got {v!r}")
+    return turn, heads
+
+
 def check_extent(bounds) -> None:
     """Raise ``InvalidProblem`` for bounds the collision checker cannot represent exactly."""
     xmin, ymin, xmax, ymax = bounds
@@ -136,15 +191,7 @@ class PlanningProblem:
     ) -> PlanningProblem:
         """Validate and build. Raises ``InvalidProblem`` naming the bad value; with ``check_ends=False``
         start and goal may lie outside the free space (see ``ends_free`` and ``with_goal``)."""
-        try:
-            b = tuple(float(v) for v in bounds)
-        except (TypeError, ValueError, OverflowError):
-            raise InvalidProblem(f"bounds must be [xmin, ymin, xmax, ymax], got {bounds!r}") from None
-        if len(b) != 4 or not all(math.isfinite(v) for v in b):
-            raise InvalidProblem(f"bounds must be 4 finite numbers [xmin, ymin, xmax, ymax], got {bounds!r}")
-        if not (b[0] < b[2] and b[1] < b[3]):
-            raise InvalidProblem(f"bounds {list(b)} are empty: need xmin < xmax and ymin < ymax")
-        check_extent(b)
+        b = _bounds(bounds)
         radius = _number(robot_radius_m, "robot_radius_m")
         tol = _number(goal_tolerance_m, "goal_tolerance_m")
         if not (math.isfinite(radius) and radius >= 0):
@@ -153,45 +200,16 @@ class PlanningProblem:
             raise InvalidProblem(f"goal_tolerance_m must be finite and >= 0, got {goal_tolerance_m!r}")
         s = _point(start, "start")
         g = _point(goal, "goal")
-        polys = []
-        grown = []
+        polys, grown = [], []
         for i, ob in enumerate(obstacles):
-            ring = _ring(ob, f"obstacle {i}", 3)
-            poly = shapely.Polygon(ring)
-            if poly.area <= 1e-6:  # a polygon with more area than this has points off any one line
-                pts = np.asarray(ring)
-                if np.linalg.matrix_rank(pts - pts.mean(axis=0), tol=1e-9) < 2:
-                    raise InvalidProblem(f"obstacle {i} is degenerate (all its points on one line)")
-            if not poly.is_valid:
-                raise InvalidProblem(f"obstacle {i} is not a simple polygon: {explain_validity(poly)}")
-            if poly.area <= 1e-12:
-                raise InvalidProblem(f"obstacle {i} is degenerate (zero area)")
+            ring, poly = _obstacle(ob, i)
             polys.append(ring)
             grown.append(shapely.buffer(poly, radius, join_style="mitre", mitre_limit=2.0) if radius > 0
                          else shapely.orient_polygons(poly))
         gd = _ring(guide, "guide", 2) if guide is not None else None
-        dr = None
-        if drivable is not None:
-            dr = _ring(drivable, "drivable", 3)
-            dpoly = shapely.Polygon(dr)
-            if not dpoly.is_valid or dpoly.area <= 0:
-                raise InvalidProblem(f"drivable area is not a simple polygon: {explain_validity(dpoly)}")
-        turn = None
-        heads = [None, None]
-        if min_turn_radius_m is not None:
-            turn = _number(min_turn_radius_m, "min_turn_radius_m")
-            if not (math.isfinite(turn) and turn > 0):
-                raise InvalidProblem(f"min_turn_radius_m must be finite and > 0, got {min_turn_radius_m!r}")
-            for i, (what, v) in enumerate((("start_heading_rad", start_heading_rad),
-                                           ("goal_heading_rad", goal_heading_rad))):
-                if v is None:
-                    raise InvalidProblem(f"{what} is needed with min_turn_radius_m")
-                heads[i] = _number(v, what)
-                if not math.isfinite(heads[i]):
-                    raise InvalidProblem(f"{what} must be finite, got {v!r}")
-        elif start_heading_rad is not None or goal_heading_rad is not None:
-            raise InvalidProblem("start_heading_rad and goal_heading_rad need min_turn_radius_m")
-        problem = cls(b, s, g, tuple(polys), radius, tol, gd, dr, str(name), turn, heads[0], heads[1],
+        dr = _drivable(drivable) if drivable is not None else None
+        turn, heads = _turning(min_turn_radius_m, start_heading_rad, goal_heading_rad)
+        problem = cls(b, s, g, tuple(polys), radius, tol, gd, dr, str(name), turn, *heads,
                       tuple(grown))
         if check_ends:
             problem._check_free("start", s)
