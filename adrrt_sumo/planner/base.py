@@ -129,6 +129,21 @@ class SamplingPlanner(ABC, Generic[StateT]):
     # the loop -------------------------------------------------------------------------------------------
     def solve(self, problem: PlanningProblem, checker: CollisionChecker,
               termination: Termination | None = None, seed: int = 0) -> PlanResult:
+        """Plan on ``problem`` until a limit of ``termination`` (default ``Termination()``) is reached,
+        with ``seed`` seeding the run's random numbers. No call depends on the instance's earlier ones.
+
+        Examples
+        --------
+        >>> from adrrt_sumo.planner.collision import PolygonCollisionChecker
+        >>> from adrrt_sumo.planner.rrt_star import RRTStar
+        >>> p = PlanningProblem.create((0, 0, 20, 10), (1, 5), (19, 5), [[(8, 2), (12, 2), (12, 8), (8, 8)]])
+        >>> checker, term = PolygonCollisionChecker.for_problem(p), Termination(60.0, max_samples=2000)
+        >>> planner = RRTStar()
+        >>> a = planner.solve(p, checker, term, seed=1)
+        >>> b = planner.solve(p, checker, term, seed=2)
+        >>> a.solved, a.stopped_by.value, a.cost_m == RRTStar().solve(p, checker, term, seed=1).cost_m
+        (True, 'samples', True)
+        """
         term = termination or Termination()
         rng = np.random.default_rng(seed)
         # the free-space measure is a property of the problem (computed once, like the checker), not

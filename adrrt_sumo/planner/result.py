@@ -45,7 +45,13 @@ class PlanStatus(enum.Enum):
 
 class StopReason(str, enum.Enum):
     """Which limit of the ``Termination`` ended a run (its value is what ``to_dict`` writes). TIME is the
-    only one that depends on the machine's speed."""
+    only one that depends on the machine's speed.
+
+    Examples
+    --------
+    >>> StopReason.SAMPLES_AFTER_FIRST.value, StopReason.TIME == "time"
+    ('samples_after_first', True)
+    """
 
     TIME = "time"
     NODES = "nodes"

@@ -141,5 +141,17 @@ class DubinsSteering(Steering):
 
 
 def steering_for(problem: PlanningProblem, core: CoreParams, step_m: float) -> Steering:
-    """Dubins curves for a problem with a turning radius, else straight segments."""
+    """Dubins curves for a problem with a turning radius, else straight segments.
+
+    Examples
+    --------
+    >>> from adrrt_sumo.planner.problem import PlanningProblem
+    >>> point = PlanningProblem.create((0, 0, 20, 10), (1, 5), (19, 5))
+    >>> type(steering_for(point, CoreParams(), 0.5)).__name__
+    'StraightSteering'
+    >>> car = PlanningProblem.create((0, 0, 20, 10), (1, 5), (19, 5), min_turn_radius_m=2.0,
+    ...                              start_heading_rad=0.0, goal_heading_rad=0.0)
+    >>> type(steering_for(car, CoreParams(), 0.5)).__name__
+    'DubinsSteering'
+    """
     return DubinsSteering(problem, core, step_m) if problem.kinematic else StraightSteering(problem, step_m)
