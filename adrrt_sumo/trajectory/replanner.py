@@ -23,7 +23,7 @@ from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
 from adrrt_sumo.planner.api import plan
 from adrrt_sumo.planner.base import SamplingPlanner
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
-from adrrt_sumo.planner.result import Termination
+from adrrt_sumo.planner.result import StopReason, Termination
 from adrrt_sumo.trajectory.smooth import shorten_curves, smooth_polyline
 from adrrt_sumo.trajectory.speed import LongitudinalController
 from adrrt_sumo.trajectory.stitch import stitch
@@ -121,14 +121,14 @@ class Replanner:
         t0 = time.perf_counter()
         result = plan(problem, self.planner, checker=checker, seed=seed, termination=p.termination)
         spent = dict(planned=True, planning_time_s=time.perf_counter() - t0, nodes=result.nodes,
-                     time_capped=result.stopped_by == "time")
+                     time_capped=result.stopped_by is StopReason.TIME)
         if not result.solved:
             return Replan(rejected=PlanRejection.NO_SOLUTION, **spent)
         spent["cost_m"] = result.cost_m
         # a curvature-bounded plan is driven as planned (a shortcut would cut its curves)
         if problem.kinematic:
-            smooth = shorten_curves(result.extras["poses"], checker, problem.min_turn_radius_m,
-                                    result.extras["chord_step_m"], relaxed_radius_m=self.comfortable_radius(ego))
+            smooth = shorten_curves(result.dubins.poses, checker, problem.min_turn_radius_m,
+                                    result.dubins.chord_step_m, relaxed_radius_m=self.comfortable_radius(ego))
         else:
             smooth = smooth_polyline(result.path, checker, step_m=1.0)
         bend = LanePath.from_points(smooth).curvature_per_m.max() if len(smooth) > 2 else 0.0
