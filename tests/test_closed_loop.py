@@ -32,6 +32,12 @@ def test_lane_changes_around_slow_and_stopped_vehicles(tmp_path):
     assert summary["outcome"] == "arrived", summary["reason"]
     assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0
     assert summary["lane_changes"] >= 2
+    # path.png marks the lane changes the summary counts, by the same definition, from trajectory.csv
+    from adrrt_sumo.report.plots import run_lane_changes
+
+    rows = [{k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in r.items()}
+            for r in traj.to_dict("records")]
+    assert len(run_lane_changes(rows)) == summary["lane_changes"]
     assert summary["replans"] > 0 and summary["planning_time_p50_ms"] is not None
     # the stopped car stands in lane 0 of J1_J2 at 160 m: the ego passes it in another lane
     passing = traj[(traj.edge == "J1_J2") & (traj.route_s_m.between(500 + 150, 500 + 170))]

@@ -428,3 +428,13 @@ def test_driven_curvature_is_what_the_follower_turns_through():
     s = np.linspace(5.0, 7.0, 2001)
     h = np.unwrap(kink.poses_at(s)[:, 2])
     assert np.max(np.abs(np.diff(h) / np.diff(s))) == pytest.approx(kink.driven_curvature_per_m[2], rel=0.01)
+
+
+def test_a_swing_into_the_next_lane_and_back_is_not_a_lane_change():
+    """The summary's definition (1 s in another lane of the same edge), which path.png marks: a swing
+    into lane 1 for 0.5 s after a tight turn is not counted, nor a lane index inside a junction."""
+    from adrrt_sumo.metrics.recorder import lane_changes_at
+
+    lanes = [("a", 0)] * 20 + [("a", 1)] * 5 + [("a", 0)] * 20 + [None] * 10 + [("b", 1)] * 20 + [("b", 0)] * 10
+    assert lane_changes_at(lanes, 0.1) == [75]
+    assert lane_changes_at(lanes, 0.2) == [20, 25, 75]  # at 0.2 s a step, five steps are a second

@@ -13,7 +13,7 @@ from adrrt_sumo.metrics.driven import driven_metrics
 from adrrt_sumo.metrics.safety import CollisionLog
 from adrrt_sumo.metrics.summary import RunSummary
 
-__all__ = ["RunRecorder", "StageClock", "LANE_CHANGE_DWELL_S"]
+__all__ = ["RunRecorder", "StageClock", "LANE_CHANGE_DWELL_S", "LaneChangeCounter", "lane_changes_at"]
 
 log = logging.getLogger(__name__)
 
@@ -38,6 +38,51 @@ def distinct_crashes(events: list[dict], merge_s: float = COLLISION_MERGE_S, key
             out.append(e)
         last[key(e)] = e["time_s"]
     return out
+
+
+class LaneChangeCounter:
+    """The run's definition of a lane change: the ego has been ``LANE_CHANGE_DWELL_S`` in another lane of
+    the edge it was in (a swing into the next lane and back, or a lane change inside a junction, is
+    not one). ``update`` takes each step's (edge, lane index), None inside a junction."""
+
+    def __init__(self, step_length_s: float) -> None:
+        self._dt = step_length_s
+        self._step = -1
+        self._lane: tuple[str, int] | None = None
+        self._candidate: tuple[str, int] | None = None
+        self._candidate_since = 0  # the step at which the ego entered the candidate lane
+        self._candidate_steps = 0  # steps in it since (those inside a junction are not counted)
+        self.count = 0
+
+    def update(self, lane: tuple[str, int] | None) -> int | None:
+        """This step's lane; the step number (0, 1, ... in calls) at which the ego entered the new lane
+        when a lane change counts now, else None."""
+        self._step += 1
+        if lane is None:
+            return None
+        if lane == self._candidate:
+            self._candidate_steps += 1
+        else:
+            self._candidate, self._candidate_since, self._candidate_steps = lane, self._step, 1
+        if self._candidate_steps * self._dt < LANE_CHANGE_DWELL_S - 1e-9 or self._candidate == self._lane:
+            return None
+        changed = self._lane is not None and self._candidate[0] == self._lane[0]
+        self._lane = self._candidate
+        if changed:
+            self.count += 1
+            return self._candidate_since
+        return None
+
+
+def lane_changes_at(lanes, step_length_s: float) -> list[int]:
+    """Indices of the steps at which the ego entered a lane it then changed into, as the summary counts
+    lane changes (``LaneChangeCounter``), over a sequence of (edge, lane index) or None.
+
+    >>> lane_changes_at([("a", 0)] * 10 + [("a", 1)] * 5 + [("a", 0)] * 10 + [("a", 1)] * 10, 0.1)
+    [25]
+    """
+    counter = LaneChangeCounter(step_length_s)
+    return [i for i in map(counter.update, lanes) if i is not None]
 
 
 class StageClock:
@@ -79,9 +124,7 @@ class RunRecorder:
         self._vehicle_steps = 0
         self._odometer_m = 0.0
         self._prev_xy: tuple[float, float] | None = None
-        self._lane: tuple[str, int] | None = None
-        self._candidate: tuple[str, int] | None = None
-        self._candidate_steps = 0
+        self._lane_changes = LaneChangeCounter(step_length_s)
         self._min_gap_m = math.inf
         self._min_ttc_s = math.inf
         self._depart_s: float | None = None
@@ -115,15 +158,8 @@ class RunRecorder:
         if self._prev_xy is not None:
             self._odometer_m += math.dist(self._prev_xy, xy)
         self._prev_xy = xy
-        if lane is not None:
-            if lane == self._candidate:
-                self._candidate_steps += 1
-            else:
-                self._candidate, self._candidate_steps = lane, 1
-            if self._candidate_steps * self._dt >= LANE_CHANGE_DWELL_S - 1e-9 and self._candidate != self._lane:
-                if self._lane is not None and self._candidate[0] == self._lane[0]:
-                    self.summary.lane_changes += 1
-                self._lane = self._candidate
+        if self._lane_changes.update(lane) is not None:
+            self.summary.lane_changes += 1
         self._min_gap_m, self._min_ttc_s = min(self._min_gap_m, gap_m), min(self._min_ttc_s, ttc_s)
 
     def pose(self, time_s: float, x_m: float, y_m: float, heading_rad: float) -> None:

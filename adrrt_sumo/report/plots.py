@@ -11,7 +11,8 @@ if TYPE_CHECKING:
     from adrrt_sumo.network.lane_graph import LaneGraph
     from adrrt_sumo.route.route import Route
 
-__all__ = ["pyplot", "plot_route"]
+__all__ = ["pyplot", "plot_route", "plot_plan", "plot_run", "run_lane_changes", "draw_problem", "draw_result",
+           "draw_sector"]
 
 TURN_COLOURS = {"left": "tab:blue", "right": "tab:orange", "u-turn": "tab:red", "slight left": "tab:cyan",
                 "slight right": "gold"}
@@ -68,24 +69,27 @@ def draw_problem(ax, problem) -> None:
     """Obstacles (grown in light red, original in dark), bounds, start and goal on a matplotlib axis."""
     from matplotlib.patches import Polygon as MplPolygon
 
-    for poly in problem.grown_obstacles:
-        ax.add_patch(MplPolygon(list(poly.exterior.coords), closed=True, fc="#f4c2c2", ec="none"))
-    for ring in problem.obstacles:
-        ax.add_patch(MplPolygon(ring, closed=True, fc="#8b1a1a", ec="none"))
+    margin = getattr(problem, "robot_radius_m", 0.0) or 0.0
+    for k, poly in enumerate(problem.grown_obstacles):
+        ax.add_patch(MplPolygon(list(poly.exterior.coords), closed=True, fc="#f4c2c2", ec="none",
+                                label=(f"obstacle margin ({margin:g} m robot radius)" if margin else
+                                       "obstacle as the planner sees it") if k == 0 else None))
+    for k, ring in enumerate(problem.obstacles):
+        ax.add_patch(MplPolygon(ring, closed=True, fc="#8b1a1a", ec="none", label="obstacle" if k == 0 else None))
     if problem.drivable is not None:
         xy = list(problem.drivable) + [problem.drivable[0]]
-        ax.plot(*zip(*xy), color="0.3", lw=1)
+        ax.plot(*zip(*xy), color="0.3", lw=1, label="drivable area")
     xmin, ymin, xmax, ymax = problem.bounds
     ax.plot([xmin, xmax, xmax, xmin, xmin], [ymin, ymin, ymax, ymax, ymin], color="0.2", lw=1)
-    ax.plot(*problem.start, "o", color="green", ms=8, zorder=5)
-    ax.plot(*problem.goal, "*", color="black", ms=12, zorder=5)
+    ax.plot(*problem.start, "o", color="green", ms=8, zorder=5, ls="none", label="start")
+    ax.plot(*problem.goal, "*", color="black", ms=12, zorder=5, ls="none", label="goal")
     ax.set_aspect("equal")
     ax.set_xlim(xmin - 1, xmax + 1)
     ax.set_ylim(ymin - 1, ymax + 1)
 
 
-def draw_sector(ax, region, **style) -> None:
-    """AD-RRT*'s connectivity region (a ``SectorRegion``) as an outline."""
+def draw_sector(ax, region, **style) -> list[tuple[float, float]]:
+    """AD-RRT*'s connectivity region (a ``SectorRegion``) as an outline; its points."""
     import math
 
     import numpy as np
@@ -100,6 +104,7 @@ def draw_sector(ax, region, **style) -> None:
             for t in arc]
     pts += [(ax_ + n[0], ay_ + n[1]), pts[0]]
     ax.plot(*zip(*pts), **({"color": "tab:purple", "lw": 1.2, "ls": "--"} | style))
+    return pts
 
 
 def draw_result(ax, result, *, tree_colour="tab:blue", path_colour="crimson", label=None) -> None:
@@ -108,6 +113,7 @@ def draw_result(ax, result, *, tree_colour="tab:blue", path_colour="crimson", la
 
     if result.tree is not None and len(result.tree.xy) > 1:
         ax.add_collection(LineCollection(result.tree.segments(), colors=tree_colour, linewidths=0.3, alpha=0.6))
+        ax.plot([], [], color=tree_colour, lw=1.2, label=f"tree ({len(result.tree.xy)} nodes)")  # a visible key
     if result.solved:
         ax.plot(result.path[:, 0], result.path[:, 1], color=path_colour, lw=2.2, zorder=4,
                 label=label or f"{result.planner}: {result.cost_m:.2f} m, {result.nodes} nodes")
@@ -117,67 +123,194 @@ def plot_plan(problem, result, out_path, title: str | None = None) -> None:
     """One planner run over its problem: obstacles, tree, path, guide and last sector (AD-RRT*)."""
     plt = pyplot()
     xmin, ymin, xmax, ymax = problem.bounds
-    w = 11
-    fig, ax = plt.subplots(figsize=(w, max(3.0, w * (ymax - ymin) / (xmax - xmin)) + 0.8))
+    w = 9
+    fig, ax = plt.subplots(figsize=(w + 3, max(3.0, w * (ymax - ymin) / (xmax - xmin)) + 0.8))
     draw_problem(ax, problem)
     draw_result(ax, result)
     guide = result.extras.get("guide")
     if guide:
         ax.plot(*zip(*guide), color="tab:green", lw=1, ls=":", label="guide (global path)")
     regions = result.extras.get("regions")
-    if regions:
-        draw_sector(ax, regions[-1][1], label="last connectivity region")
+    if regions:  # the region may reach past the bounds: the view grows to show all of it
+        pts = draw_sector(ax, regions[-1][1], label="last connectivity region")
+        px, py = zip(*pts)
+        ax.set_xlim(min(xmin - 1, min(px) - 1), max(xmax + 1, max(px) + 1))
+        ax.set_ylim(min(ymin - 1, min(py) - 1), max(ymax + 1, max(py) + 1))
     smoothed = result.extras.get("smoothed_path")
     if smoothed:
         ax.plot(*zip(*smoothed), color="orange", lw=1.5, label=f"shortcut: {result.extras['smoothed_cost_m']:.2f} m")
     ax.set_title(title or f"{problem.name or 'problem'}: {result.planner} ({result.status.value})")
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     fig.tight_layout()
-    fig.savefig(out_path, dpi=110)
+    fig.savefig(out_path, dpi=110, bbox_inches="tight")  # the legend sits outside the axes
     plt.close(fig)
 
 
-def plot_run(lane_graph, route, rows, summary, out_path) -> None:
-    """The ego's driven path over the network, coloured by speed, with lane changes and turns marked."""
+STRIP_RATIO = 4.0  # a driven path this many times longer one way than the other gets zoomed panels
+ZOOM_CLUSTER_M = 100.0  # events closer than this along x (or y) share a zoomed panel
+MAX_ZOOMS = 3
+
+
+def _lanes_of_rows(rows) -> list[tuple[str, int] | None]:
+    out = []
+    for r in rows:
+        lane = r.get("lane_index")
+        out.append(None if lane is None or lane != lane else (r.get("edge"), int(lane)))  # NaN != NaN
+    return out
+
+
+def run_lane_changes(rows, step_length_s: float | None = None) -> list[int]:
+    """The rows at which the ego entered a lane it changed into, as the summary counts lane changes
+    (``metrics.recorder.LaneChangeCounter``)."""
+    from adrrt_sumo.metrics.recorder import lane_changes_at
+
+    if step_length_s is None:
+        import numpy as np
+
+        t = np.asarray([r["time_s"] for r in rows], dtype=float)
+        step_length_s = float(np.median(np.diff(t))) if len(t) > 1 else 0.1
+    return lane_changes_at(_lanes_of_rows(rows), step_length_s)
+
+
+def plot_run(lane_graph, route, rows, summary, out_path, step_length_s: float | None = None) -> None:
+    """The ego's driven path over the network, coloured by speed, with its lane changes (those the
+    summary counts) and the route's turns marked. A long thin path (an arterial) gets a stretched
+    overview and equal-aspect zoomed panels where the lane changes and turns are."""
+    import numpy as np
+
     plt = pyplot()
     from matplotlib.collections import LineCollection
 
-    xs = [r["x_m"] for r in rows]
-    ys = [r["y_m"] for r in rows]
-    span_x = (max(xs) - min(xs) + 80) if xs else 1.0
-    span_y = (max(ys) - min(ys) + 80) if ys else 1.0
-    fig, ax = plt.subplots(figsize=(11, min(9.0, max(3.5, 11 * span_y / span_x + 1.0))))
-    lines = [lane_graph.shape_of(lane) for lane in lane_graph.graph.nodes]
-    ax.add_collection(LineCollection(lines, colors="0.8", linewidths=0.7))
+    xs = np.asarray([r["x_m"] for r in rows], dtype=float)
+    ys = np.asarray([r["y_m"] for r in rows], dtype=float)
+    speeds = np.asarray([r["speed_mps"] for r in rows], dtype=float)
     rp = route.reference_path
-    ax.plot(rp.x_m, rp.y_m, color="0.4", lw=1, ls="--", label="route reference path")
-    if xs:
-        sc = ax.scatter(xs, ys, c=[r["speed_mps"] for r in rows], s=4, cmap="viridis", zorder=3)
-        fig.colorbar(sc, ax=ax, label="speed [m/s]", shrink=0.7)
-        changes = [(r["x_m"], r["y_m"]) for a, r in zip(rows, rows[1:])
-                   if r.get("lane_index") is not None and a.get("lane_index") is not None
-                   and r.get("edge") == a.get("edge") and r["lane_index"] != a["lane_index"]]
-        if changes:
-            ax.plot(*zip(*changes), "D", color="magenta", ms=6, label="lane change", zorder=4)
-        ax.plot(xs[0], ys[0], "o", color="black", ms=7, label="start", zorder=5)
-        ax.plot(xs[-1], ys[-1], "s", color="black", ms=7, label="end", zorder=5)
-        pad = 40
-        ax.set_xlim(min(xs) - pad, max(xs) + pad)
-        ax.set_ylim(min(ys) - pad, max(ys) + pad)
-    for k, turn in enumerate(t for t in route.turns if t.kind != "straight"):
-        x, y = rp.position_at(turn.at_m)
-        ax.plot(x, y, "^", color=TURN_COLOURS.get(turn.kind, "tab:red"), ms=7, zorder=4,
-                label="turn (route)" if k == 0 else None)
-        ax.annotate(f"{turn.kind} at {turn.junction}", (x, y), xytext=(6, 6), textcoords="offset points",
-                    fontsize=8, color="0.15", bbox={"boxstyle": "round,pad=0.2", "fc": "white", "alpha": 0.8})
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("y [m]")
-    ax.set_title(f"{summary.scenario} ({summary.driver}, seed {summary.seed}): {summary.outcome}"
-                 f"{', ' + format(summary.travel_time_s, '.1f') + ' s' if summary.travel_time_s else ''}")
-    ax.legend(loc="best", fontsize=8, framealpha=0.9)
-    fig.tight_layout()
+    turns = [t for t in route.turns if t.kind != "straight"]
+    turn_xy = [rp.position_at(t.at_m) for t in turns]
+    changes = run_lane_changes(rows, step_length_s) if len(rows) else []
+    change_xy = [(xs[i], ys[i]) for i in changes]
+    if len(xs):
+        x0, x1, y0, y1 = xs.min(), xs.max(), ys.min(), ys.max()
+    else:
+        x0, x1, y0, y1 = rp.x_m.min(), rp.x_m.max(), rp.y_m.min(), rp.y_m.max()
+    pad = 40.0
+    span_x, span_y = x1 - x0 + 2 * pad, y1 - y0 + 2 * pad
+    strip = max(span_x / span_y, span_y / span_x) > STRIP_RATIO
+    lines = [lane_graph.shape_of(lane) for lane in lane_graph.graph.nodes]
+    centre = np.array([0.5 * (x0 + x1), 0.5 * (y0 + y1)])
+
+    def draw(ax, labels: bool, annotate: bool):
+        ax.add_collection(LineCollection(lines, colors="0.8", linewidths=0.7))
+        ax.plot(rp.x_m, rp.y_m, color="0.4", lw=1, ls="--", label="route reference path" if labels else None)
+        sc = None
+        if len(xs):
+            sc = ax.scatter(xs, ys, c=speeds, s=4, cmap="viridis", vmin=0.0, vmax=max(float(speeds.max()), 1.0),
+                            zorder=3)
+            if change_xy:
+                ax.plot(*zip(*change_xy), "D", color="magenta", ms=6, zorder=4,
+                        label=f"lane change ({len(change_xy)}, as counted)" if labels else None)
+            ax.plot(xs[0], ys[0], "o", color="black", ms=7, zorder=5, label="start" if labels else None)
+            ax.plot(xs[-1], ys[-1], "s", color="black", ms=7, zorder=5, label="end" if labels else None)
+        shown = set()
+        for turn, (x, y) in zip(turns, turn_xy):
+            ax.plot(x, y, "^", color=TURN_COLOURS.get(turn.kind, "tab:red"), ms=8, zorder=4, mec="black", mew=0.5,
+                    label=f"{turn.kind} turn (route)" if labels and turn.kind not in shown else None)
+            shown.add(turn.kind)
+            if annotate:  # the label away from the path's middle, above every marker, with a pointer
+                d = np.array([x, y]) - centre
+                d = d / np.linalg.norm(d) if np.linalg.norm(d) > 1.0 else np.array([0.0, 1.0])
+                ax.annotate(f"{turn.kind} at {turn.junction}", (x, y), xytext=tuple(28 * d), textcoords="offset points",
+                            ha="left" if d[0] > 0.3 else "right" if d[0] < -0.3 else "center",
+                            va="bottom" if d[1] > 0.3 else "top" if d[1] < -0.3 else "center",
+                            fontsize=8, color="0.15", zorder=6,
+                            bbox={"boxstyle": "round,pad=0.2", "fc": "white", "alpha": 0.9},
+                            arrowprops={"arrowstyle": "-", "color": "0.4", "lw": 0.7})
+        ax.set_xlabel("x [m]")
+        return sc
+
+    title = (f"{summary.scenario} ({summary.driver}, seed {summary.seed}): {summary.outcome}"
+             f"{', ' + format(summary.travel_time_s, '.1f') + ' s' if summary.travel_time_s else ''}"
+             f"; {summary.lane_changes} lane change(s)")
+    if not strip:
+        fig, ax = plt.subplots(figsize=(11, min(9.0, max(3.5, 11 * span_y / span_x + 1.0))))
+        sc = draw(ax, True, True)
+        ax.set_xlim(x0 - pad, x1 + pad)
+        ax.set_ylim(y0 - pad, y1 + pad)
+        ax.set_aspect("equal")
+        ax.set_ylabel("y [m]")
+        ax.set_title(title)
+        ax.legend(loc="best", fontsize=8, framealpha=0.9)
+        if sc is not None:
+            fig.colorbar(sc, ax=ax, label="speed [m/s]", shrink=0.7)
+    else:
+        zooms = _zoom_windows([*change_xy, *turn_xy], (x0, x1, y0, y1), along_x=span_x >= span_y)
+        n = max(len(zooms), 1)
+        fig = plt.figure(figsize=(12, 6.0))
+        grid = fig.add_gridspec(2, n, height_ratios=[1.0, 1.0])
+        ax = fig.add_subplot(grid[0, :])
+        sc = draw(ax, True, False)
+        if span_x >= span_y:
+            half = max(0.5 * (y1 - y0) + 16.0, 20.0)
+            ax.set_xlim(x0 - pad, x1 + pad)
+            ax.set_ylim(centre[1] - half, centre[1] + half)
+        else:
+            half = max(0.5 * (x1 - x0) + 16.0, 20.0)
+            ax.set_ylim(y0 - pad, y1 + pad)
+            ax.set_xlim(centre[0] - half, centre[0] + half)
+        ax.set_aspect("auto")
+        ax.set_ylabel("y [m]")
+        ax.set_title(f"{title}\noverview, not to scale (stretched across the road); below: to scale", fontsize=10)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, framealpha=0.9)
+        for k, (zx0, zx1, zy0, zy1) in enumerate(zooms):
+            axz = fig.add_subplot(grid[1, k])
+            draw(axz, False, True)
+            axz.set_xlim(zx0, zx1)
+            axz.set_ylim(zy0, zy1)
+            axz.set_aspect("equal", adjustable="box")
+            axz.set_title(f"x {zx0:.0f}-{zx1:.0f} m, y {zy0:.0f}-{zy1:.0f} m", fontsize=9)
+            if k == 0:
+                axz.set_ylabel("y [m]")
+            ax.add_patch(_rectangle(zx0, zy0, zx1 - zx0, zy1 - zy0))
+        if sc is not None:
+            fig.colorbar(sc, ax=fig.axes, label="speed [m/s]", shrink=0.6)
     fig.savefig(out_path, dpi=150, bbox_inches="tight")
     plt.close(fig)
+
+
+def _rectangle(x, y, w, h):
+    from matplotlib.patches import Rectangle
+
+    return Rectangle((x, y), w, h, fill=False, ec="tab:red", lw=1.0, ls=":", zorder=6)
+
+
+def _zoom_windows(points, bounds, along_x: bool) -> list[tuple[float, float, float, float]]:
+    """Up to ``MAX_ZOOMS`` windows (x0, x1, y0, y1) round clusters of ``points`` along the path's long
+    axis, each at least ``ZOOM_CLUSTER_M`` long; the path's middle when there are no points."""
+    x0, x1, y0, y1 = bounds
+    k = 0 if along_x else 1
+    pts = sorted(points, key=lambda p: p[k])
+    clusters: list[list] = []
+    for p in pts:
+        if clusters and p[k] - clusters[-1][-1][k] < ZOOM_CLUSTER_M:
+            clusters[-1].append(p)
+        else:
+            clusters.append([p])
+    while len(clusters) > MAX_ZOOMS:  # merge the two closest neighbours
+        gaps = [clusters[i + 1][0][k] - clusters[i][-1][k] for i in range(len(clusters) - 1)]
+        i = gaps.index(min(gaps))
+        clusters[i:i + 2] = [clusters[i] + clusters[i + 1]]
+    if not clusters:
+        clusters = [[(0.5 * (x0 + x1), 0.5 * (y0 + y1))]]
+    out = []
+    for c in clusters:
+        lo, hi = c[0][k] - 20.0, c[-1][k] + 20.0
+        if hi - lo < ZOOM_CLUSTER_M:
+            mid = 0.5 * (lo + hi)
+            lo, hi = mid - ZOOM_CLUSTER_M / 2, mid + ZOOM_CLUSTER_M / 2
+        across = (y0, y1) if along_x else (x0, x1)
+        mid = 0.5 * (across[0] + across[1])
+        half = max(0.5 * (across[1] - across[0]) + 10.0, 14.0)
+        out.append((lo, hi, mid - half, mid + half) if along_x else (mid - half, mid + half, lo, hi))
+    return out
