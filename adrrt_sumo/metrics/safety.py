@@ -10,7 +10,7 @@ import shapely
 
 from adrrt_sumo.obstacles.obstacle_set import VehicleState
 
-__all__ = ["CollisionLog", "footprint_overlaps", "gap_and_ttc"]
+__all__ = ["CollisionLog", "footprint_overlaps", "gap_and_ttc", "time_to_collision_s"]
 
 
 @dataclass
@@ -57,6 +57,21 @@ def footprint_overlaps(ego: shapely.Polygon, others: list[VehicleState]) -> list
     return hits
 
 
+def time_to_collision_s(gap_m: float, closing_mps: float) -> float:
+    """Time to collision (s) at a bumper-to-bumper ``gap_m`` closing at ``closing_mps``: never negative;
+    0 when the boxes touch or overlap (gap <= 0), inf when not closing in. The one definition for every
+    driver: SUMO's leader gap, which the baseline reads, can be negative (a leader that overlaps along
+    the lane), and a negative gap over a small closing speed made a fokr_bs_demo run report a TTC of
+    -1716.9 s.
+
+    >>> time_to_collision_s(10.0, 2.0), time_to_collision_s(-1.7, 0.001), time_to_collision_s(5.0, -1.0)
+    (5.0, 0.0, inf)
+    """
+    if gap_m <= 0:
+        return 0.0
+    return gap_m / closing_mps if closing_mps > 1e-6 else math.inf
+
+
 def gap_and_ttc(ego_s_m: float, ego_speed_mps: float, ego_length_m: float, leaders) -> tuple[float, float]:
     """Bumper-to-bumper gap (m) and time to collision (s) to the nearest leader along the ego's path.
 
@@ -69,7 +84,5 @@ def gap_and_ttc(ego_s_m: float, ego_speed_mps: float, ego_length_m: float, leade
         s, length, speed = leader.s_m, leader.length_m, leader.speed_mps
         gap = s - ego_s_m - 0.5 * (length + ego_length_m)
         if gap < best_gap:
-            best_gap = gap
-            closing = ego_speed_mps - speed
-            best_ttc = gap / closing if closing > 1e-6 and gap > 0 else (0.0 if gap <= 0 else math.inf)
+            best_gap, best_ttc = gap, time_to_collision_s(gap, ego_speed_mps - speed)
     return best_gap, best_ttc

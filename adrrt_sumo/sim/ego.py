@@ -8,6 +8,7 @@ import math
 from dataclasses import dataclass
 
 from adrrt_sumo.errors import SimulationError
+from adrrt_sumo.metrics.safety import time_to_collision_s
 
 __all__ = ["EGO_ID", "sumo_to_centre", "centre_to_sumo", "SumoEgo", "BaselineObservation"]
 
@@ -153,7 +154,6 @@ class SumoEgo:
         gap, ttc = math.inf, math.inf
         if leader:
             gap = leader[1] + v.getMinGap(self.id)  # SUMO leaves the follower's minGap out of it
-            closing = speed - v.getSpeed(leader[0])
-            ttc = gap / closing if closing > 1e-6 else math.inf
+            ttc = time_to_collision_s(gap, speed - v.getSpeed(leader[0]))  # 0, not negative, when gap <= 0
         return BaselineObservation(fx, fy, v.getAngle(self.id), speed, v.getAcceleration(self.id), gap, ttc,
                                    v.getRoadID(self.id), v.getLaneIndex(self.id), v.getRouteIndex(self.id))
