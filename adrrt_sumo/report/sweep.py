@@ -46,8 +46,9 @@ def _succeeded(g: pd.DataFrame) -> pd.Series:
 def summary_table(df: pd.DataFrame) -> pd.DataFrame:
     """One row per (scenario, planner, density): runs, success rate (arrived without collision) with its
     Wilson 95 % interval, collisions (distinct crashes), and for each metric the mean over seeds with its
-    95 % interval (Student's t, clipped at 0; none from one seed), the same aggregation the plots show;
-    also the worst minimum gap and TTC over the seeds."""
+    95 % interval (Student's t, clipped at 0; none from one seed) and ``*_n``, the number of runs it is
+    over (travel time: the arrived runs; minimum gap: the runs that had a leader), the same aggregation
+    the plots show; also the worst minimum gap and TTC over the seeds."""
     rows = []
     df = _with_axes(df)
     for (scenario, planner, density, scale), g in df.groupby(
@@ -69,7 +70,8 @@ def summary_table(df: pd.DataFrame) -> pd.DataFrame:
             base = (col.removesuffix(f"_{unit}") if unit else col).removesuffix("_mean")
             suffix = f"_{unit}" if unit else ""
             row.update({f"{base}_mean{suffix}": round(m, 3), f"{base}_ci95_low{suffix}": round(lo, 3),
-                        f"{base}_ci95_high{suffix}": round(hi, 3)})
+                        f"{base}_ci95_high{suffix}": round(hi, 3),
+                        f"{base}_n": int(source[col].notna().sum()) if col in source else 0})
         for col in ("min_gap_m", "min_ttc_s"):
             worst = ok[col].min() if col in ok and ok[col].notna().any() else math.nan
             row[f"worst_{col}"] = round(float(worst), 3)
@@ -80,6 +82,45 @@ def summary_table(df: pd.DataFrame) -> pd.DataFrame:
     if table["demand_scale"].isna().all():  # a density sweep: the column it never used stays out
         table = table.drop(columns="demand_scale")
     return table.reset_index(drop=True)
+
+
+# the report's own table: the columns that answer a sweep's question (how each planner does as the
+# traffic grows); every other column is in summary.csv
+READER_METRICS = ("travel_time_s", "min_gap_m", "p95_lat_accel_mps2", "planning_time_p95_ms")
+
+
+def reader_table(table: pd.DataFrame) -> pd.DataFrame:
+    """A few columns of ``summary_table`` for people: the traffic axis, runs, success with its interval,
+    crashes, and the means of ``READER_METRICS`` with their intervals; a mean over fewer runs than the
+    row's is marked "n=k of N"."""
+    axis = "demand_scale" if "demand_scale" in table and table["demand_scale"].notna().any() \
+        and not table["density_veh_per_h_per_km"].notna().any() else "density_veh_per_h_per_km"
+
+    def num(v) -> str:
+        return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.3g}"
+
+    out = []
+    for r in table.to_dict("records"):
+        row = {"scenario": r["scenario"], "planner": r["planner"],
+               "density [veh/h/km]" if axis.startswith("density") else "demand scale": num(r[axis]),
+               "runs": r["runs"],
+               "success [95 %]": f"{num(r['success_rate'])} [{num(r['success_ci95_low'])}, "
+                                 f"{num(r['success_ci95_high'])}]",
+               "crashes": r["collisions"]}
+        for col in READER_METRICS:
+            label, unit = METRICS[col]
+            base = (col.removesuffix(f"_{unit}") if unit else col).removesuffix("_mean")
+            suffix = f"_{unit}" if unit else ""
+            m, lo, hi = (r.get(f"{base}_{k}{suffix}") for k in ("mean", "ci95_low", "ci95_high"))
+            cell = num(m)
+            if m is not None and not math.isnan(m) and lo is not None and not math.isnan(lo):
+                cell += f" [{num(lo)}, {num(hi)}]"
+            n = r.get(f"{base}_n")
+            if n is not None and n < r["runs"]:
+                cell += f" (n={n} of {r['runs']})"
+            row[f"{label} [{UNIT_TEXT.get(unit, unit)}]" if unit else label] = cell
+        out.append(row)
+    return pd.DataFrame(out)
 
 
 def _with_axes(df: pd.DataFrame) -> pd.DataFrame:
@@ -117,27 +158,33 @@ def _plots(df: pd.DataFrame, out: Path) -> list[Path]:
             ax.plot(d, m, marker="o", label=planner)
             ax.fill_between(d, lo, hi, alpha=0.2)
         ax.set_ylim(-0.05, 1.05)
-        ax.set_ylabel("success rate (arrived, no collision)")
-        ax.set_title("success rate, Wilson 95 % interval", fontsize=9)
+        ax.set_ylabel("success rate")
+        ax.set_title("success (arrived, no collision)", fontsize=9)
         for ax, (col, (label, unit)) in zip(axes[1:], METRICS.items()):
             for planner, gp in g.groupby("planner"):
                 source = gp[gp["arrived"].astype("boolean").fillna(False).astype(bool)] if col == "travel_time_s" else gp
                 if col not in source or source[col].isna().all():
                     continue
-                pts = [(d, *_mean_ci(gd[col])) for d, gd in source.groupby(axis)]
-                d, m, lo, hi = (np.array(x, dtype=float) for x in zip(*pts))
-                ax.plot(d, m, marker="o", label=planner)
+                runs = g_all[g_all.planner == planner].groupby(axis).size()
+                pts = [(d, *_mean_ci(gd[col]), int(gd[col].notna().sum())) for d, gd in source.groupby(axis)]
+                d, m, lo, hi, n = (np.array(x, dtype=float) for x in zip(*pts))
+                (line,) = ax.plot(d, m, marker="o", label=planner)
                 if np.isfinite(lo).any():
                     ax.fill_between(d, lo, hi, alpha=0.2)
-            ax.set_ylabel(f"{label} [{UNIT_TEXT.get(unit, unit)}]" if unit else label)
-            ax.set_title(f"{label}: mean over seeds, 95 % interval", fontsize=9)
+                for di, mi, ni in zip(d, m, n):  # a mean over fewer runs than the others is marked
+                    if np.isfinite(mi) and ni < runs.get(di, ni):
+                        ax.annotate(f"n={int(ni)} of {int(runs[di])}", (di, mi), xytext=(4, 4),
+                                    textcoords="offset points", fontsize=7, color=line.get_color())
+            ax.set_ylabel(f"[{UNIT_TEXT.get(unit, unit)}]" if unit else "")
+            ax.set_title(label, fontsize=9)
         for ax in axes[1 + len(METRICS):]:
             ax.set_visible(False)
         for ax in axes[:1 + len(METRICS)]:
-            ax.set_xlabel(axis_label)
+            ax.set_xlabel(axis_label, fontsize=8)
             ax.grid(alpha=0.3)
         axes[0].legend(fontsize=8)
-        fig.suptitle(scenario)
+        fig.suptitle(f"{scenario}: mean over seeds with its 95 % interval (Student's t); success with Wilson's; "
+                     "n=k of N: a mean over fewer runs than the others", fontsize=10)
         fig.tight_layout()
         path = out / f"{safe_name(scenario)}.png"
         fig.savefig(path, dpi=300)
@@ -163,7 +210,13 @@ def write_report(results_dir: str | os.PathLike[str], out_dir: str | os.PathLike
         table = summary_table(single)
         table.to_csv(out / "summary.csv", index=False)
         plots += _plots(single, out)
-        sections += ["## Summary per scenario, planner and density", "", markdown_table(table), ""]
+        sections += ["## Summary per scenario, planner and density", "",
+                     "Success: arrived without a collision (Wilson 95 % interval); crashes: distinct collisions "
+                     "over the runs; other cells: the mean over the runs with its 95 % interval (Student's t; none "
+                     "from one run), marked \"n=k of N\" when fewer runs had a value (travel time: the arrived "
+                     "runs; minimum gap: the runs with a leader). Every other column (the worst minimum gap and "
+                     "TTC among them) is in `summary.csv`; every run in `runs.csv`.", "",
+                     markdown_table(reader_table(table)), ""]
     if len(fleet):
         table = penetration_table(fleet)
         table.to_csv(out / "penetration.csv", index=False)
