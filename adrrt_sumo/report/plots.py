@@ -174,68 +174,79 @@ def run_lane_changes(rows, step_length_s: float | None = None) -> list[int]:
     return lane_changes_at(_lanes_of_rows(rows), step_length_s)
 
 
+class _RunPicture:
+    """What path.png shows of a run, drawn onto any axis (``draw``)."""
+
+    def __init__(self, lane_graph, route, rows, step_length_s: float | None) -> None:
+        import numpy as np
+
+        self.xs = np.asarray([r["x_m"] for r in rows], dtype=float)
+        self.ys = np.asarray([r["y_m"] for r in rows], dtype=float)
+        self.speeds = np.asarray([r["speed_mps"] for r in rows], dtype=float)
+        self.rp = rp = route.reference_path
+        self.turns = [t for t in route.turns if t.kind != "straight"]
+        self.turn_xy = [rp.position_at(t.at_m) for t in self.turns]
+        self.change_xy = [(self.xs[i], self.ys[i]) for i in (run_lane_changes(rows, step_length_s) if rows else [])]
+        xs, ys = (self.xs, self.ys) if len(self.xs) else (rp.x_m, rp.y_m)
+        self.bounds = (float(xs.min()), float(xs.max()), float(ys.min()), float(ys.max()))
+        self.centre = np.array([0.5 * (self.bounds[0] + self.bounds[1]), 0.5 * (self.bounds[2] + self.bounds[3])])
+        self.lines = [lane_graph.shape_of(lane) for lane in lane_graph.graph.nodes]
+
+    def draw(self, ax, labels: bool, annotate: bool):
+        """Lanes, reference, the driven path coloured by speed, markers; the speed scatter (or None)."""
+        from matplotlib.collections import LineCollection
+
+        ax.add_collection(LineCollection(self.lines, colors="0.8", linewidths=0.7))
+        ax.plot(self.rp.x_m, self.rp.y_m, color="0.4", lw=1, ls="--", label="route reference path" if labels else None)
+        sc = None
+        if len(self.xs):
+            sc = ax.scatter(self.xs, self.ys, c=self.speeds, s=4, cmap="viridis", vmin=0.0,
+                            vmax=max(float(self.speeds.max()), 1.0), zorder=3)
+            if self.change_xy:
+                ax.plot(*zip(*self.change_xy), "D", color="magenta", ms=6, zorder=4,
+                        label=f"lane change ({len(self.change_xy)}, as counted)" if labels else None)
+            ax.plot(self.xs[0], self.ys[0], "o", color="black", ms=7, zorder=5, label="start" if labels else None)
+            ax.plot(self.xs[-1], self.ys[-1], "s", color="black", ms=7, zorder=5, label="end" if labels else None)
+        shown = set()
+        for turn, (x, y) in zip(self.turns, self.turn_xy):
+            ax.plot(x, y, "^", color=TURN_COLOURS.get(turn.kind, "tab:red"), ms=8, zorder=4, mec="black", mew=0.5,
+                    label=f"{turn.kind} turn (route)" if labels and turn.kind not in shown else None)
+            shown.add(turn.kind)
+            if annotate:
+                self._label(ax, turn, x, y)
+        ax.set_xlabel("x [m]")
+        return sc
+
+    def _label(self, ax, turn, x: float, y: float) -> None:
+        """The turn's label away from the path's middle, above every marker, with a pointer."""
+        import numpy as np
+
+        d = np.array([x, y]) - self.centre
+        d = d / np.linalg.norm(d) if np.linalg.norm(d) > 1.0 else np.array([0.0, 1.0])
+        ax.annotate(f"{turn.kind} at {turn.junction}", (x, y), xytext=tuple(28 * d), textcoords="offset points",
+                    ha="left" if d[0] > 0.3 else "right" if d[0] < -0.3 else "center",
+                    va="bottom" if d[1] > 0.3 else "top" if d[1] < -0.3 else "center",
+                    fontsize=8, color="0.15", zorder=6, bbox={"boxstyle": "round,pad=0.2", "fc": "white", "alpha": 0.9},
+                    arrowprops={"arrowstyle": "-", "color": "0.4", "lw": 0.7})
+
+
 def plot_run(lane_graph, route, rows, summary, out_path, step_length_s: float | None = None) -> None:
     """The ego's driven path over the network, coloured by speed, with its lane changes (those the
     summary counts) and the route's turns marked. A long thin path (an arterial) gets a stretched
     overview and equal-aspect zoomed panels where the lane changes and turns are."""
-    import numpy as np
-
     plt = pyplot()
-    from matplotlib.collections import LineCollection
-
-    xs = np.asarray([r["x_m"] for r in rows], dtype=float)
-    ys = np.asarray([r["y_m"] for r in rows], dtype=float)
-    speeds = np.asarray([r["speed_mps"] for r in rows], dtype=float)
-    rp = route.reference_path
-    turns = [t for t in route.turns if t.kind != "straight"]
-    turn_xy = [rp.position_at(t.at_m) for t in turns]
-    changes = run_lane_changes(rows, step_length_s) if len(rows) else []
-    change_xy = [(xs[i], ys[i]) for i in changes]
-    if len(xs):
-        x0, x1, y0, y1 = xs.min(), xs.max(), ys.min(), ys.max()
-    else:
-        x0, x1, y0, y1 = rp.x_m.min(), rp.x_m.max(), rp.y_m.min(), rp.y_m.max()
+    pic = _RunPicture(lane_graph, route, rows, step_length_s)
+    x0, x1, y0, y1 = pic.bounds
     pad = 40.0
     span_x, span_y = x1 - x0 + 2 * pad, y1 - y0 + 2 * pad
-    strip = max(span_x / span_y, span_y / span_x) > STRIP_RATIO
-    lines = [lane_graph.shape_of(lane) for lane in lane_graph.graph.nodes]
-    centre = np.array([0.5 * (x0 + x1), 0.5 * (y0 + y1)])
-
-    def draw(ax, labels: bool, annotate: bool):
-        ax.add_collection(LineCollection(lines, colors="0.8", linewidths=0.7))
-        ax.plot(rp.x_m, rp.y_m, color="0.4", lw=1, ls="--", label="route reference path" if labels else None)
-        sc = None
-        if len(xs):
-            sc = ax.scatter(xs, ys, c=speeds, s=4, cmap="viridis", vmin=0.0, vmax=max(float(speeds.max()), 1.0),
-                            zorder=3)
-            if change_xy:
-                ax.plot(*zip(*change_xy), "D", color="magenta", ms=6, zorder=4,
-                        label=f"lane change ({len(change_xy)}, as counted)" if labels else None)
-            ax.plot(xs[0], ys[0], "o", color="black", ms=7, zorder=5, label="start" if labels else None)
-            ax.plot(xs[-1], ys[-1], "s", color="black", ms=7, zorder=5, label="end" if labels else None)
-        shown = set()
-        for turn, (x, y) in zip(turns, turn_xy):
-            ax.plot(x, y, "^", color=TURN_COLOURS.get(turn.kind, "tab:red"), ms=8, zorder=4, mec="black", mew=0.5,
-                    label=f"{turn.kind} turn (route)" if labels and turn.kind not in shown else None)
-            shown.add(turn.kind)
-            if annotate:  # the label away from the path's middle, above every marker, with a pointer
-                d = np.array([x, y]) - centre
-                d = d / np.linalg.norm(d) if np.linalg.norm(d) > 1.0 else np.array([0.0, 1.0])
-                ax.annotate(f"{turn.kind} at {turn.junction}", (x, y), xytext=tuple(28 * d), textcoords="offset points",
-                            ha="left" if d[0] > 0.3 else "right" if d[0] < -0.3 else "center",
-                            va="bottom" if d[1] > 0.3 else "top" if d[1] < -0.3 else "center",
-                            fontsize=8, color="0.15", zorder=6,
-                            bbox={"boxstyle": "round,pad=0.2", "fc": "white", "alpha": 0.9},
-                            arrowprops={"arrowstyle": "-", "color": "0.4", "lw": 0.7})
-        ax.set_xlabel("x [m]")
-        return sc
-
     title = (f"{summary.scenario} ({summary.driver}, seed {summary.seed}): {summary.outcome}"
              f"{', ' + format(summary.travel_time_s, '.1f') + ' s' if summary.travel_time_s else ''}"
              f"; {summary.lane_changes} lane change(s)")
-    if not strip:
+    if max(span_x / span_y, span_y / span_x) > STRIP_RATIO:
+        fig = _plot_strip(plt, pic, title, span_x >= span_y, pad)
+    else:
         fig, ax = plt.subplots(figsize=(11, min(9.0, max(3.5, 11 * span_y / span_x + 1.0))))
-        sc = draw(ax, True, True)
+        sc = pic.draw(ax, True, True)
         ax.set_xlim(x0 - pad, x1 + pad)
         ax.set_ylim(y0 - pad, y1 + pad)
         ax.set_aspect("equal")
@@ -244,39 +255,43 @@ def plot_run(lane_graph, route, rows, summary, out_path, step_length_s: float | 
         ax.legend(loc="best", fontsize=8, framealpha=0.9)
         if sc is not None:
             fig.colorbar(sc, ax=ax, label="speed [m/s]", shrink=0.7)
-    else:
-        zooms = _zoom_windows([*change_xy, *turn_xy], (x0, x1, y0, y1), along_x=span_x >= span_y)
-        n = max(len(zooms), 1)
-        fig = plt.figure(figsize=(12, 6.0))
-        grid = fig.add_gridspec(2, n, height_ratios=[1.0, 1.0])
-        ax = fig.add_subplot(grid[0, :])
-        sc = draw(ax, True, False)
-        if span_x >= span_y:
-            half = max(0.5 * (y1 - y0) + 16.0, 20.0)
-            ax.set_xlim(x0 - pad, x1 + pad)
-            ax.set_ylim(centre[1] - half, centre[1] + half)
-        else:
-            half = max(0.5 * (x1 - x0) + 16.0, 20.0)
-            ax.set_ylim(y0 - pad, y1 + pad)
-            ax.set_xlim(centre[0] - half, centre[0] + half)
-        ax.set_aspect("auto")
-        ax.set_ylabel("y [m]")
-        ax.set_title(f"{title}\noverview, not to scale (stretched across the road); below: to scale", fontsize=10)
-        ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, framealpha=0.9)
-        for k, (zx0, zx1, zy0, zy1) in enumerate(zooms):
-            axz = fig.add_subplot(grid[1, k])
-            draw(axz, False, True)
-            axz.set_xlim(zx0, zx1)
-            axz.set_ylim(zy0, zy1)
-            axz.set_aspect("equal", adjustable="box")
-            axz.set_title(f"x {zx0:.0f}-{zx1:.0f} m, y {zy0:.0f}-{zy1:.0f} m", fontsize=9)
-            if k == 0:
-                axz.set_ylabel("y [m]")
-            ax.add_patch(_rectangle(zx0, zy0, zx1 - zx0, zy1 - zy0))
-        if sc is not None:
-            fig.colorbar(sc, ax=fig.axes, label="speed [m/s]", shrink=0.6)
     fig.savefig(out_path, dpi=150, bbox_inches="tight")
     plt.close(fig)
+
+
+def _plot_strip(plt, pic: _RunPicture, title: str, along_x: bool, pad: float):
+    """A long thin path: an overview stretched across the road, and to-scale panels where things happen."""
+    x0, x1, y0, y1 = pic.bounds
+    zooms = _zoom_windows([*pic.change_xy, *pic.turn_xy], pic.bounds, along_x=along_x)
+    fig = plt.figure(figsize=(12, 6.0))
+    grid = fig.add_gridspec(2, max(len(zooms), 1), height_ratios=[1.0, 1.0])
+    ax = fig.add_subplot(grid[0, :])
+    sc = pic.draw(ax, True, False)
+    if along_x:
+        half = max(0.5 * (y1 - y0) + 16.0, 20.0)
+        ax.set_xlim(x0 - pad, x1 + pad)
+        ax.set_ylim(pic.centre[1] - half, pic.centre[1] + half)
+    else:
+        half = max(0.5 * (x1 - x0) + 16.0, 20.0)
+        ax.set_ylim(y0 - pad, y1 + pad)
+        ax.set_xlim(pic.centre[0] - half, pic.centre[0] + half)
+    ax.set_aspect("auto")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"{title}\noverview, not to scale (stretched across the road); below: to scale", fontsize=10)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8, framealpha=0.9)
+    for k, (zx0, zx1, zy0, zy1) in enumerate(zooms):
+        axz = fig.add_subplot(grid[1, k])
+        pic.draw(axz, False, True)
+        axz.set_xlim(zx0, zx1)
+        axz.set_ylim(zy0, zy1)
+        axz.set_aspect("equal", adjustable="box")
+        axz.set_title(f"x {zx0:.0f}-{zx1:.0f} m, y {zy0:.0f}-{zy1:.0f} m", fontsize=9)
+        if k == 0:
+            axz.set_ylabel("y [m]")
+        ax.add_patch(_rectangle(zx0, zy0, zx1 - zx0, zy1 - zy0))
+    if sc is not None:
+        fig.colorbar(sc, ax=fig.axes, label="speed [m/s]", shrink=0.6)
+    return fig
 
 
 def _rectangle(x, y, w, h):
