@@ -32,9 +32,16 @@ class RunSummary:
     collisions_sumo: int = 0
     collisions_own: int = 0
     # gap to the leader and time to collision: SUMO's SSM device on the ego (the same for every driver;
-    # TTC is recorded below SSM_TTC_S), and beside it our own per-step measure (leader on the path)
+    # TTC is recorded below SSM_TTC_S), and beside it our own per-step measure (leader on the path). Two
+    # measures, in general of two pairs at two times: the gap is to the leader in the ego's lane, the
+    # TTC over every conflict (following, merging, crossing); each names its foe, time and (TTC) kind
     min_gap_m: float | None = None
     min_ttc_s: float | None = None
+    min_gap_leader: str | None = None
+    min_gap_time_s: float | None = None
+    min_ttc_foe: str | None = None
+    min_ttc_time_s: float | None = None
+    min_ttc_encounter: str | None = None  # SSM's type of that conflict: following, merging, crossing ...
     own_min_gap_m: float | None = None
     own_min_ttc_s: float | None = None
     ssm_conflicts: int | None = None

@@ -12,17 +12,35 @@ __all__ = ["SsmSummary", "read_ssm", "TripInfo", "read_tripinfo", "read_all_trip
            "read_ssm_conflicts"]
 
 
+# SUMO's SSM encounter types (MSDevice_SSM::EncounterType) as the summary names them; "ego" is the
+# vehicle carrying the device
+ENCOUNTER_TYPES = {0: "no conflict ahead", 1: "following", 2: "following (ego behind)", 3: "following (ego ahead)",
+                   4: "on adjacent lanes", 5: "merging", 6: "merging (ego ahead)", 7: "merging (ego behind)",
+                   8: "merging (adjacent lanes)", 9: "crossing", 10: "crossing (ego ahead)",
+                   11: "crossing (ego behind)", 12: "ego entered the conflict area",
+                   13: "foe entered the conflict area", 14: "ego left the conflict area",
+                   15: "foe left the conflict area"}
+
+
 @dataclass(frozen=True)
 class SsmSummary:
     """Over a run: conflicts recorded (TTC under the device's threshold, or DRAC / PET over theirs), the
     lowest TTC (s) and PET (s), the highest DRAC (m/s^2), the lowest spacing gap to the leader (m, front
-    bumper to rear bumper); None where SUMO measured nothing."""
+    bumper to rear bumper); None where SUMO measured nothing. The lowest TTC and the lowest gap are two
+    different measures, in general of two different pairs at two different times: TTC over every
+    conflict (following, merging or crossing, any foe within the device's range), the gap to the
+    leader in the ego's lane only (whether or not it was closing in); each names its foe and time."""
 
     conflicts: int
     min_ttc_s: float | None
     max_drac_mps2: float | None
     min_pet_s: float | None
     min_gap_m: float | None
+    min_ttc_foe: str | None = None
+    min_ttc_time_s: float | None = None
+    min_ttc_encounter: str | None = None  # ``ENCOUNTER_TYPES``' name of the conflict's type then
+    min_gap_leader: str | None = None
+    min_gap_time_s: float | None = None
 
 
 def _value(el: ET.Element | None) -> float | None:
@@ -51,15 +69,34 @@ def read_ssm(path: Path) -> SsmSummary | None:
     gaps = []
     for g in root.iter("SGAPSpan"):
         gaps += [float(x) for x in (g.get("values") or "").split() if x not in ("NA", "nan")]
-    for g in root.iter("minSGAP"):
-        gaps.append(_value(g))
+    gap_at = [(v, g.get("time"), g.get("leader")) for g in root.iter("minSGAP") if (v := _value(g)) is not None]
+    gaps += [v for v, *_ in gap_at]
+    ttcs = [(v, c) for c in conflicts if (v := _value(c.find("minTTC"))) is not None]
+    worst = min(ttcs, key=lambda vc: vc[0], default=None)
+    at_gap = min(gap_at, key=lambda g: g[0], default=None)
+    encounter = None
+    if worst is not None:
+        code = worst[1].find("minTTC").get("type", "")
+        encounter = ENCOUNTER_TYPES.get(int(code), f"type {code}") if code.isdigit() else None
     return SsmSummary(
         conflicts=len(conflicts),
-        min_ttc_s=extreme((_value(c.find("minTTC")) for c in conflicts), min),
+        min_ttc_s=extreme((v for v, _ in ttcs), min),
         max_drac_mps2=extreme((_value(c.find("maxDRAC")) for c in conflicts), max),
         min_pet_s=extreme((_value(c.find("PET")) for c in conflicts), min),
         min_gap_m=extreme(gaps, min),
+        min_ttc_foe=worst[1].get("foe") if worst else None,
+        min_ttc_time_s=_time(worst[1].find("minTTC").get("time")) if worst else None,
+        min_ttc_encounter=encounter,
+        min_gap_leader=at_gap[2] if at_gap and extreme(gaps, min) == round(at_gap[0], 3) else None,
+        min_gap_time_s=_time(at_gap[1]) if at_gap and extreme(gaps, min) == round(at_gap[0], 3) else None,
     )
+
+
+def _time(text: str | None) -> float | None:
+    try:
+        return round(float(text), 3) if text is not None else None
+    except ValueError:
+        return None
 
 
 @dataclass(frozen=True)

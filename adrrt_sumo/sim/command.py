@@ -61,7 +61,11 @@ def _print_summary(summary, out_dir, limits=None) -> None:
     if s.travel_time_s is not None:
         print(f"travel time {s.travel_time_s:.1f} s, distance {s.distance_m:.1f} m of {s.route_length_m:.1f} m")
     gap = "-" if s.min_gap_m is None else f"{s.min_gap_m:g} m"
+    if s.min_gap_leader:  # two measures, in general of two pairs: each names its own
+        gap += f" (to {s.min_gap_leader}, its leader, at {s.min_gap_time_s:g} s)"
     ttc = "-" if s.min_ttc_s is None else f"{s.min_ttc_s:g} s"
+    if s.min_ttc_foe:
+        ttc += f" with {s.min_ttc_foe} at {s.min_ttc_time_s:g} s, {s.min_ttc_encounter}"
     if s.ssm_conflicts is not None:
         own_gap = "-" if s.own_min_gap_m is None else f"{s.own_min_gap_m:g} m"
         own_ttc = "-" if s.own_min_ttc_s is None else f"{s.own_min_ttc_s:g} s"

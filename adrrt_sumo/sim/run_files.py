@@ -100,6 +100,9 @@ def read_sumo_outputs(out_dir: Path, summary: RunSummary, ego_id: str) -> None:
     ssm = read_ssm(out_dir / "ssm.xml")
     if ssm is not None:
         summary.min_gap_m, summary.min_ttc_s = ssm.min_gap_m, ssm.min_ttc_s
+        summary.min_gap_leader, summary.min_gap_time_s = ssm.min_gap_leader, ssm.min_gap_time_s
+        summary.min_ttc_foe, summary.min_ttc_time_s, summary.min_ttc_encounter = \
+            ssm.min_ttc_foe, ssm.min_ttc_time_s, ssm.min_ttc_encounter
         summary.ssm_conflicts, summary.ssm_max_drac_mps2, summary.ssm_min_pet_s = \
             ssm.conflicts, ssm.max_drac_mps2, ssm.min_pet_s
     trip = read_tripinfo(out_dir / "tripinfo.xml", ego_id)
