@@ -90,6 +90,7 @@ class SingleEgoLoop:
         try:
             t = self._wait_for_departure()
             driver.begin(t, self.traffic)
+            session.follow_in_gui(driver.vehicle_id)  # sumo-gui only: its view tracks the ego
             clock = driver.rec.clock
             while True:
                 clock.lap("other")

@@ -17,6 +17,8 @@ __all__ = ["SumoSession"]
 log = logging.getLogger(__name__)
 
 SSM_TTC_S = 10.0  # SSM conflicts are recorded below this time to collision (SUMO's default 3 s misses most)
+GUI_WINDOW_SIZE = "1280,800"  # sumo-gui's window (its default, 800x600, shows the grid as a stamp)
+GUI_ZOOM_PERCENT = 800.0  # sumo-gui's zoom while it follows the ego: a junction and its approaches in view
 
 
 class SumoSession:
@@ -51,7 +53,7 @@ class SumoSession:
             self.traci = traci
         self.args = [str(sumo_binary("sumo-gui" if interface == "gui" else "sumo"))]
         if interface == "gui":
-            self.args += ["--start", "true", "--quit-on-end", "true"]
+            self.args += ["--start", "true", "--quit-on-end", "true", "--window-size", GUI_WINDOW_SIZE]
         if config_path is not None:
             self.args += ["-c", str(config_path)]
         self.args += ["-n", str(net_path), "--step-length", f"{step_length_s:g}", "--seed", str(seed),
@@ -114,6 +116,18 @@ class SumoSession:
         """Advance one step; the simulation time (s) after it."""
         self.traci.simulationStep()
         return self.traci.simulation.getTime()
+
+    def follow_in_gui(self, vehicle_id: str, zoom_percent: float = GUI_ZOOM_PERCENT) -> None:
+        """In sumo-gui (``interface="gui"``): its view tracks the vehicle, zoomed in to see it and its
+        neighbours (elsewhere nothing). The user can stop tracking from the vehicle's context menu."""
+        if self.interface != "gui":
+            return
+        try:
+            view = self.traci.gui.DEFAULT_VIEW
+            self.traci.gui.trackVehicle(view, vehicle_id)
+            self.traci.gui.setZoom(view, zoom_percent)
+        except (self.traci.TraCIException, self.traci.FatalTraCIError) as exc:
+            log.warning("sumo-gui does not follow %s: %s", vehicle_id, exc)
 
     def time_s(self) -> float:
         return self.traci.simulation.getTime()
