@@ -116,7 +116,7 @@ def reader_table(table: pd.DataFrame) -> pd.DataFrame:
             if m is not None and not math.isnan(m) and lo is not None and not math.isnan(lo):
                 cell += f" [{num(lo)}, {num(hi)}]"
             n = r.get(f"{base}_n")
-            if n is not None and n < r["runs"]:
+            if n and n < r["runs"]:  # none at all (SUMO's driver plans nothing) is just "-"
                 cell += f" (n={n} of {r['runs']})"
             row[f"{label} [{UNIT_TEXT.get(unit, unit)}]" if unit else label] = cell
         out.append(row)
