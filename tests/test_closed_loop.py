@@ -38,6 +38,8 @@ def test_lane_changes_around_slow_and_stopped_vehicles(tmp_path):
     rows = [{k: (None if isinstance(v, float) and math.isnan(v) else v) for k, v in r.items()}
             for r in traj.to_dict("records")]
     assert len(run_lane_changes(rows)) == summary["lane_changes"]
+    # the ego stops at the second crossing's red light: the jerk bound holds on the poses written to SUMO
+    assert summary["max_abs_jerk_mps3"] <= 20.0 * 1.02
     assert summary["replans"] > 0 and summary["planning_time_p50_ms"] is not None
     # the stopped car stands in lane 0 of J1_J2 at 160 m: the ego passes it in another lane
     passing = traj[(traj.edge == "J1_J2") & (traj.route_s_m.between(500 + 150, 500 + 170))]

@@ -438,3 +438,23 @@ def test_a_swing_into_the_next_lane_and_back_is_not_a_lane_change():
     lanes = [("a", 0)] * 20 + [("a", 1)] * 5 + [("a", 0)] * 20 + [None] * 10 + [("b", 1)] * 20 + [("b", 0)] * 10
     assert lane_changes_at(lanes, 0.1) == [75]
     assert lane_changes_at(lanes, 0.2) == [20, 25, 75]  # at 0.2 s a step, five steps are a second
+
+
+@pytest.mark.parametrize("speed, command", [(10.0, -9.0), (5.0, -6.0), (3.0, -2.0), (13.0, -3.0)])
+def test_a_stop_keeps_the_jerk_bound_on_the_poses(speed, command):
+    """Braking to a standstill eases off the brake in time: the jerk stays within the emergency bound
+    (20 m/s3) to the end, on the tracker's own acceleration and as measured on its poses (a stop used to
+    end 4.7 m/s2 of braking within one step: 41 m/s3, 24 on the demo's poses)."""
+    from adrrt_sumo.lane_path import LanePath
+    from adrrt_sumo.metrics.driven import driven_metrics
+
+    f = PathTracker(LanePath.from_points([[0.0, 0.0], [300.0, 0.0]]), (0.0, 0.0, 0.0), speed)
+    poses, accel = [f.pose()], [f.accel_mps2]
+    for _ in range(200):
+        f.advance(command, 0.1, 20.0)
+        poses.append(f.pose())
+        accel.append(f.accel_mps2)
+    assert f.speed_mps == pytest.approx(0.0, abs=1e-9)
+    assert np.abs(np.diff(accel)).max() / 0.1 <= 20.0 + 1e-6
+    x, y, _ = np.array(poses).T
+    assert driven_metrics(np.arange(len(x)) * 0.1, x, y).max_abs_jerk_mps3 <= 20.0 + 1e-6

@@ -43,6 +43,19 @@ def _frenet(path: LanePath, x: float, y: float, s_hint: float | None, window_m: 
     return s, d
 
 
+def stop_ramp_floor(speed_mps: float, jerk_mps3: float, dt_s: float) -> float:
+    """The hardest braking (m/s2, <= 0) from which the deceleration can still ease off to 0, at
+    ``jerk_mps3``, before the speed reaches 0: a1 with v0 + a1 dt >= a1^2 / (2 J). Braking to a standstill
+    without it ends the deceleration within one step (4.7 m/s2 to 0: a jerk of 41 m/s3, 24 as measured
+    on the demo's poses).
+
+    >>> round(stop_ramp_floor(0.8, 20.0, 0.1), 3), round(stop_ramp_floor(10.0, 20.0, 0.1), 2)
+    (-4.0, -18.1)
+    """
+    jdt = jerk_mps3 * dt_s
+    return jdt - math.sqrt(jdt * jdt + 2.0 * jerk_mps3 * max(speed_mps, 0.0))
+
+
 @dataclass(frozen=True)
 class TrackerParams:
     """The car's limits and the tracker's gains (m, s, rad).
@@ -102,7 +115,9 @@ class PathTracker:
         jerk = p.emergency_jerk_mps3 if accel_mps2 < -p.comfort_decel_mps2 else p.max_jerk_mps3
         a = min(max(accel_mps2, self.accel_mps2 - jerk * dt_s), self.accel_mps2 + jerk * dt_s)
         v0 = self.speed_mps
+        a = max(a, stop_ramp_floor(v0, p.emergency_jerk_mps3, dt_s))  # a stop eases off the brake in time
         v1 = min(max(0.0, v0 + a * dt_s), max_speed_mps)
+        v1 = 0.0 if v1 < 1e-6 else v1  # the ramp's last step leaves a rounding error, not a crawl
         self.accel_mps2 = (v1 - v0) / dt_s
         self.speed_mps = v1
         ds = 0.5 * (v0 + v1) * dt_s
