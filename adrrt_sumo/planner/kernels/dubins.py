@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import point_free, segment_free
-from adrrt_sumo.planner.kernels.tree import _gather_near, _insert, _nearest, _reparent, _steer
+from adrrt_sumo.planner.kernels.tree import gather_near, insert_node, nearest_node, reparent, steer
 
 __all__ = ["WORDS", "shortest", "pose_on", "chord_step", "curve_free", "curve_points", "extend_tree_dubins",
            "best_goal_dubins", "path_points", "shortcut_poses", "relax_radii"]
@@ -213,10 +213,10 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
             break
         sx = samples[s, 0]
         sy = samples[s, 1]
-        nn = _nearest(X, alive, cell_head, cell_next, tg, sx, sy)
+        nn = nearest_node(X, alive, cell_head, cell_next, tg, sx, sy)
         if nn < 0:
             continue
-        d, nx_, ny_ = _steer(X, nn, sx, sy, eta)
+        d, nx_, ny_ = steer(X, nn, sx, sy, eta)
         if d < 1e-9 and abs(math.sin(0.5 * (samples[s, 2] - TH[nn]))) < 1e-9:
             continue  # the nearest node's own pose (the same place with another heading is a new pose)
         nh_ = _mod2pi(samples[s, 2])
@@ -225,7 +225,7 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
         n_alive = meta[1]
         r = max(min(gamma * math.sqrt(math.log(n_alive + 1.0) / (n_alive + 1.0)), eta), 1e-9)
         # Near: alive nodes within r (Euclidean, a lower bound of the curve length), plus the nearest
-        k = _gather_near(X, alive, cell_head, cell_next, tg, nx_, ny_, r, nn, near_buf, near_d)
+        k = gather_near(X, alive, cell_head, cell_next, tg, nx_, ny_, r, nn, near_buf, near_d)
         # ChooseParent checks at most k_near log(n) candidates (the steps are long: the radius alone takes in
         # most of the tree, and a sample no candidate reaches would have them all checked)
         k_max = max(1, int(math.ceil(k_near * math.log(n_alive + 1.0))))
@@ -251,7 +251,7 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
                 break
         if best < 0:
             continue
-        node = _insert(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, nx_, ny_,
+        node = insert_node(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, nx_, ny_,
                        near_c[best], near_buf[best])
         TH[node] = nh_
         added += 1
@@ -266,7 +266,7 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
             newc = cn + L
             chord = math.sqrt((X[m, 0] - nx_) ** 2 + (X[m, 1] - ny_) ** 2)
             if newc < cost[m] - 1e-12 and L <= chord + max_detour and curve_free(cd, nx_, ny_, nh_, rho, w, t, p, qq, step):
-                _reparent(parent, cost, first_child, next_sibling, stack, m, node, newc)
+                reparent(parent, cost, first_child, next_sibling, stack, m, node, newc)
         # goal: a curve to the goal pose that is not a loop around it
         gdx = gx - nx_
         gdy = gy - ny_

@@ -18,7 +18,8 @@ from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import leaf, point_free, segment_free
 
-__all__ = ["TreeArrays", "extend_tree", "best_goal", "prune_tree", "rebuild_grid", "path_indices"]
+__all__ = ["TreeArrays", "extend_tree", "best_goal", "prune_tree", "rebuild_grid", "path_indices", "nearest_node", "gather_near",
+           "insert_node", "reparent", "steer"]
 
 TreeArrays = namedtuple("TreeArrays", [
     "X", "parent", "cost", "alive", "first_child", "next_sibling", "cell_head", "cell_next", "tgrid", "meta",
@@ -35,7 +36,7 @@ def _tcell(tg, x, y):
 
 
 @leaf
-def _nearest(X, alive, cell_head, cell_next, tg, x, y):
+def nearest_node(X, alive, cell_head, cell_next, tg, x, y):
     ncx = int(tg[3])
     ncy = int(tg[4])
     h = tg[2]
@@ -115,7 +116,7 @@ def _propagate(cost, first_child, next_sibling, stack, root, delta):
 
 
 @leaf
-def _gather_near(X, alive, cell_head, cell_next, tg, x, y, r, nn, near_buf, near_d):
+def gather_near(X, alive, cell_head, cell_next, tg, x, y, r, nn, near_buf, near_d):
     """Near: every alive node within ``r`` of (x, y) into ``near_buf`` (with its distance in
     ``near_d``), plus node ``nn`` when it is not among them. Returns how many."""
     ncx = int(tg[3])
@@ -150,7 +151,7 @@ def _gather_near(X, alive, cell_head, cell_next, tg, x, y, r, nn, near_buf, near
 
 
 @leaf
-def _insert(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, x, y, c, p):
+def insert_node(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, x, y, c, p):
     """Insert a node at (x, y) with cost-to-come ``c`` under parent ``p``; returns its index."""
     node = meta[0]
     X[node, 0] = x
@@ -170,7 +171,7 @@ def _insert(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_n
 
 
 @leaf
-def _reparent(parent, cost, first_child, next_sibling, stack, m, node, new_cost):
+def reparent(parent, cost, first_child, next_sibling, stack, m, node, new_cost):
     """Rewire: ``m`` moves under ``node`` at ``new_cost``; its descendants' costs follow."""
     delta = new_cost - cost[m]
     _detach(first_child, next_sibling, parent, m)
@@ -180,7 +181,7 @@ def _reparent(parent, cost, first_child, next_sibling, stack, m, node, new_cost)
 
 
 @leaf
-def _steer(X, nn, sx, sy, eta):
+def steer(X, nn, sx, sy, eta):
     """Steer: (distance from node ``nn`` to the sample, the new point): the sample, or the point ``eta``
     towards it when it lies farther."""
     dx = sx - X[nn, 0]
@@ -205,17 +206,17 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
             break
         sx = samples[s, 0]
         sy = samples[s, 1]
-        nn = _nearest(X, alive, cell_head, cell_next, tg, sx, sy)
+        nn = nearest_node(X, alive, cell_head, cell_next, tg, sx, sy)
         if nn < 0:
             continue
-        d, nx_, ny_ = _steer(X, nn, sx, sy, eta)
+        d, nx_, ny_ = steer(X, nn, sx, sy, eta)
         if d < 1e-9:
             continue
         if not point_free(cd, nx_, ny_):
             continue
         n_alive = meta[1]
         r = min(gamma * math.sqrt(math.log(n_alive + 1.0) / (n_alive + 1.0)), eta)
-        k = _gather_near(X, alive, cell_head, cell_next, tg, nx_, ny_, r, nn, near_buf, near_d)
+        k = gather_near(X, alive, cell_head, cell_next, tg, nx_, ny_, r, nn, near_buf, near_d)
         # ChooseParent: cheapest cost-to-come whose motion is free (checked in cost order, lazily)
         for q in range(k):
             near_c[q] = cost[near_buf[q]] + near_d[q]
@@ -238,7 +239,7 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
                 break
         if best < 0:
             continue
-        node = _insert(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, nx_, ny_,
+        node = insert_node(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, nx_, ny_,
                        near_c[best], near_buf[best])
         added += 1
         accepted[s] = node
@@ -253,7 +254,7 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
                 if near_ok[q] == -1:
                     near_ok[q] = 1 if segment_free(cd, nx_, ny_, X[m, 0], X[m, 1]) else 0
                 if near_ok[q] == 1:
-                    _reparent(parent, cost, first_child, next_sibling, stack, m, node, newc)
+                    reparent(parent, cost, first_child, next_sibling, stack, m, node, newc)
         # goal region
         gdx = gx - nx_
         gdy = gy - ny_
