@@ -135,6 +135,20 @@ def test_deliberate_overlap_is_reported_by_both_checks(tmp_path):
     assert seen["own_steps"] == 5
 
 
+def test_sumo_logs_no_emergency_braking_of_the_ego_at_its_takeover_or_its_arrival(tmp_path):
+    """SUMO infers the ego's speed from each moved pose. Before: the first pose written from the reference
+    jumped 2.2 m (SUMO logged an implied 22 m/s and then an emergency braking of 58 m/s2), and handed back
+    to SUMO's driver 0.3 m before a dead end at full speed the ego braked at 9 m/s2 to stop at the lane's
+    end. Now the first pose follows on from where SUMO has the ego, every pose carries the speed driven,
+    and on arrival SUMO moves the ego out through the end."""
+    res = subprocess.run([sys.executable, str(ROOT / "tests" / "scripts" / "emergency_probe.py"), str(tmp_path)],
+                         capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stderr[-2000:]
+    seen = json.loads(res.stdout.strip().splitlines()[-1])
+    assert seen["outcome"] == "arrived" and seen["sumo_arrived"] is True
+    assert seen["warnings"] == []
+
+
 def test_ego_moved_off_its_lanes_is_still_present(tmp_path):
     """SUMO leaves an ego moved off its lanes out of its own context subscription (an A10KW run was
     scored "removed" in a junction corner this way); the traffic view must not take it for gone."""

@@ -27,7 +27,7 @@ from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
 from adrrt_sumo.obstacles.snapshot import StepSnapshot
 from adrrt_sumo.route.route import Route
 from adrrt_sumo.scenario import EgoSpec, PlannerSpec
-from adrrt_sumo.sim.ego import SumoEgo
+from adrrt_sumo.sim.ego import SumoEgo, depart_pos_m
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.sim.traffic_view import LiveTraffic
 from adrrt_sumo.trajectory.speed import LongitudinalController
@@ -120,9 +120,10 @@ class Driver(ABC):
     def insert(self) -> None:
         """Add our own ego to SUMO (a vehicle of the user's demand enters as the demand says)."""
         if self.setup.ego.vehicle_id is None:
-            first_lane = self.lg.graph.nodes[self.route.lanes[0]]["index"]
+            first = self.lg.graph.nodes[self.route.lanes[0]]
             self.ego.insert(self.route.edges, type_id="ego_type", depart_s=self.setup.ego.depart_s,
-                            depart_lane=first_lane, depart_pos_m=self.route.origin.pos_m or 0.0,
+                            depart_lane=first["index"],
+                            depart_pos_m=depart_pos_m(self.route.origin.pos_m, first["length_m"], self.setup.ego.length_m),
                             depart_speed_mps=self.setup.ego.depart_speed_mps)
 
     def begin(self, t: float, traffic: LiveTraffic) -> None:

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from adrrt_sumo.errors import SimulationError
 from adrrt_sumo.metrics.safety import time_to_collision_s
 
-__all__ = ["EGO_ID", "sumo_to_centre", "centre_to_sumo", "SumoEgo", "BaselineObservation"]
+__all__ = ["EGO_ID", "sumo_to_centre", "centre_to_sumo", "depart_pos_m", "SumoEgo", "BaselineObservation"]
 
 EGO_ID = "ego"
 JUMP_SLACK = 1.5  # a written pose may move at most this multiple of max speed x step (+ JUMP_MARGIN_M)
@@ -38,6 +38,18 @@ def centre_to_sumo(cx: float, cy: float, heading_rad: float, length_m: float) ->
     fx = cx + 0.5 * length_m * math.cos(heading_rad)
     fy = cy + 0.5 * length_m * math.sin(heading_rad)
     return fx, fy, (90.0 - math.degrees(heading_rad)) % 360.0
+
+
+def depart_pos_m(origin_pos_m: float | None, edge_length_m: float, length_m: float) -> float:
+    """SUMO's departPos (the FRONT bumper's position on the first edge, m) that puts the whole ego on its
+    first lane at or after the route's origin: SUMO inserts a vehicle at departPos 0 with its body behind
+    the lane's start, where the reference path (which starts at the origin) cannot hold its centre, and
+    the first pose written from the reference jumped ~2 m (SUMO then logged an emergency braking of 58 m/s2).
+
+    >>> depart_pos_m(None, 200.0, 4.5), depart_pos_m(30.0, 200.0, 4.5), depart_pos_m(0.0, 3.0, 4.5)
+    (4.5, 30.0, 3.0)
+    """
+    return min(max(origin_pos_m or 0.0, length_m), edge_length_m)
 
 
 @dataclass(frozen=True)
@@ -100,10 +112,11 @@ class SumoEgo:
         return self._traci.vehicle.getSpeed(self.id)
 
     def write_pose(self, cx: float, cy: float, heading_rad: float, edge: str, lane_index: int, time_s: float,
-                   on_route: bool = False) -> None:
+                   on_route: bool = False, speed_mps: float | None = None) -> None:
         """Move the ego to a centre pose (takes effect at the next step; keepRoute=2 keeps the exact
         pose; ``on_route``: keepRoute=1, mapped onto its route's lanes, so a pose past the route's end
-        stays on its last edge). Raises ``SimulationError`` for a non-finite pose or one that jumps farther than the ego
+        stays on its last edge; ``speed_mps``: the speed driven, which SUMO's other drivers then react to).
+        Raises ``SimulationError`` for a non-finite pose or one that jumps farther than the ego
         could drive in a step."""
         fx, fy, angle = centre_to_sumo(cx, cy, heading_rad, self.length_m)
         if not all(math.isfinite(v) for v in (fx, fy, angle)):
@@ -112,6 +125,8 @@ class SumoEgo:
             raise SimulationError(f"ego pose jumped {math.dist(self._last_front, (fx, fy)):.2f} m at t={time_s:g} s")
         self._last_front = (fx, fy)
         self._traci.vehicle.moveToXY(self.id, edge, lane_index, fx, fy, angle, 1 if on_route else 2)
+        if speed_mps is not None:  # SUMO's drivers (and its log) see the speed driven, not one implied by the move
+            self._traci.vehicle.setPreviousSpeed(self.id, speed_mps)
 
     def keep_route(self, route_edges, step_index: int) -> bool:
         """Give SUMO back the ego's remaining route when its mapping of a moved pose replaced it (SUMO
@@ -135,10 +150,21 @@ class SumoEgo:
                 return True
         return False
 
-    def release(self) -> None:
-        """Hand the ego back to SUMO's own driver (its default speed and lane-change modes)."""
+    def release(self, speed_mps: float | None = None) -> None:
+        """Hand the ego back to SUMO's own driver (its default speed and lane-change modes), at
+        ``speed_mps`` when given (else at the speed SUMO implied from the last moved pose, which a pose
+        mapped onto the lane can make jump)."""
+        if speed_mps is not None:
+            self._traci.vehicle.setPreviousSpeed(self.id, speed_mps)
         self._traci.vehicle.setSpeedMode(self.id, 31)
         self._traci.vehicle.setLaneChangeMode(self.id, 1621)
+
+    def coast_out(self, speed_mps: float) -> None:
+        """On arrival: SUMO moves the ego on at ``speed_mps``, its safe-speed checks still off, so that it
+        leaves the network through its route's end as an arrival. Handed to SUMO's driver a metre before a
+        dead end at full speed, it braked at 9 m/s2 to stop at the lane's end (an emergency in its log)."""
+        self._traci.vehicle.setPreviousSpeed(self.id, speed_mps)
+        self._traci.vehicle.setSpeed(self.id, speed_mps)
 
     def remove(self) -> None:
         """Take the ego out (SUMO's tripinfo then says "vaporized")."""

@@ -83,6 +83,11 @@ class PlanningDriver(Driver):
         self.tracker = PathTracker(self.ref, self.ref.pose_at(s0), self.ego.speed_mps(), TrackerParams(
             min_turn_radius_m=e.min_turn_radius_m, max_lat_accel_mps2=e.max_lat_accel_mps2,
             comfort_decel_mps2=e.comfort_decel_mps2), s_hint_m=s0)
+        # unless a pose is written now, SUMO drives the vehicle itself through the next step and the next
+        # write puts it back where SUMO already has it: an implied stop, which SUMO logged as emergency
+        # braking at 81 m/s2; so the tracker's first step (at the departure speed) is written at once
+        self.tracker.advance(0.0, self.dt, e.max_speed_mps)
+        self._write_pose(t, self.s_route_m)
 
     def _drive(self, t: float, obstacles: ObstacleSet) -> tuple[bool, float]:
         ego, e, rec, clock = self.tracker, self.setup.ego, self.rec, self.rec.clock
@@ -128,18 +133,23 @@ class PlanningDriver(Driver):
         if rec.summary.max_tracking_error_m is None or err > rec.summary.max_tracking_error_m:
             rec.summary.max_tracking_error_m = round(err, 3)
 
-    def _write_back(self, t: float, s_route: float, replanned: bool) -> None:
-        """The new pose to SUMO, on the lane SUMO names for its front, and the step's record."""
-        ego, e, rec = self.tracker, self.setup.ego, self.rec
-        nx, ny, nh = ego.pose()
-        s_new = self._progress(nx, ny, s_route)
-        fx, fy = self._front(nx, ny, nh)
-        s_front = s_new + e.length_m / 2
-        (edge, lane_index), hint, step = self.corridor.place(fx, fy, s_front)
+    def _write_pose(self, t: float, s_route: float) -> tuple[float, float, float, str, int | None]:
+        """The tracker's pose to SUMO, on the lane SUMO names for its front; (x, y, heading, that edge and
+        lane index)."""
+        nx, ny, nh = self.tracker.pose()
+        s_front = self._progress(nx, ny, s_route) + self.setup.ego.length_m / 2
+        (edge, lane_index), hint, step = self.corridor.place(*self._front(nx, ny, nh), s_front)
         # at the route's end a pose past it would be mapped onto whatever edge lies there (and SUMO would
         # give the vehicle that edge as its route): mapped onto the route instead
-        self.ego.write_pose(nx, ny, nh, *hint, t, on_route=s_front > self.ref.length_m - self.trip.arrival_m)
+        self.ego.write_pose(nx, ny, nh, *hint, t, on_route=s_front > self.ref.length_m - self.trip.arrival_m,
+                            speed_mps=self.tracker.speed_mps)
         self.ego.keep_route(self.route.edges, step)
+        return nx, ny, nh, edge, lane_index
+
+    def _write_back(self, t: float, s_route: float, replanned: bool) -> None:
+        """The new pose to SUMO and the step's record."""
+        ego, rec = self.tracker, self.rec
+        nx, ny, nh, edge, lane_index = self._write_pose(t, s_route)
         rec.pose(t, nx, ny, nh)
         rec.clock.lap("write_back")
         gap, ttc = self._gap, self._ttc
@@ -156,15 +166,15 @@ class PlanningDriver(Driver):
 
     def hand_back(self) -> None:
         """On arrival (its front within ``arrival_m`` of the route's end): this step's pose (which may lie
-        past the end) is written onto the route, and SUMO's own driver takes the vehicle for its last metre."""
+        past the end) is written onto the route, and SUMO moves the vehicle out through the end at its speed."""
         super().hand_back()
         nx, ny, nh = self.tracker.pose()
         _, hint, _ = self.corridor.place(*self._front(nx, ny, nh), self.ref.length_m)
         self.ego.write_pose(nx, ny, nh, *hint, self.session.time_s(), on_route=True)
-        self.ego.release()
+        self.ego.coast_out(self.tracker.speed_mps)
 
     def release(self) -> None:
-        self.ego.release()
+        self.ego.release(self.tracker.speed_mps if self.tracker is not None else None)
 
     def _say_tight_turns(self) -> None:
         """Stretches of the route tighter than the vehicle can turn are said now (and counted in the

@@ -15,7 +15,7 @@ from adrrt_sumo.metrics.sumo_outputs import read_ssm, read_tripinfo
 from adrrt_sumo.metrics.summary import RunSummary
 from adrrt_sumo.planner.names import SUMO_DRIVER
 from adrrt_sumo.scenario import Scenario
-from adrrt_sumo.sim.ego import EGO_ID
+from adrrt_sumo.sim.ego import EGO_ID, depart_pos_m
 from adrrt_sumo.sim.inputs import PreparedRun
 from adrrt_sumo.sim.lights import LIGHTS_FILE, fixed_lights
 from adrrt_sumo.sim.routes_xml import write_scripted_routes
@@ -87,10 +87,11 @@ def write_replay_files(out_dir: Path, args: list[str], prepared: PreparedRun, dr
     and whether its poses were written), for ``adrrt replay``."""
     sc = prepared.scenario
     write_run_config(args, out_dir / "run.sumocfg")
-    first_lane = prepared.lane_graph.graph.nodes[prepared.route.lanes[0]]["index"]
+    first = prepared.lane_graph.graph.nodes[prepared.route.lanes[0]]
     insert = None if sc.ego.vehicle_id else {
         "edges": list(prepared.route.edges), "type_id": "ego_type", "depart_s": sc.ego.depart_s,
-        "depart_lane": first_lane, "depart_pos_m": prepared.route.origin.pos_m or 0.0,
+        "depart_lane": first["index"],
+        "depart_pos_m": depart_pos_m(prepared.route.origin.pos_m, first["length_m"], sc.ego.length_m),
         "depart_speed_mps": sc.ego.depart_speed_mps}
     meta = {"ego_id": sc.ego.vehicle_id or EGO_ID, "length_m": sc.ego.length_m, "moved": driver != SUMO_DRIVER,
             "insert": insert, "fcd_radius_m": fcd_radius_m, "end_s": sc.duration_s}
