@@ -95,6 +95,24 @@ depart_s = 60.0
     assert game_files_untouched(game_snapshot)
 
 
+def test_the_a10kw_bridge_is_crossed_without_yielding_to_the_motorway_beneath(tmp_path):
+    """Issue 24: A10KW's veh185 crosses road 256366925, a bridge over the A10 with no junction between
+    them (the network is flat). The cars on the motorway beneath are no obstacles: the ego neither stops
+    on the bridge nor counts an overlap with them (it used to stand ~80 s there, yielding to them, and our
+    own check counted them as collisions from 261.5 s on). Up to 270 s: off the bridge at ~250 s."""
+    out = tmp_path / "veh185"
+    res = adrrt("run", "--sumocfg", str(GAME / "A10KW.sumocfg"), "--ego-id", "veh185", "--out", str(out),
+                "--set", "duration_s=270", "--set", "sumo_options.verbose=false", *SAMPLES_ONLY)
+    assert res.returncode in (0, 1), res.stdout + res.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["collisions_own"] == 0 and summary["collisions_sumo"] == 0, summary["collision_events"]
+    rows = [line.split(",") for line in (out / "trajectory.csv").read_text().splitlines()]
+    col = {name: i for i, name in enumerate(rows[0])}
+    bridge = [float(r[col["speed_mps"]]) for r in rows[1:] if r[col["edge"]] == "256366925"]
+    assert bridge and min(bridge) > 5.0, min(bridge)
+    assert any(r[col["edge"]] == "240042192#0" for r in rows[1:])  # over it, on the road after it
+
+
 def test_drt_sumocfg_from_the_command_line(tmp_path, game_snapshot):
     """``adrrt run --sumocfg DRT.sumocfg --from --to``: DRT's own configuration (its rides, stops,
     tripinfo output and lights switched off) as SUMO reads it; the configuration's tripinfo goes into

@@ -5,7 +5,7 @@ lane), which of them each watched vehicle sees (its perception radius, in the or
 which watched vehicles are in the network, and the state of every watched traffic light. It holds no
 network, graph or simulator handle, so it pickles small (a worker process that has the network loaded
 needs nothing else); ``obstacles_for`` joins it with one driver's drivable area into the ``ObstacleSet``
-the maneuver, planning and speed stages read.
+the maneuver, planning and speed stages read, keeping only the vehicles that driver can meet.
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ from types import MappingProxyType
 
 from adrrt_sumo.obstacles.drivable import DrivableArea
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet, VehicleState
+from adrrt_sumo.obstacles.relevance import MeetingLanes
 
 __all__ = ["StepSnapshot"]
 
@@ -35,8 +36,11 @@ class StepSnapshot:
         """The vehicles ``vehicle_id`` sees now."""
         return tuple(self.vehicles[v] for v in self.seen_by.get(vehicle_id, ()))
 
-    def obstacles_for(self, vehicle_id: str, drivable: DrivableArea | None, tls_ids=()) -> ObstacleSet:
-        """What ``vehicle_id`` perceives: the vehicles around it, its drivable area and the lights
+    def obstacles_for(self, vehicle_id: str, drivable: DrivableArea | None, tls_ids=(),
+                      meets: MeetingLanes | None = None) -> ObstacleSet:
+        """What ``vehicle_id`` perceives: the vehicles around it that it can meet (``meets``, the rule of
+        ``obstacles.relevance`` for its route; None: all of them), its drivable area and the lights
         ``tls_ids`` (those on its route)."""
         signals = MappingProxyType({tls: self.signals[tls] for tls in tls_ids if tls in self.signals})
-        return ObstacleSet(self.time_s, self.around(vehicle_id), drivable, signals)
+        around = self.around(vehicle_id)
+        return ObstacleSet(self.time_s, around if meets is None else meets.filter(around), drivable, signals)

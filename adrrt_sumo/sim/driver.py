@@ -24,6 +24,7 @@ from adrrt_sumo.metrics.summary import RunSummary
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.drivable import DrivableArea
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
+from adrrt_sumo.obstacles.relevance import MeetingLanes
 from adrrt_sumo.obstacles.snapshot import StepSnapshot
 from adrrt_sumo.route.route import Route
 from adrrt_sumo.scenario import EgoSpec, PlannerSpec
@@ -95,6 +96,7 @@ class Driver(ABC):
                                             max_lat_accel_mps2=e.max_lat_accel_mps2)
         self.rec = RunRecorder(summary, setup.vehicle_id, self.dt)
         self.tls_ids = tuple(dict.fromkeys(s.tls_id for s in self.corridor.stop_lines))
+        self.meets = MeetingLanes.along(lane_graph.net, setup.route.edges)  # whom it can meet: its obstacles
         self.s_route_m = setup.s_start_m
         self.depart_s: float | None = None
         self.last_yield = Yield()  # whom it yielded to at its last step (SUMO's driver: unknown, none)
@@ -140,7 +142,7 @@ class Driver(ABC):
         trip has ended (``summary.outcome`` says how; on arrival ``hand_back`` has run)."""
         rec, setup = self.rec, self.setup
         rec.tick(t)
-        obstacles = snapshot.obstacles_for(self.vehicle_id, self.drivable(), self.tls_ids)
+        obstacles = snapshot.obstacles_for(self.vehicle_id, self.drivable(), self.tls_ids, self.meets)
         rec.clock.lap("perception")
         rec.sumo_step(t, collisions, vehicle_count)
         if self.vehicle_id not in snapshot.present:
