@@ -122,10 +122,11 @@ def capture_loop(scenarios: list[str], per_scenario: int) -> int:
     """Run each scenario's closed loop (AD-RRT*, seed 1) and keep every few local problems it plans on."""
     from adrrt_sumo.scenario import load_scenario
     from adrrt_sumo.sim import closed_loop
+    from adrrt_sumo.trajectory import replanner
 
     rows: list[dict] = []
-    cell_m = closed_loop.LoopParams().cell_m  # the checker cells the loop plans with
-    real_plan = closed_loop.plan
+    cell_m = replanner.ReplanParams.__dataclass_fields__["cell_m"].default  # the checker cells the loop plans with
+    real_plan = replanner.plan
     for scenario in scenarios:
         seen: list[dict] = []
 
@@ -136,13 +137,13 @@ def capture_loop(scenarios: list[str], per_scenario: int) -> int:
                              "samples_after_first": termination.samples_after_first})
             return real_plan(problem, planner, checker=checker, seed=seed, termination=termination, **kw)
 
-        closed_loop.plan = spy
+        replanner.plan = spy
         try:
             sc = load_scenario(ROOT / "scenarios" / f"{scenario}.toml", {"planner.time_budget_s": 10.0})
             with tempfile.TemporaryDirectory() as tmp:
                 closed_loop.run_scenario(sc, Path(tmp), planner="ad-rrt-star", seed=1)
         finally:
-            closed_loop.plan = real_plan
+            replanner.plan = real_plan
         for j, row in enumerate(seen[::4][:per_scenario]):
             problem_from_dict(row["problem"])  # the file must load back
             rows.append({"name": f"{scenario}{j}", **row})

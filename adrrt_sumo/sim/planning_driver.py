@@ -32,10 +32,10 @@ from adrrt_sumo.sim.driver import Driver, DriverSetup, Say, TripParams, log
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.trajectory.track import PathTracker, TrackerParams
 
-__all__ = ["PlanningDriver", "TIGHT_TURN_FACTOR", "SEED_STRIDE"]
+__all__ = ["PlanningDriver", "TIGHT_TURN_FACTOR", "REPLAN_SEED_STRIDE"]
 
 TIGHT_TURN_FACTOR = 1.05  # a route stretch is said to be too tight beyond this share of 1 / min_turn_radius_m
-SEED_STRIDE = 100003  # a replan's planner seed: the driver's seed x this + the replan's number
+REPLAN_SEED_STRIDE = 100003  # a replan's planner seed: the driver's seed x this + the replan's number
 
 
 class PlanningDriver(Driver):
@@ -109,7 +109,7 @@ class PlanningDriver(Driver):
     def _replan(self, t: float, obstacles: ObstacleSet, s_route: float, reason) -> None:
         rec = self.rec
         number = rec.replan_started(reason)
-        out = self.replanner.replan(self.tracker, obstacles, s_route, seed=self.setup.seed * SEED_STRIDE + number)
+        out = self.replanner.replan(self.tracker, obstacles, s_route, seed=self.setup.seed * REPLAN_SEED_STRIDE + number)
         rec.replanned(out)
         if out.path is not None:
             self.tracker.commit(out.path)
