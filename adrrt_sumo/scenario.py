@@ -76,7 +76,7 @@ from adrrt_sumo.planner.names import PLANNER_NAMES, driver_name
 from adrrt_sumo.planner.params import VARIANTS, params_from_table
 
 __all__ = ["EgoSpec", "AutomatedSpec", "draw_uniform", "TrafficSpec", "ScriptedVehicle", "PlannerSpec", "SumoInput", "Scenario", "load_scenario",
-           "scenario_from_dict", "parse_override"]
+           "scenario_from_dict", "parse_override", "apply_overrides"]
 
 
 SEED_MAX = 2 ** 31 - 1  # SUMO's --seed is a 32-bit integer
@@ -393,7 +393,9 @@ def parse_override(text: str) -> tuple[str, Any]:
     return key.strip(), parsed
 
 
-def _apply_overrides(raw: dict, overrides: dict[str, Any], name: str) -> None:
+def apply_overrides(raw: dict, overrides: dict[str, Any], name: str) -> None:
+    """Set each dotted key of ``overrides`` in the parsed table ``raw`` (in place), creating the tables on
+    the way; ``name`` says where ``raw`` came from in errors."""
     for key, value in overrides.items():
         parts = key.split(".")
         table = raw
@@ -468,7 +470,7 @@ def load_scenario(path: str | os.PathLike[str], overrides: dict[str, Any] | None
     except OSError as exc:
         raise ScenarioError(f"{name}: {exc.strerror}") from None
     if overrides:
-        _apply_overrides(raw, overrides, name)
+        apply_overrides(raw, overrides, name)
     return scenario_from_dict(raw, name, Path(name).resolve().parent)
 
 

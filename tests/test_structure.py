@@ -21,7 +21,7 @@ RANKS = {
     "planner": 5,
     "maneuver": 6, "decision": 6,
     "trajectory": 7,
-    "metrics": 8, "scenario": 8,
+    "metrics": 8, "scenario": 8, "scenario_catalog": 8,
     "report": 9,
     "sim": 10,
     "sweep": 11,

@@ -216,7 +216,7 @@ def _scenario_of(args: argparse.Namespace, overrides: dict):
     from pathlib import Path
 
     from adrrt_sumo.errors import ScenarioError
-    from adrrt_sumo.scenario import _apply_overrides, load_scenario, scenario_from_dict
+    from adrrt_sumo.scenario import apply_overrides, load_scenario, scenario_from_dict
     from adrrt_sumo.sumo_config import read_sumocfg
 
     cfg_path = getattr(args, "sumocfg", None)
@@ -244,7 +244,7 @@ def _scenario_of(args: argparse.Namespace, overrides: dict):
            **({"to": args.destination} if args.destination else {})}
     raw = {"name": Path(cfg_path).stem.replace(".sumocfg", ""), "sumocfg": str(Path(cfg_path).resolve()), "ego": ego}
     if overrides:
-        _apply_overrides(raw, overrides, cfg_path)
+        apply_overrides(raw, overrides, cfg_path)
     return scenario_from_dict(raw, cfg_path, Path.cwd())
 
 
