@@ -30,6 +30,7 @@ __all__ = [
     "ProblemFileError",
     "InvalidRequest",
     "ScenarioError",
+    "SweepError",
     "SimulationError",
 ]
 
@@ -101,6 +102,11 @@ class InvalidRequest(PlanningError):
 
 class ScenarioError(AdrrtError):
     """A scenario file is missing, malformed, or names something that does not exist."""
+
+
+class SweepError(ScenarioError):
+    """A sweep file is missing, malformed, or names an unknown scenario or planner; or a sweep's folder
+    cannot be read."""
 
 
 class SimulationError(AdrrtError):

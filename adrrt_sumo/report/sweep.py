@@ -13,8 +13,8 @@ import pandas as pd
 
 from adrrt_sumo.files import prepare_out_dir, safe_name
 from adrrt_sumo.report.stats import mean_ci95_clipped as _mean_ci, wilson95
+from adrrt_sumo.report.results import load_results
 from adrrt_sumo.report.tables import markdown_table
-from adrrt_sumo.sweep.runner import load_results
 
 __all__ = ["summary_table", "write_report", "METRICS"]
 

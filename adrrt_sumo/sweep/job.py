@@ -30,6 +30,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from adrrt_sumo.report.results import VERSIONED
 from adrrt_sumo.sweep.launch import launch_run
 from adrrt_sumo.sweep.spec import RunSpec, SweepError
 
@@ -37,7 +38,6 @@ __all__ = ["ShippedFile", "ArtifactTarget", "RunJob", "make_jobs", "execute_job"
            "VERSIONED", "package_versions", "versions_line"]
 
 RETURNED = "_artifact_files"  # the row key that carries returned artefacts (popped by the client)
-VERSIONED = ("adrrt-sumo", "eclipse-sumo", "libsumo", "numba", "numpy", "shapely", "pandas")
 
 
 @dataclass(frozen=True)

@@ -32,18 +32,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from adrrt_sumo.errors import ScenarioError
+from adrrt_sumo.errors import SweepError
 from adrrt_sumo.files import safe_name
 from adrrt_sumo.planner.names import DRIVERS
 
 __all__ = ["SweepSpec", "RunSpec", "load_sweep", "SweepError", "SEED_MAX"]
 
 SEED_MAX = 2 ** 31 - 1
-
-
-
-class SweepError(ScenarioError):
-    """A sweep file is missing, malformed, or names an unknown scenario or planner."""
 
 
 @dataclass(frozen=True)
