@@ -25,7 +25,7 @@ RANKS = {
     "report": 9,
     "sim": 10,
     "sweep": 11,
-    "api": 12, "cli": 12,
+    "api": 12, "commands": 12, "cli": 13,
 }
 MAX_MODULE_LINES = 400
 MAX_FUNCTION_LINES = 60
