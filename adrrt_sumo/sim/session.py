@@ -36,6 +36,33 @@ def start_sumo(traci, args: list[str]) -> None:
             log.debug("while SUMO started: %s", " ".join(said.getvalue().split()))
 
 
+def _output_args(outputs_dir: Path | None, ssm_vehicles: tuple[str, ...] | str, fcd_path: Path | None,
+                 fcd_vehicles: tuple[str, ...], fcd_radius_m: float) -> list[str]:
+    """SUMO's options for the run's outputs: tripinfo, collisions, statistics and SSM in ``outputs_dir``
+    (SSM on ``ssm_vehicles``, ``"all"``: every vehicle), FCD to ``fcd_path`` (of ``fcd_vehicles`` and,
+    with a radius, the ones around them)."""
+    args: list[str] = []
+    if outputs_dir is not None:
+        args += ["--tripinfo-output", str(outputs_dir / "tripinfo.xml"),
+                 "--tripinfo-output.write-unfinished", "true",
+                 "--collision-output", str(outputs_dir / "collisions.xml"),
+                 "--statistic-output", str(outputs_dir / "statistics.xml")]
+        if ssm_vehicles:
+            args += ["--device.ssm.probability", "1", "--device.ssm.deterministic", "true"] \
+                if ssm_vehicles == "all" else ["--device.ssm.explicit", ",".join(ssm_vehicles)]
+            args += ["--device.ssm.file", str(outputs_dir / "ssm.xml"),
+                     "--device.ssm.measures", "TTC DRAC PET SGAP TGAP",
+                     "--device.ssm.thresholds", f"{SSM_TTC_S:g} 3.0 2.0 100 10",
+                     "--device.ssm.range", "100"]
+    if fcd_path is not None:
+        args += ["--fcd-output", str(fcd_path)]
+        if fcd_vehicles:  # only these vehicles (and, with a radius, the ones around them)
+            args += ["--device.fcd.explicit", ",".join(fcd_vehicles)]
+            if fcd_radius_m > 0:
+                args += ["--device.fcd.radius", f"{fcd_radius_m:g}"]
+    return args
+
+
 class SumoSession:
     """``with SumoSession(...) as session:`` starts SUMO through libsumo with the options the closed
     loop needs (collisions reported and not teleported, junction collisions checked, minGap not counted,
@@ -86,24 +113,7 @@ class SumoSession:
             self.args += ["-r", ",".join(str(p) for p in route_files)]
         if additional_files:
             self.args += ["-a", ",".join(str(p) for p in additional_files)]
-        if outputs_dir is not None:
-            self.args += ["--tripinfo-output", str(outputs_dir / "tripinfo.xml"),
-                          "--tripinfo-output.write-unfinished", "true",
-                          "--collision-output", str(outputs_dir / "collisions.xml"),
-                          "--statistic-output", str(outputs_dir / "statistics.xml")]
-            if ssm_vehicles:
-                self.args += ["--device.ssm.probability", "1", "--device.ssm.deterministic", "true"] \
-                    if ssm_vehicles == "all" else ["--device.ssm.explicit", ",".join(ssm_vehicles)]
-                self.args += ["--device.ssm.file", str(outputs_dir / "ssm.xml"),
-                              "--device.ssm.measures", "TTC DRAC PET SGAP TGAP",
-                              "--device.ssm.thresholds", f"{SSM_TTC_S:g} 3.0 2.0 100 10",
-                              "--device.ssm.range", "100"]
-        if fcd_path is not None:
-            self.args += ["--fcd-output", str(fcd_path)]
-            if fcd_vehicles:  # only these vehicles (and, with a radius, the ones around them)
-                self.args += ["--device.fcd.explicit", ",".join(fcd_vehicles)]
-                if fcd_radius_m > 0:
-                    self.args += ["--device.fcd.radius", f"{fcd_radius_m:g}"]
+        self.args += _output_args(outputs_dir, ssm_vehicles, fcd_path, fcd_vehicles, fcd_radius_m)
         if end_s is not None:
             self.args += ["--end", f"{end_s:g}"]
         self._open = False

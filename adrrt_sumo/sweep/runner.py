@@ -180,44 +180,58 @@ def run_sweep(spec: SweepSpec, out_dir: str | os.PathLike[str], executor: Execut
     jobs = make_jobs(todo, spec.timeout_s, artifacts)
     claims = Claims(out / "claims")
     bar = _Progress(len(todo), sys.stderr.isatty() if progress is None else progress)
-    elsewhere = 0
     t0 = time.perf_counter()
+    taken = _Claimed(jobs, claims, results, retry_failed)
+    finished = failed = 0
+    try:
+        for job, row in executor.map_unordered(execute_job, iter(taken)):
+            ok = _record(out, results, claims, job, row)
+            finished += 1
+            failed += not ok
+            bar.update(not ok)
+    finally:
+        bar.close()
+        claims.close()
+    return SweepOutcome(len(runs), len(runs) - len(todo), finished, failed, time.perf_counter() - t0, taken.elsewhere)
 
-    def claimed():
-        nonlocal elsewhere
-        for job in jobs:
+
+class _Claimed:
+    """The jobs this sweep process takes, in order: those no other process holds (a claim) or finished
+    meanwhile; ``elsewhere`` counts the others."""
+
+    def __init__(self, jobs, claims: Claims, results: Path, retry_failed: bool) -> None:
+        self.jobs, self.claims, self.results, self.retry_failed = jobs, claims, results, retry_failed
+        self.elsewhere = 0
+
+    def __iter__(self):
+        for job in self.jobs:
             run_id = job.run.run_id
-            if not claims.take(run_id):
-                elsewhere += 1
+            if not self.claims.take(run_id):
+                self.elsewhere += 1
                 log.info("%s: another sweep process runs it", run_id)
                 continue
-            status = _status_of(results / f"{run_id}.parquet")  # finished meanwhile by another process?
-            if status == "ok" or (status is not None and not retry_failed):
-                claims.release(run_id)
-                elsewhere += 1
+            status = _status_of(self.results / f"{run_id}.parquet")  # finished meanwhile by another process?
+            if status == "ok" or (status is not None and not self.retry_failed):
+                self.claims.release(run_id)
+                self.elsewhere += 1
                 continue
             log.info("%s: started", run_id)
             yield job
 
-    finished = failed = 0
-    try:
-        for job, row in executor.map_unordered(execute_job, claimed()):
-            if isinstance(row, BaseException):
-                row = failed_row(job.run, f"worker lost: {type(row).__name__}: {row}")
-            files = row.pop(RETURNED, None)
-            if files is not None:
-                row["artifacts"] = _store_returned(out, job.run.run_id, files)
-            row["artifacts"] = _artifacts_column(out, row.get("artifacts"))
-            _write_row(results, row)
-            claims.release(job.run.run_id)
-            finished += 1
-            failed += row.get("status") != "ok"
-            log.info("%s: %s %s", job.run.run_id, row.get("status"), row.get("failure") or "")
-            bar.update(row.get("status") != "ok")
-    finally:
-        bar.close()
-        claims.close()
-    return SweepOutcome(len(runs), len(runs) - len(todo), finished, failed, time.perf_counter() - t0, elsewhere)
+
+def _record(out: Path, results: Path, claims: Claims, job, row) -> bool:
+    """Write a finished job's row (its returned artefacts into the sweep's ``runs/``) and release its
+    claim; whether the run is ok."""
+    if isinstance(row, BaseException):
+        row = failed_row(job.run, f"worker lost: {type(row).__name__}: {row}")
+    files = row.pop(RETURNED, None)
+    if files is not None:
+        row["artifacts"] = _store_returned(out, job.run.run_id, files)
+    row["artifacts"] = _artifacts_column(out, row.get("artifacts"))
+    _write_row(results, row)
+    claims.release(job.run.run_id)
+    log.info("%s: %s %s", job.run.run_id, row.get("status"), row.get("failure") or "")
+    return row.get("status") == "ok"
 
 
 def merge_sweeps(out_dir: str | os.PathLike[str], shard_dirs: list[str]) -> tuple[int, int]:

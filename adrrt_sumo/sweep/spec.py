@@ -124,21 +124,52 @@ def _no_repeats(source: str, key: str, values: list, shown: list | None = None) 
 
 def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
     """Read and validate a sweep file; errors name the file and the key at fault."""
-    from adrrt_sumo.scenario import load_scenario
-
     name = os.fspath(path)
-    try:
-        with open(name, "rb") as f:
-            raw = tomllib.load(f)
-    except FileNotFoundError:
-        raise SweepError(f"sweep file not found: {name}") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise SweepError(f"{name} is not valid TOML: {exc}") from None
+    raw = _read(name)
     known = {"name", "scenarios", "densities_veh_per_h_per_km", "scales", "shares", "seeds", "planners", "overrides",
              "timeout_s"}
     unknown = sorted(set(raw) - known)
     if unknown:
         raise SweepError(f"{name}: unknown key(s) {', '.join(unknown)}")
+    paths, own_demand, fleets = _scenarios(raw, name)
+    scales = _scales(raw, name, paths, own_demand)
+    shares = _shares(raw, name, paths, fleets)
+    dens = _densities(raw, name, scales, shares)
+    seeds = _seeds(raw, name)
+    _no_repeats(name, "densities_veh_per_h_per_km", [None if d is None else float(d) for d in dens])
+    _no_repeats(name, "seeds", seeds)
+    if any(x > SEED_MAX for x in seeds):
+        raise SweepError(f"{name}: seeds must be at most {SEED_MAX} (SUMO's seed is a 32-bit integer), got {max(seeds)}")
+    planners = _planners(raw, name)
+    overrides = raw.get("overrides", {})
+    if not isinstance(overrides, dict):
+        raise SweepError(f"{name}: overrides must be a table")
+    timeout = raw.get("timeout_s", 600.0)
+    if not isinstance(timeout, (int, float)) or isinstance(timeout, bool) or not math.isfinite(timeout) \
+            or timeout <= 0:
+        raise SweepError(f"{name}: timeout_s must be a positive finite number of seconds, got {timeout!r}")
+    return SweepSpec(str(raw.get("name", Path(name).stem)), tuple(paths),
+                     tuple(None if d is None else float(d) for d in dens), tuple(seeds), tuple(planners),
+                     tuple(sorted(overrides.items())), float(timeout), name, raw,
+                     tuple(float(x) for x in scales) if scales is not None else (None,),
+                     tuple(float(x) for x in shares) if shares is not None else (None,))
+
+
+def _read(name: str) -> dict:
+    try:
+        with open(name, "rb") as f:
+            return tomllib.load(f)
+    except FileNotFoundError:
+        raise SweepError(f"sweep file not found: {name}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise SweepError(f"{name} is not valid TOML: {exc}") from None
+
+
+def _scenarios(raw: dict, name: str) -> tuple[list[str], dict[str, bool], dict[str, Any]]:
+    """The scenario files (each read now, so validated), whether each has its own demand, and each one's
+    ``[automated]`` (None without)."""
+    from adrrt_sumo.scenario import load_scenario
+
     scen = raw.get("scenarios")
     if not isinstance(scen, list) or not scen or not all(isinstance(s, str) for s in scen):
         raise SweepError(f"{name}: scenarios must be a non-empty list of scenario file paths")
@@ -154,6 +185,10 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
         own_demand[str(p)] = bool(sumo.route_files or sumo.config)
         fleets[str(p)] = scenario.automated
     _no_repeats(name, "scenarios", [_file_digest(p) for p in paths], scen)
+    return paths, own_demand, fleets
+
+
+def _scales(raw: dict, name: str, paths: list[str], own_demand: dict[str, bool]) -> list | None:
     scales = raw.get("scales")
     if scales is not None:
         if not isinstance(scales, list) or not scales or not all(
@@ -164,6 +199,10 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
             if not own_demand[p]:
                 raise SweepError(f"{name}: scales scale a scenario's own demand, and {p} has none (no sumocfg "
                                  "or route_files)")
+    return scales
+
+
+def _shares(raw: dict, name: str, paths: list[str], fleets: dict[str, Any]) -> list | None:
     shares = raw.get("shares")
     if shares is not None:
         if not isinstance(shares, list) or not shares or not all(
@@ -176,6 +215,11 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
             if fleets[p].count is not None:
                 raise SweepError(f"{name}: shares set the share of automated vehicles, and {p}'s [automated] gives a "
                                  "count instead")
+    return shares
+
+
+def _densities(raw: dict, name: str, scales: list | None, shares: list | None) -> list:
+    """The densities (``[None]``, the scenarios' own, when left out of a sweep over scales or shares)."""
     dens = raw.get("densities_veh_per_h_per_km")
     if dens is None and (scales is not None or shares is not None):
         dens = [None]
@@ -184,15 +228,19 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
     elif not all(isinstance(d, (int, float)) and not isinstance(d, bool) and math.isfinite(d) and d >= 0
                  for d in dens):
         raise SweepError(f"{name}: densities_veh_per_h_per_km must hold numbers >= 0, got {dens!r}")
+    return dens
+
+
+def _seeds(raw: dict, name: str) -> list[int]:
     seeds = raw.get("seeds", 1)
     if isinstance(seeds, int) and not isinstance(seeds, bool) and seeds >= 1:
         seeds = list(range(1, seeds + 1))
     elif not (isinstance(seeds, list) and seeds and all(isinstance(x, int) and x >= 0 for x in seeds)):
         raise SweepError(f"{name}: seeds must be a count >= 1 or a list of seeds, got {seeds!r}")
-    _no_repeats(name, "densities_veh_per_h_per_km", [None if d is None else float(d) for d in dens])
-    _no_repeats(name, "seeds", seeds)
-    if any(x > SEED_MAX for x in seeds):
-        raise SweepError(f"{name}: seeds must be at most {SEED_MAX} (SUMO's seed is a 32-bit integer), got {max(seeds)}")
+    return seeds
+
+
+def _planners(raw: dict, name: str) -> list[str]:
     planners = raw.get("planners", ["ad-rrt-star"])
     if not isinstance(planners, list) or not planners:
         raise SweepError(f"{name}: planners must be a non-empty list")
@@ -200,15 +248,4 @@ def load_sweep(path: str | os.PathLike[str]) -> SweepSpec:
     for p in planners:
         if p not in DRIVERS:
             raise SweepError(f"{name}: unknown planner {p!r}; choose from {', '.join(DRIVERS)}")
-    overrides = raw.get("overrides", {})
-    if not isinstance(overrides, dict):
-        raise SweepError(f"{name}: overrides must be a table")
-    timeout = raw.get("timeout_s", 600.0)
-    if not isinstance(timeout, (int, float)) or isinstance(timeout, bool) or not math.isfinite(timeout) \
-            or timeout <= 0:
-        raise SweepError(f"{name}: timeout_s must be a positive finite number of seconds, got {timeout!r}")
-    return SweepSpec(str(raw.get("name", Path(name).stem)), tuple(paths),
-                     tuple(None if d is None else float(d) for d in dens), tuple(seeds), tuple(planners),
-                     tuple(sorted(overrides.items())), float(timeout), name, raw,
-                     tuple(float(x) for x in scales) if scales is not None else (None,),
-                     tuple(float(x) for x in shares) if shares is not None else (None,))
+    return planners
