@@ -21,11 +21,11 @@ RANKS = {
     "planner": 5,
     "maneuver": 6, "decision": 6,
     "trajectory": 7,
-    "metrics": 8, "scenario": 8,
+    "metrics": 8, "scenario": 8, "scenario_catalog": 8,
     "report": 9,
     "sim": 10,
     "sweep": 11,
-    "api": 12, "cli": 12,
+    "api": 12, "commands": 12, "cli": 13,
 }
 MAX_MODULE_LINES = 400
 MAX_FUNCTION_LINES = 60
