@@ -203,7 +203,7 @@ def where_time_goes(runs: int, after_first: int, max_time: float) -> list[str]:
     import time
 
     import adrrt_sumo.planner.ad_rrt_star as ad
-    import adrrt_sumo.planner.base as base
+    import adrrt_sumo.planner.steering as base  # the compiled core is called from the steering model
 
     spent = {"core": 0.0, "guide": 0.0}
 
