@@ -5,7 +5,10 @@ message holding the network would carry.
 
 Usage::
 
-    python analysis/snapshot_size.py [--share 0.2] [--end 1800] [--seed 1]
+    python analysis/snapshot_size.py [--share 0.2] [--end 1800] [--seed 1] [--lights auto|as-is]
+
+``--lights auto`` (the default, as ``adrrt run`` does) gives A10KW's lights, which hold one phase for
+10,000 s, fixed-time copies; ``as-is`` keeps them, and the traffic jams behind them.
 
 Prints the machine, the command, and per step: watched vehicles, vehicles in the snapshot, pickled bytes
 (median, p95, max) and the time to build and pickle one.
@@ -17,6 +20,7 @@ import argparse
 import pickle
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -25,7 +29,9 @@ sys.path.insert(0, str(ROOT))
 
 from adrrt_sumo.network.lane_graph import load_lane_graph  # noqa: E402
 from adrrt_sumo.scenario import draw_uniform  # noqa: E402
+from adrrt_sumo.sim.lights import fixed_lights  # noqa: E402
 from adrrt_sumo.sim.traffic_view import LiveTraffic  # noqa: E402
+from adrrt_sumo.sumo_config import read_sumocfg  # noqa: E402
 from adrrt_sumo.sumo_home import sumo_home  # noqa: E402
 from analysis.machine import describe  # noqa: E402
 
@@ -36,6 +42,7 @@ def main() -> int:
     parser.add_argument("--end", type=float, default=1800.0)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--radius", type=float, default=80.0)
+    parser.add_argument("--lights", choices=("auto", "as-is"), default="auto")
     args = parser.parse_args()
     import libsumo as traci
 
@@ -43,8 +50,15 @@ def main() -> int:
     cfg = game / "A10KW.sumocfg"
     print(f"# {describe('eclipse-sumo', 'libsumo')}")
     print(f"# python analysis/snapshot_size.py {' '.join(sys.argv[1:])}")
+    extra = []
+    tmp = tempfile.TemporaryDirectory()
+    if args.lights == "auto":
+        user = read_sumocfg(cfg)
+        fixed = fixed_lights("auto", user.net_path, user.additional_files, Path(tmp.name), str(cfg))
+        if fixed is not None:
+            extra = ["--additional-files", ",".join(str(p) for p in (*user.additional_files, fixed))]
     traci.start(["sumo", "-c", str(cfg), "--no-step-log", "true", "--no-warnings", "true", "--seed", str(args.seed),
-                 "--end", f"{args.end:g}"])
+                 "--end", f"{args.end:g}", *extra])
     traffic = LiveTraffic(traci)
     watched: set[str] = set()
     sizes, counts, in_snapshot, build_s = [], [], [], []

@@ -47,10 +47,10 @@ def elsewhere(tmp_path_factory) -> Path:
 
 # the three configurations, each with a vehicle that departs early and a short run
 RUNS = {
-    "A10KW": ("game/A10KW.sumocfg", "veh2", "duration_s=40", "results/A10KW-ad-rrt-star-seed1"),
+    "A10KW": ("game/A10KW.sumocfg", "veh2", "duration_s=40", "results/A10KW-veh2-ad-rrt-star-seed1"),
     "fokr_bs_demo": ("game/fokr_bs_demo.sumocfg", "1695567604691660", "duration_s=54030",
-                     "results/fokr_bs_demo-ad-rrt-star-seed1"),
-    "cross": ("game/cross.sumocfg", "1_left.0", "duration_s=60", "results/cross-ad-rrt-star-seed1"),
+                     "results/fokr_bs_demo-1695567604691660-ad-rrt-star-seed1"),
+    "cross": ("game/cross.sumocfg", "1_left.0", "duration_s=60", "results/cross-1_left.0-ad-rrt-star-seed1"),
 }
 
 
@@ -74,11 +74,16 @@ def test_own_sumocfg_with_relative_paths_and_its_replay(user, elsewhere, name):
             if path.endswith(".xml") or path.endswith(".gz"):
                 p = Path(path)
                 assert (p if p.is_absolute() else folder / p).is_file(), (path, "in run.sumocfg")
+    before = {p: (p.stat().st_mtime_ns, p.stat().st_size) for p in folder.iterdir() if p.is_file()}
     rep = adrrt(elsewhere, "replay", str(folder.relative_to(elsewhere, walk_up=True))
                 if sys.version_info >= (3, 12) else os.path.relpath(folder, elsewhere), "--headless")
     assert rep.returncode == 0, rep.stdout + rep.stderr
     assert "Retrying" not in rep.stdout
     assert (folder / "replay" / "fcd.xml").stat().st_size > 0
+    # the run's own outputs are the run's: a replay writes into replay/ only (A10KW's additional file
+    # dumps tlsstate.xml and netstate.xml, which a replay used to rewrite in the run folder)
+    after = {p: (p.stat().st_mtime_ns, p.stat().st_size) for p in folder.iterdir() if p.is_file()}
+    assert after == before
 
 
 def test_shipped_scenario_by_name_from_any_folder(user):

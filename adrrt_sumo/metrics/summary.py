@@ -18,6 +18,7 @@ class RunSummary:
     scenario: str
     driver: str
     seed: int
+    ego_id: str = ""  # the driven vehicle's SUMO id (a taken-over vehicle of the demand, or our own "ego")
     # AD-RRT*'s parameters where they differ from the ``ours`` variant ("name=value, ..."; "" for ours)
     planner_params: str = ""
     outcome: str = "error"

@@ -39,7 +39,7 @@ def warm_up() -> None:
         return
     _WARM[0] = True
     if not _compiled_before():  # said on stderr whatever it is (a terminal, a log): the wait is long
-        print("adrrt: compiling the planner core (first run only, about half a minute)...", file=sys.stderr,
+        print("adrrt: compiling the planner core (first run only, a minute or so)...", file=sys.stderr,
               flush=True)
     space = shapely.Polygon([(0, 0), (10, 0), (10, 10), (0, 10)]).buffer(-0.1)
     checker = PolygonCollisionChecker((0, 0, 10, 10), [shapely.box(4, 4, 6, 6)], space=space)

@@ -93,6 +93,9 @@ def apply_overrides(raw: dict, overrides: dict[str, Any], name: str) -> None:
     the way; ``name`` says where ``raw`` came from in errors."""
     for key, value in overrides.items():
         parts = key.split(".")
+        if parts[0] not in TOP_KEYS:  # the user's typo, not the file's
+            raise ScenarioError(f"--set {key}={value}: unknown key {parts[0]!r} "
+                                f"(known: {', '.join(sorted(TOP_KEYS))})")
         table = raw
         for part in parts[:-1]:
             table = table.setdefault(part, {})

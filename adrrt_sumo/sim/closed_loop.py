@@ -51,7 +51,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
     seed = scenario.seed if seed is None else seed
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    summary = RunSummary(scenario=scenario.name, driver=driver_name, seed=seed,
+    summary = RunSummary(scenario=scenario.name, driver=driver_name, seed=seed, ego_id=ego_id,
                          route_length_m=prepared.route.reference_path.length_m,
                          turns_on_route=sum(1 for t in prepared.route.turns if t.kind != "straight"))
     driver = None

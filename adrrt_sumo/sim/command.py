@@ -130,7 +130,8 @@ def run_command(args: argparse.Namespace) -> int:
     fcd_radius = getattr(args, "fcd_radius", 0.0)
     if not (math.isfinite(fcd_radius) and fcd_radius >= 0):
         raise ScenarioError(f"--fcd-radius must be a finite number of metres >= 0, got {fcd_radius:g}")
-    out = Path(args.out) if args.out else Path("results") / safe_name(f"{scenario.name}-{planner}-seed{seed}")
+    out = Path(args.out) if args.out else Path("results") / safe_name(f"{scenario.name}{_trip_tag(args, scenario)}-"
+                                                                      f"{planner}-seed{seed}")
     if "--" in str(out.resolve()):  # SUMO echoes its options into an XML comment in every output
         raise ScenarioError(f"--out {out}: SUMO cannot write outputs under a path that contains '--'")
     # an earlier run's outputs in a folder the user named are kept unless --force; our default folder's
@@ -153,6 +154,17 @@ def run_command(args: argparse.Namespace) -> int:
     if summary.outcome == "interrupted":  # its outputs so far are written; the baseline is not run
         return 130
     return 0 if summary.outcome == "arrived" else 1  # a run with a collision has outcome "collision"
+
+
+def _trip_tag(args: argparse.Namespace, scenario) -> str:
+    """What tells one trip of a scenario from another in the default folder's name: the taken-over
+    vehicle (``-VEH``), or ``--from``/``--to`` of a ``--sumocfg`` run (``-FROM-TO``); "" for a scenario file's
+    own trip. Two ``--ego-id`` runs of one configuration no longer write into the same folder."""
+    if scenario.ego is not None and scenario.ego.vehicle_id:
+        return f"-{scenario.ego.vehicle_id}"
+    if getattr(args, "sumocfg", None) and getattr(args, "origin", None) and getattr(args, "destination", None):
+        return f"-{args.origin}-{args.destination}"
+    return ""
 
 
 def _run_fleet_command(args: argparse.Namespace, scenario, planner: str) -> int:

@@ -277,6 +277,7 @@ class FleetLoop:
                       max_lat_accel_mps2=spec.max_lat_accel_mps2, min_turn_radius_m=spec.min_turn_radius_m,
                       vehicle_id=vid)
         summary = RunSummary(scenario=self.sc.name, driver=self.driver, seed=self.seed * SEED_STRIDE + rank,
+                             ego_id=vid,
                              route_length_m=route.reference_path.length_m,
                              turns_on_route=sum(1 for tt in route.turns if tt.kind != "straight"))
         setup = DriverSetup(vid, ego, route, self.sc.planner, self.driver, summary.seed, self.sc.step_length_s,

@@ -21,6 +21,16 @@ __all__ = ["replay_run", "REPLAY_META"]
 REPLAY_META = "replay.json"
 
 
+def _additional_into(run_dir: Path, out_dir: Path) -> list[str]:
+    """The run's additional files with their outputs (detectors, a user's tlsstate or netstate dumps) sent
+    to ``out_dir``: the run's copies name the run folder's files by absolute path, and a replay rewrote them."""
+    from adrrt_sumo.sumo_config import read_sumocfg, redirect_additional_outputs
+
+    files = read_sumocfg(run_dir / "run.sumocfg").additional_files
+    loaded, moved = redirect_additional_outputs(tuple(files), out_dir)
+    return ["--additional-files", ",".join(str(p) for p in loaded)] if moved else []
+
+
 def replay_run(run_dir: Path, out_dir: Path, *, gui: bool = False) -> Path:
     """Replay ``run_dir`` with SUMO over TraCI (``gui``: sumo-gui, which starts playing and closes at the
     end); its FCD (the ego and the vehicles around it) goes to ``out_dir / "fcd.xml"``, returned.
@@ -45,7 +55,7 @@ def replay_run(run_dir: Path, out_dir: Path, *, gui: bool = False) -> Path:
 
     args = [str(sumo_binary("sumo-gui" if gui else "sumo")), "-c", str(run_dir / "run.sumocfg"),
             "--fcd-output", str(out_dir / "fcd.xml"), "--device.fcd.explicit", ego,
-            "--tripinfo-output", str(out_dir / "tripinfo.xml")]
+            "--tripinfo-output", str(out_dir / "tripinfo.xml"), *_additional_into(run_dir, out_dir)]
     if meta.get("fcd_radius_m"):
         args += ["--device.fcd.radius", f"{meta['fcd_radius_m']:g}"]
     if gui:
