@@ -24,10 +24,14 @@ REPLAY_META = "replay.json"
 def _additional_into(run_dir: Path, out_dir: Path) -> list[str]:
     """The run's additional files with their outputs (detectors, a user's tlsstate or netstate dumps) sent
     to ``out_dir``: the run's copies name the run folder's files by absolute path, and a replay rewrote them."""
-    from adrrt_sumo.sumo_config import read_sumocfg, redirect_additional_outputs
+    import xml.etree.ElementTree as ET
 
-    files = read_sumocfg(run_dir / "run.sumocfg").additional_files
-    loaded, moved = redirect_additional_outputs(tuple(files), out_dir)
+    from adrrt_sumo.sumo_config import redirect_additional_outputs
+
+    here = (run_dir / "run.sumocfg").resolve().parent
+    values = [el.get("value", "") for el in ET.parse(run_dir / "run.sumocfg").getroot().iter("additional-files")]
+    files = tuple(p if p.is_absolute() else here / p for v in values for p in map(Path, v.split(",")) if v)
+    loaded, moved = redirect_additional_outputs(files, out_dir)
     return ["--additional-files", ",".join(str(p) for p in loaded)] if moved else []
 
 
