@@ -33,7 +33,8 @@ __all__ = ["EgoOnPath", "Yield", "RightOfWay", "ConflictParams", "GeometricRight
 
 @dataclass(frozen=True)
 class EgoOnPath:
-    """The ego at arc length ``s_m`` of ``path`` (its centre), driving at ``speed_mps``."""
+    """The ego at arc length ``s_m`` of ``path`` (its centre), driving at ``speed_mps``; ``s_route_m``:
+    its centre's progress along its route's reference (None: unknown, no junction rule applies)."""
 
     vehicle_id: str
     path: LanePath
@@ -42,15 +43,20 @@ class EgoOnPath:
     length_m: float
     width_m: float
     comfort_decel_mps2: float
+    s_route_m: float | None = None
 
 
 @dataclass(frozen=True)
 class Yield:
     """``gap_m``: from the ego's front to the first point of its path it yields at (None: no conflict);
-    ``to``: the vehicles it yields to."""
+    ``to``: the vehicles it yields to; ``line_m``: from the ego's front to a junction's stop line (or
+    a point before it) that it must reach at no more than ``line_speed_mps`` (0: stop there; None: no
+    line)."""
 
     gap_m: float | None = None
     to: frozenset[str] = frozenset()
+    line_m: float | None = None
+    line_speed_mps: float = 0.0
 
 
 class RightOfWay(Protocol):

@@ -31,7 +31,8 @@ class LaneLines(Protocol):
 @dataclass(frozen=True)
 class VehicleState:
     """One other vehicle, at its centre, heading in radians CCW from east; ``lane_id`` empty when
-    unknown."""
+    unknown; ``lane_pos_m``: its front's position on that lane (SUMO's); ``accel_mps2``: its
+    acceleration in the last step (0 when unknown)."""
 
     id: str
     x_m: float
@@ -42,6 +43,7 @@ class VehicleState:
     speed_mps: float
     lane_id: str = ""
     lane_pos_m: float = 0.0
+    accel_mps2: float = 0.0
 
     def footprint(self, grow_length_m: float = 0.0, grow_width_m: float = 0.0) -> shapely.Polygon:
         return box(self.x_m, self.y_m, self.heading_rad, self.length_m + grow_length_m, self.width_m + grow_width_m)

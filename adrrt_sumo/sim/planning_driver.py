@@ -14,6 +14,8 @@ import logging
 import math
 
 from adrrt_sumo.decision.replan import ClockOrBlocked, ReplanTrigger
+from adrrt_sumo.decision.junction_links import junction_links
+from adrrt_sumo.decision.junction_rules import JunctionRightOfWay
 from adrrt_sumo.decision.right_of_way import EgoOnPath, GeometricRightOfWay, RightOfWay
 from adrrt_sumo.geometry import box
 from adrrt_sumo.maneuver.local_problem import LocalProblemParams
@@ -40,8 +42,8 @@ SEED_STRIDE = 100003  # a replan's planner seed: the driver's seed x this + the 
 
 class PlanningDriver(Driver):
     """A vehicle driven by our planner (``setup.driver``: rrt-star, ad-rrt-star, ad-rrt-star:paper).
-    ``right_of_way`` and ``trigger`` are the decision seams (default: the geometric rule, and the clock
-    or a blocked path)."""
+    ``right_of_way`` and ``trigger`` are the decision seams (default: SUMO's junction rules at the
+    route's unsignalised junctions around the geometric rule, and the clock or a blocked path)."""
 
     def __init__(self, session: SumoSession, lane_graph: LaneGraph, setup: DriverSetup, summary: RunSummary, *,
                  right_of_way: RightOfWay | None = None, trigger: ReplanTrigger | None = None,
@@ -49,7 +51,7 @@ class PlanningDriver(Driver):
         super().__init__(session, lane_graph, setup, summary, trip=trip, say=say)
         e, ps = setup.ego, setup.planner
         self._drivable = DrivableArea(lane_graph, self.route.edges, self.corridor.junction_entries_m)
-        self.right_of_way = right_of_way or GeometricRightOfWay(lane_graph)
+        self.right_of_way = right_of_way or self._junction_rules(lane_graph)
         self.trigger = trigger or ClockOrBlocked(ps.replan_hz, self.dt, e.width_m)
         warm_up()  # compile or load the planner core now, not inside the first plan
         ad = split_driver(setup.driver)[0] == "ad-rrt-star"
@@ -64,6 +66,13 @@ class PlanningDriver(Driver):
                                     samples_after_first=ps.samples_after_first)))
         self.tracker: PathTracker | None = None  # from the departure on
         self._last_plan_s = -math.inf
+
+    def _junction_rules(self, lane_graph: LaneGraph) -> JunctionRightOfWay:
+        """The geometric rule, with SUMO's right of way at the route's unsignalised junctions."""
+        c = self.corridor
+        exits = [ends[-1][0] if ends else s for s, ends in zip(c.junction_entries_m, c.junction_lanes)]
+        links = junction_links(lane_graph.net, self.route.turns, c.junction_entries_m, exits)
+        return JunctionRightOfWay(GeometricRightOfWay(lane_graph), links, self.setup.ego.max_speed_mps)
 
     def drivable(self) -> DrivableArea:
         return self._drivable
@@ -122,12 +131,15 @@ class PlanningDriver(Driver):
         leaders = self.speed.leaders(ego.path, ego.s_m, others)
         self._gap, self._ttc = gap_and_ttc(ego.s_m, ego.speed_mps, e.length_m, leaders)
         self.last_yield = self.right_of_way.decide(
-            EgoOnPath(self.vehicle_id, ego.path, ego.s_m, ego.speed_mps, e.length_m, e.width_m, e.comfort_decel_mps2),
+            EgoOnPath(self.vehicle_id, ego.path, ego.s_m, ego.speed_mps, e.length_m, e.width_m, e.comfort_decel_mps2,
+                      s_route),
             others, {ld.id for ld in leaders})
+        y = self.last_yield
         v_limit = min(e.max_speed_mps, self.corridor.speed_limit_at(s_route))
         stop_gap = self.speed.red_light_gap(self.corridor.stop_lines, obstacles, s_route, ego.speed_mps)
-        a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, self._gap, self.last_yield.gap_m,
-                             stop_gap, curvature_now_per_m=ego.curvature_per_m)
+        a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, self._gap, y.gap_m, stop_gap,
+                             curvature_now_per_m=ego.curvature_per_m,
+                             line=None if y.line_m is None else (y.line_m, y.line_speed_mps))
         ego.advance(a, self.dt, e.max_speed_mps)
         err = abs(ego.lateral_error_m)
         if rec.summary.max_tracking_error_m is None or err > rec.summary.max_tracking_error_m:

@@ -1,6 +1,6 @@
 """Live SUMO traffic as one ``StepSnapshot`` a step: for every watched vehicle (an ego, or each automated
 vehicle of a fleet) a context subscription gives the vehicles within its perception radius (front bumper
-and navigation angle converted to centre and math heading); the watched lights' states are read once."""
+and navigation angle converted to centre and math heading; SUMO's acceleration of the last step); the watched lights' states are read once."""
 
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ class LiveTraffic:
     def __init__(self, traci) -> None:
         tc = traci.constants
         self._vars = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_LENGTH, tc.VAR_WIDTH, tc.VAR_SPEED, tc.VAR_LANE_ID,
-                      tc.VAR_LANEPOSITION]
+                      tc.VAR_LANEPOSITION, tc.VAR_ACCELERATION]
         self._traci = traci
         self._watched: list[str] = []
         self._tls: dict[str, int] = {}  # light -> how many watched vehicles need it
@@ -45,7 +45,7 @@ class LiveTraffic:
         vehicles: dict[str, VehicleState] = {}
         seen_by, present = {}, set()
         ids = None
-        p, a, ln, w, v, lane, lpos = self._vars
+        p, a, ln, w, v, lane, lpos, acc = self._vars
         for ego in self._watched:
             data = self._traci.vehicle.getContextSubscriptionResults(ego) or {}
             if ego not in data:
@@ -58,7 +58,7 @@ class LiveTraffic:
                     continue
                 if vid not in vehicles:
                     cx, cy, h = sumo_to_centre(d[p][0], d[p][1], d[a], d[ln])
-                    vehicles[vid] = VehicleState(vid, cx, cy, h, d[ln], d[w], d[v], d[lane], d[lpos])
+                    vehicles[vid] = VehicleState(vid, cx, cy, h, d[ln], d[w], d[v], d[lane], d[lpos], d[acc])
                 seen.append(vid)
             seen_by[ego] = tuple(seen)
         get_state = self._traci.trafficlight.getRedYellowGreenState

@@ -66,7 +66,8 @@ class SpeedParams:
     ``stop_before_m`` short of the line. Curves: looked at over the braking distance plus
     ``curve_extra_m``; the deceleration that brings the speed down to each point's bound is applied
     as such (IDM alone lets the speed overshoot a lower desired speed), planned to start
-    ``brake_onset_s`` late (the jerk bound ramps the braking up).
+    ``brake_onset_s`` late (the jerk bound ramps the braking up). A junction line's lower speed is
+    braked for from when it needs ``line_onset_mps2`` (as SUMO's drivers slow for a minor link).
     """
 
     leader_behind_m: float = 2.0
@@ -77,6 +78,7 @@ class SpeedParams:
     stop_before_m: float = 1.0
     curve_extra_m: float = 15.0
     brake_onset_s: float = 0.4
+    line_onset_mps2: float = 2.0
 
 
 class LongitudinalController:
@@ -165,10 +167,12 @@ class LongitudinalController:
 
     def accel(self, path: LanePath, s_m: float, speed_mps: float, v_limit_mps: float, leaders: list[Leader],
               gap_m: float, conflict_m: float | None, stop_gap_m: float | None,
-              curvature_now_per_m: float = 0.0) -> float:
+              curvature_now_per_m: float = 0.0, line: tuple[float, float] | None = None) -> float:
         """The acceleration (m/s^2): IDM towards min(limit, curve cap) behind the nearest leader
-        (``gap_m`` to it), no more than IDM short of a conflict, and a constant deceleration that ends
-        ``stop_before_m`` before a red light's stop line."""
+        (``gap_m`` to it), no more than IDM short of a conflict, a constant deceleration that ends
+        ``stop_before_m`` before a red light's stop line, and one that brings the speed down to
+        ``line``'s (gap m, speed m/s; speed 0: a stop like a red light's; a lower speed from when it
+        needs more than ``line_onset_mps2``)."""
         v = speed_mps
         v_des = min(v_limit_mps, self.curve_cap(path, s_m, v))
         lead = min(leaders, key=lambda l: l.s_m) if leaders else None
@@ -181,9 +185,27 @@ class LongitudinalController:
             a = min(a, -self.comfort_decel_mps2)
         if conflict_m is not None:  # a vehicle predicted to cross or merge into the path: stop short of it
             a = min(a, self.idm.accel(v, v_des, conflict_m, 0.0))
+        if line is not None:
+            a = self._line_accel(a, v, *line)
         if stop_gap_m is not None:
             # a constant deceleration that ends at the stop line, or IDM's hardest braking when closer
             sb = self.p.stop_before_m
             need = -v ** 2 / (2 * max(stop_gap_m - sb, 0.1)) if stop_gap_m > sb + 0.5 else -self.idm.max_decel_mps2
             a = min(a, max(need, -self.idm.max_decel_mps2)) if v > 0.05 else min(a, 0.0)
         return a
+
+    def _line_accel(self, a: float, v: float, gap_m: float, speed_mps: float) -> float:
+        """``a`` capped so that the speed is down to ``speed_mps`` ``gap_m`` ahead (0: stopped
+        ``stop_before_m`` short of it) at a constant deceleration."""
+        sb = self.p.stop_before_m if speed_mps <= 0.0 else 0.0
+        if speed_mps <= 0.0 and v <= 0.05:
+            return min(a, 0.0)
+        if v <= speed_mps:
+            return a
+        room = gap_m - sb
+        if speed_mps > 0.0 and room <= 0.5:
+            return min(a, 0.0)  # at the point already, a little fast: no faster
+        need = (speed_mps ** 2 - v ** 2) / (2 * room) if room > 0.5 else -self.idm.max_decel_mps2
+        if speed_mps > 0.0 and need >= -self.p.line_onset_mps2:
+            return a  # slowing to a speed starts late; a stop starts at once, as at a red light
+        return min(a, max(need, -self.idm.max_decel_mps2))

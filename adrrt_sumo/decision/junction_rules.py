@@ -1,0 +1,219 @@
+"""Right of way as SUMO's junctions define it, over plain values: the ego's ``JunctionLink`` records
+(``decision.junction_links``) and the step's ``VehicleState`` values. Each rule is a function of its own:
+
+- ``yields_to_ego``: on a link with priority, a vehicle approaching on a link that must yield to the ego
+  is no conflict while it can still stop for its line, comfortably (SUMO's drivers brake at up to their
+  4.5 m/s^2 for it), or short of the conflict, harder, once it is seen braking (SUMO's drivers also
+  creep in behind a passing car); a vehicle that should be braking by now and is
+  not may not have seen the ego, and stays a conflict (as does one inside the junction);
+- ``ego_clears_first``: nor is one the ego clears the conflict with before it can get there (braking
+  for it would only hold the ego in its way);
+- ``ego_times``: when the ego, slowing towards its minor link as SUMO's drivers do, reaches and clears
+  a stretch past its line;
+- ``gap_is_free``: whether a priority foe leaves the ego its clearing time plus a post-encroachment
+  margin (or passes well before);
+- ``minor_command``: on a minor or stop link, what the ego does at its line: slow to the approach speed
+  near it, stop at it (a stop link: first of all), or go.
+
+``JunctionRightOfWay`` composes them around a base policy (the geometric rule), which still decides for
+every vehicle that is not a junction conflict settled here.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from adrrt_sumo.decision.junction_links import FoeLink, JunctionLink
+from adrrt_sumo.decision.right_of_way import EgoOnPath, RightOfWay, Yield
+from adrrt_sumo.obstacles.obstacle_set import VehicleState
+
+__all__ = ["JunctionParams", "yields_to_ego", "ego_clears_first", "foe_distance_m", "ego_times", "gap_is_free", "minor_command",
+           "JunctionRightOfWay"]
+
+
+@dataclass(frozen=True)
+class JunctionParams:
+    """Units: m, s, m/s, m/s^2.
+
+    Foes: a yielding vehicle stops for its line at up to ``foe_comfort_decel_mps2`` (SUMO's default
+    decel), at up to ``foe_brake_decel_mps2`` once it brakes harder than ``slowing_mps2``; below
+    ``stopped_mps`` it stands. A priority foe is taken to reach the conflict at its speed plus
+    ``foe_accel_mps2``. The ego on a minor link slows to ``approach_speed_mps`` by ``visibility_m``
+    before its line (SUMO's drivers: 3.1 m/s at 4.6 m), accelerating at ``ego_accel_mps2`` after it,
+    and enters only with ``pet_margin_s`` between it and each priority foe in the conflict area; on a
+    link with priority it holds on for a yielding foe it clears ``clear_margin_s`` before it arrives; it
+    stops at its line unless that needs more than ``ego_stop_decel_mps2``. Links are looked at from
+    ``lookahead_m`` before their line."""
+
+    foe_comfort_decel_mps2: float = 4.5
+    foe_brake_decel_mps2: float = 7.0
+    slowing_mps2: float = 0.5
+    stopped_mps: float = 0.3
+    foe_accel_mps2: float = 1.0
+    approach_speed_mps: float = 3.0
+    visibility_m: float = 4.5
+    ego_accel_mps2: float = 2.0
+    pet_margin_s: float = 1.5
+    clear_margin_s: float = 0.0
+    ego_stop_decel_mps2: float = 4.0
+    lookahead_m: float = 150.0
+    time_step_s: float = 0.1
+
+
+def yields_to_ego(v: VehicleState, link: JunctionLink, p: JunctionParams = JunctionParams()) -> bool:
+    """Whether ``v`` is on a link that must yield to ``link`` (approaching it, or inside the junction
+    short of the conflict) and will: it stands, or can still stop short of its line (once braking, or
+    inside the junction: short of the conflict) at the deceleration the module docstring says."""
+    for f in link.yielding:
+        to_conflict = foe_distance_m(v, f)
+        if to_conflict is None:
+            continue
+        if v.speed_mps < p.stopped_mps:
+            return True
+        braking = v.accel_mps2 <= -p.slowing_mps2
+        # braking, it is taken to stop short of the conflict; not yet, short of its line
+        room = to_conflict - f.foe_in_m if v.lane_id == f.approach_lane and not braking else to_conflict
+        need = v.speed_mps ** 2 / (2.0 * max(room, 0.1))
+        return room > 0.0 and need <= (p.foe_brake_decel_mps2 if braking else p.foe_comfort_decel_mps2)
+    return False
+
+
+def ego_clears_first(to_line_m: float, ego: EgoOnPath, v: VehicleState, link: JunctionLink,
+                     p: JunctionParams = JunctionParams()) -> bool:
+    """Whether the ego, ``to_line_m`` before ``link``'s line (negative: past it) at its speed, leaves the
+    conflict with ``v`` (on a link that must yield to it) ``clear_margin_s`` before ``v`` gets there at
+    its speed (the conflict is already widened by two half cars): braking for it then would only hold
+    the ego in its way."""
+    for f in link.yielding:
+        d = foe_distance_m(v, f)
+        if d is None:
+            continue
+        ego_out_s = (to_line_m + f.ego_out_m + ego.length_m) / max(ego.speed_mps, 1.0)
+        return d > 0.0 and d / max(v.speed_mps, 1e-3) >= ego_out_s + p.clear_margin_s
+    return False
+
+
+def foe_distance_m(v: VehicleState, foe: FoeLink) -> float | None:
+    """How far ``v``'s front is from where ``foe``'s path enters the conflict (negative: inside it); None
+    when ``v`` is not on that link or its rear has left the conflict."""
+    if v.lane_id == foe.approach_lane:
+        return foe.approach_m - v.lane_pos_m + foe.foe_in_m
+    for lane, offset in foe.via:
+        if v.lane_id == lane:
+            along = offset + v.lane_pos_m
+            return None if along - v.length_m > foe.foe_out_m else foe.foe_in_m - along
+    return None
+
+
+def ego_times(to_line_m: float, speed_mps: float, v_max_mps: float, distances_m: Sequence[float],
+              p: JunctionParams = JunctionParams(), horizon_s: float = 30.0) -> list[float]:
+    """When the ego's front, ``to_line_m`` before its line at ``speed_mps``, covers each of
+    ``distances_m`` (from its front now), slowing to ``approach_speed_mps`` by ``visibility_m`` before
+    the line and accelerating after it (inf: not within ``horizon_s``)."""
+    dt, b = p.time_step_s, p.ego_stop_decel_mps2 / 2.0
+    slow_until = to_line_m - p.visibility_m
+    n = int(horizon_s / dt)
+    x, v, xs = 0.0, speed_mps, np.empty(n + 1)
+    xs[0] = 0.0
+    for i in range(1, n + 1):
+        cap = math.sqrt(p.approach_speed_mps ** 2 + 2 * b * (slow_until - x)) if x < slow_until else math.inf
+        v_next = min(v + p.ego_accel_mps2 * dt, v_max_mps, max(cap, p.approach_speed_mps))
+        x += 0.5 * (v + v_next) * dt
+        v = v_next
+        xs[i] = x
+    return [float(np.argmax(xs >= d) * dt) if xs[-1] >= d else math.inf for d in distances_m]
+
+
+def foe_arrival_s(distance_m: float, speed_mps: float, accel_mps2: float) -> float:
+    """Earliest time a foe ``distance_m`` away at ``speed_mps`` gets there, accelerating at ``accel_mps2``."""
+    if distance_m <= 0.0:
+        return 0.0
+    v = max(speed_mps, 0.0)
+    return (-v + math.sqrt(v * v + 2 * accel_mps2 * distance_m)) / accel_mps2
+
+
+def gap_is_free(foe_m: float, foe: VehicleState, conflict_m: float, ego_in_s: float, ego_out_s: float,
+                p: JunctionParams = JunctionParams()) -> bool:
+    """Whether a priority foe ``foe_m`` from its conflict entry (``conflict_m`` long on its path) leaves
+    the ego, in the conflict from ``ego_in_s`` to ``ego_out_s``, ``pet_margin_s`` either way: it arrives
+    after the ego has left, or (at its speed, not slowing) has left before the ego arrives."""
+    if foe_arrival_s(foe_m, foe.speed_mps, p.foe_accel_mps2) >= ego_out_s + p.pet_margin_s:
+        return True
+    if foe.speed_mps < p.approach_speed_mps or foe.accel_mps2 <= -p.slowing_mps2:
+        return False
+    return (foe_m + conflict_m + foe.length_m) / foe.speed_mps + p.pet_margin_s <= ego_in_s
+
+
+@dataclass(frozen=True)
+class LineCommand:
+    """Be at most ``speed_mps`` (0: stop) ``gap_m`` ahead of the ego's front."""
+
+    gap_m: float
+    speed_mps: float
+
+
+def minor_command(link: JunctionLink, to_line_m: float, ego: EgoOnPath, v_max_mps: float,
+                  vehicles: Sequence[VehicleState], stopped: bool,
+                  p: JunctionParams = JunctionParams()) -> tuple[LineCommand | None, frozenset[str]]:
+    """What the ego does at a minor or stop ``link`` ``to_line_m`` ahead of its front (``stopped``: it
+    has stood at this line), and the priority foes it waits for. Past its line, or too close to stop
+    comfortably, it goes (None)."""
+    v = ego.speed_mps
+    if to_line_m < -0.5 or (v * v / (2.0 * max(to_line_m, 0.1)) > p.ego_stop_decel_mps2 and v > p.approach_speed_mps):
+        return None, frozenset()
+    at_line = LineCommand(max(to_line_m, 0.0), 0.0)
+    if link.state == "s" and not stopped:
+        return at_line, frozenset()
+    waits = set()
+    for foe in link.foes:
+        runs = [(veh, d) for veh in vehicles if (d := foe_distance_m(veh, foe)) is not None]
+        if not runs:
+            continue
+        t_in, t_out = ego_times(to_line_m, v, v_max_mps, (to_line_m + foe.ego_in_m,
+                                                           to_line_m + foe.ego_out_m + ego.length_m), p)
+        waits.update(veh.id for veh, d in runs if not gap_is_free(d, veh, foe.foe_out_m - foe.foe_in_m, t_in, t_out, p))
+    if waits:
+        return at_line, frozenset(waits)
+    if to_line_m > p.visibility_m:
+        return LineCommand(to_line_m - p.visibility_m, p.approach_speed_mps), frozenset()
+    return None, frozenset()
+
+
+@dataclass
+class JunctionRightOfWay:
+    """``base`` (the geometric rule) among the vehicles that are no junction conflict, with the ego's line
+    at a minor link ahead; ``links``: the route's ``JunctionLink`` records; ``v_max_mps``: the ego's top
+    speed. Remembers at which stop lines the ego has stood."""
+
+    base: RightOfWay
+    links: tuple[JunctionLink, ...]
+    v_max_mps: float = 13.89
+    params: JunctionParams = JunctionParams()
+    _stood: set[str] = field(default_factory=set)
+
+    def decide(self, ego: EgoOnPath, vehicles: Sequence[VehicleState], leader_ids: set[str]) -> Yield:
+        if ego.s_route_m is None:
+            return self.base.decide(ego, vehicles, leader_ids)
+        front = ego.s_route_m + ego.length_m / 2
+        rear = ego.s_route_m - ego.length_m / 2
+        near = [k for k in self.links if k.entry_m - front <= self.params.lookahead_m and rear <= k.exit_m]
+        if not near:
+            return self.base.decide(ego, vehicles, leader_ids)
+        exempt = {v.id for v in vehicles for k in near if yields_to_ego(v, k, self.params) or
+                  ego_clears_first(k.entry_m - front, ego, v, k, self.params)}
+        y = self.base.decide(ego, [v for v in vehicles if v.id not in exempt], leader_ids)
+        minor = next((k for k in near if k.minor and front <= k.entry_m + 0.5), None)
+        if minor is None:
+            return y
+        to_line = minor.entry_m - front
+        if ego.speed_mps < 0.1 and to_line < 3.0:
+            self._stood.add(minor.junction)
+        command, waits = minor_command(minor, to_line, ego, self.v_max_mps, vehicles,
+                                       minor.junction in self._stood, self.params)
+        if command is None:
+            return y
+        return replace(y, to=y.to | waits, line_m=command.gap_m, line_speed_mps=command.speed_mps)

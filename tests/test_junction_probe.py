@@ -1,0 +1,109 @@
+"""Right of way at a plain priority junction in real SUMO (the probe of issue 24): the major road W-E,
+the minor road S-N, one lane each way at 13.9 m/s, and one scripted SUMO car that reaches the junction
+within about +-1-3 s of the ego. Each run is its own process (libsumo), about 40 s simulated."""
+
+from __future__ import annotations
+
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from helpers import adrrt
+
+from adrrt_sumo.sumo_home import run_sumo_tool
+
+NODES = """<nodes>
+  <node id="C" x="0" y="0" type="priority"/>
+  <node id="W" x="-200" y="0" type="priority"/> <node id="E" x="200" y="0" type="priority"/>
+  <node id="S" x="0" y="-200" type="priority"/> <node id="N" x="0" y="200" type="priority"/>
+</nodes>"""
+EDGES = "<edges>" + "".join(
+    f'<edge id="{a}_{b}" from="{a}" to="{b}" priority="{p}" numLanes="1" speed="13.9"/>'
+    for a, b, p in [("W", "C", 3), ("C", "E", 3), ("E", "C", 3), ("C", "W", 3),
+                    ("S", "C", 1), ("C", "N", 1), ("N", "C", 1), ("C", "S", 1)]) + "</edges>"
+ROUTES = {"major": ("W_C", "C_E"), "minor": ("S_C", "C_N")}
+
+
+def probe(tmp_path: Path, ego_road: str, foe_depart_s: float) -> tuple[dict, pd.DataFrame, dict[str, list]]:
+    """Run the ego along ``ego_road`` with SUMO's car on the other road departing at ``foe_depart_s``:
+    (summary, the ego's trajectory, the foe's (time, speed, lane) from SUMO's FCD)."""
+    (tmp_path / "x.nod.xml").write_text(NODES)
+    (tmp_path / "x.edg.xml").write_text(EDGES)
+    run_sumo_tool("netconvert", "--node-files", str(tmp_path / "x.nod.xml"), "--edge-files",
+                  str(tmp_path / "x.edg.xml"), "--no-turnarounds", "-o", str(tmp_path / "cross.net.xml"))
+    foe = "minor" if ego_road == "major" else "major"
+    (origin, dest), (f_from, f_to) = ROUTES[ego_road], ROUTES[foe]
+    scenario = tmp_path / "probe.toml"
+    scenario.write_text(f"""name = "probe-{ego_road}"
+net = "cross.net.xml"
+duration_s = 60.0
+seed = 1
+[ego]
+from = "{origin}"
+to = "{dest}"
+depart_s = {6.0 if ego_road == "major" else 7.0}
+depart_speed_mps = 13.89
+[[vehicles]]
+id = "{foe}"
+route = ["{f_from}", "{f_to}"]
+depart_s = {foe_depart_s}
+depart_lane = 0
+depart_pos_m = 0.0
+""")
+    out = tmp_path / "out"
+    res = adrrt("run", str(scenario), "--out", str(out), "--fcd-radius", "150", "--seed", "1")
+    assert res.returncode == 0, res.stdout + res.stderr
+    foe_rows = [(float(ts.get("time")), float(v.get("speed")), v.get("lane"))
+                for ts in ET.parse(out / "fcd.xml").getroot().iter("timestep")
+                for v in ts.iter("vehicle") if v.get("id") == foe]
+    return json.loads((out / "summary.json").read_text()), pd.read_csv(out / "trajectory.csv"), foe_rows
+
+
+@pytest.mark.parametrize("minor_depart_s", [0.85, 1.85, 2.85])
+def test_on_the_major_road_the_ego_keeps_its_speed_past_a_minor_car_that_yields(tmp_path, minor_depart_s):
+    summary, traj, minor = probe(tmp_path, "major", minor_depart_s)
+    assert summary["collisions"] == 0
+    inside = traj[traj["edge"].astype(str).str.startswith(":")]
+    assert len(inside) > 0 and inside["speed_mps"].min() > 13.0  # never slows, let alone stops, inside
+    assert traj["speed_mps"].min() > 13.0 and summary["max_decel_mps2"] < 1.0
+    assert summary["travel_time_s"] < 29.5  # free flow: 28.5 s (SUMO's driver: 28.5 s)
+    assert min(v for _, v, _ in minor) < 7.0  # SUMO's minor car did yield to the ego
+
+
+@pytest.mark.parametrize("major_depart_s", [1.40, 2.40, 3.40, 4.40])
+def test_on_the_minor_road_the_ego_slows_at_its_link_and_waits_for_the_major_car(tmp_path, major_depart_s):
+    summary, traj, major = probe(tmp_path, "minor", major_depart_s)
+    assert summary["collisions"] == 0 and summary["arrived"]
+    pet = summary["ssm_min_pet_s"]
+    assert pet is None or pet >= 1.5
+    before = traj[traj["edge"] == "S_C"]
+    assert before["speed_mps"].min() < 5.0  # slows at its minor link as SUMO's driver does (3.1 m/s)
+    assert summary["max_decel_mps2"] <= 3.0  # no hard braking of the ego ...
+    first = next(i for i, (_, v, _) in enumerate(major) if v >= 13.0)
+    assert min(v for _, v, _ in major[first:]) > 13.0  # ... nor of the major car, once at its speed
+
+
+def test_the_junction_records_read_sumo_s_request_matrix(tmp_path):
+    """netconvert's priority junction: the major straight link yields to nothing and the minor road's
+    lanes yield to it; the minor straight link yields to both major approaches."""
+    import sumolib
+    from types import SimpleNamespace
+
+    from adrrt_sumo.decision.junction_links import junction_links
+
+    (tmp_path / "x.nod.xml").write_text(NODES)
+    (tmp_path / "x.edg.xml").write_text(EDGES)
+    run_sumo_tool("netconvert", "--node-files", str(tmp_path / "x.nod.xml"), "--edge-files",
+                  str(tmp_path / "x.edg.xml"), "--no-turnarounds", "-o", str(tmp_path / "cross.net.xml"))
+    net = sumolib.net.readNet(str(tmp_path / "cross.net.xml"), withInternal=True)
+    turn = lambda a, b: SimpleNamespace(tls="", junction="C", from_lane=f"{a}_0", to_lane=f"{b}_0",  # noqa: E731
+                                        via=tuple(c.getViaLaneID() for c in net.getLane(f"{a}_0").getOutgoing()
+                                                  if c.getToLane().getID() == f"{b}_0"))
+    (major,) = junction_links(net, [turn("W_C", "C_E")], [192.8], [207.2])
+    assert major.state == "M" and major.foes == ()
+    assert {f.approach_lane for f in major.yielding} == {"S_C_0", "N_C_0", "E_C_0"}  # E_C_0: its left turn
+    (minor,) = junction_links(net, [turn("S_C", "C_N")], [192.8], [207.2])
+    assert minor.state == "m" and {f.approach_lane for f in minor.foes} == {"W_C_0", "E_C_0"}
+    assert all(0.0 <= f.ego_in_m < f.ego_out_m <= 14.4 + 1e-6 for f in minor.foes)
