@@ -67,6 +67,13 @@ def test_a_minor_car_that_goes_on_behind_the_ego_is_no_conflict_when_the_ego_cle
     assert not ego_clears_first(-2.0, on_major(5.0), late, ON_MAJOR)
 
 
+def test_a_minor_car_pulling_out_from_its_line_is_a_conflict():
+    pulling_out = minor_car(0.5, 1.0, accel_mps2=2.0)
+    assert not yields_to_ego(pulling_out, ON_MAJOR)
+    on_major = EgoOnPath("ego", None, 0.0, 13.9, 4.5, 1.8, 3.0)
+    assert not ego_clears_first(20.0, on_major, pulling_out, ON_MAJOR)  # it gets there in 2 s, the ego later
+
+
 def test_a_car_on_a_lane_that_need_not_yield_is_not_exempt():
     assert not yields_to_ego(major_car(30.0, 13.9), ON_MAJOR)
 

@@ -4,8 +4,8 @@
 - ``yields_to_ego``: on a link with priority, a vehicle approaching on a link that must yield to the ego
   is no conflict while it can still stop for its line, comfortably (SUMO's drivers brake at up to their
   4.5 m/s^2 for it), or short of the conflict, harder, once it is seen braking (SUMO's drivers also
-  creep in behind a passing car); a vehicle that should be braking by now and is
-  not may not have seen the ego, and stays a conflict (as does one inside the junction);
+  creep in behind a passing car); one speeding up, or that should be braking by now and is not, may
+  not have seen the ego (or has decided to go) and stays a conflict, as does one inside the conflict;
 - ``ego_clears_first``: nor is one the ego clears the conflict with before it can get there (braking
   for it would only hold the ego in its way);
 - ``ego_times``: when the ego, slowing towards its minor link as SUMO's drivers do, reaches and clears
@@ -72,6 +72,8 @@ def yields_to_ego(v: VehicleState, link: JunctionLink, p: JunctionParams = Junct
         to_conflict = foe_distance_m(v, f)
         if to_conflict is None:
             continue
+        if v.accel_mps2 >= p.slowing_mps2:
+            return False  # pulling out or speeding up: not yielding
         if v.speed_mps < p.stopped_mps:
             return True
         braking = v.accel_mps2 <= -p.slowing_mps2
@@ -86,14 +88,16 @@ def ego_clears_first(to_line_m: float, ego: EgoOnPath, v: VehicleState, link: Ju
                      p: JunctionParams = JunctionParams()) -> bool:
     """Whether the ego, ``to_line_m`` before ``link``'s line (negative: past it) at its speed, leaves the
     conflict with ``v`` (on a link that must yield to it) ``clear_margin_s`` before ``v`` gets there at
-    its speed (the conflict is already widened by two half cars): braking for it then would only hold
+    its speed and acceleration (the conflict is already widened by two half cars): braking for it then would only hold
     the ego in its way."""
     for f in link.yielding:
         d = foe_distance_m(v, f)
         if d is None:
             continue
         ego_out_s = (to_line_m + f.ego_out_m + ego.length_m) / max(ego.speed_mps, 1.0)
-        return d > 0.0 and d / max(v.speed_mps, 1e-3) >= ego_out_s + p.clear_margin_s
+        accel = max(v.accel_mps2, 0.0)
+        arrives_s = foe_arrival_s(d, v.speed_mps, accel) if accel > 1e-3 else d / max(v.speed_mps, 1e-3)
+        return d > 0.0 and arrives_s >= ego_out_s + p.clear_margin_s
     return False
 
 
