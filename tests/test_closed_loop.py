@@ -256,31 +256,31 @@ def test_driven_limits_are_measured_on_the_written_poses_for_both_drivers(tmp_pa
 
 @pytest.mark.parametrize("driver", ["ad-rrt-star", "sumo"])
 def test_a_light_that_holds_red_for_1000_s_is_said_up_front_and_named_at_the_end(tmp_path, driver):
-    """bs3d's one light (from the SUMO wheel's game) holds each phase for 1,000 s: the run says so when it
-    starts, and stops as blocked by no route progress, naming the light, not by the speed it reports."""
+    """bs3d's one light (from the SUMO wheel's game) holds each phase for 1,000 s. With ``--lights as-is``
+    the run says so when it starts, and waiting at that red is not taken for being stuck: it ends at its
+    duration, naming the light in its reason (before, it ended "blocked" by the 60 s no-progress limit)."""
     scenario = tmp_path / "light.toml"
     scenario.write_text(textwrap.dedent("""
         name = "bs3d-long-light"
         net = "bs3d"
-        duration_s = 300.0
+        duration_s = 90.0
         [ego]
         from = "166445405"
         to = "23204862"
         depart_s = 1.0
         [traffic]
         density_veh_per_h_per_km = 0.0
-        end_s = 300.0
+        end_s = 90.0
     """))
-    res = adrrt("run", str(scenario), "--planner", driver, "--out", str(tmp_path / "out"))
+    res = adrrt("run", str(scenario), "--planner", driver, "--lights", "as-is", "--out", str(tmp_path / "out"))
     assert res.returncode == 1, res.stderr
     assert re.search(r"adrrt: warning: traffic light cluster_104171179_28142770_28298581_28298587 on the route "
                      r"holds phases? 2 \(\w+\) for 1000 s", res.stderr), res.stderr
     assert res.stderr.count("cluster_104171179_28142770_28298581_28298587 on the route") == 1  # once per light
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    assert summary["outcome"] == "blocked"
-    assert "no progress along the route for 60 s" in summary["reason"]
-    assert "before traffic light cluster_104171179_28142770_28298581_28298587, red, for the last 60 s" in \
-        summary["reason"]
+    assert summary["outcome"] == "timeout", summary["reason"]
+    assert re.search(r"waiting \d+ m before traffic light cluster_104171179_28142770_28298581_28298587, red",
+                     summary["reason"]), summary["reason"]
 
 
 def fcd_centre_poses(fcd: Path, vehicle: str, length_m: float):
