@@ -119,8 +119,10 @@ def test_ctrl_c_leaves_an_interrupted_summary(user):
     """SIGINT once the run's SUMO has started (its run.sumocfg exists): exit code 130, summary.json
     with outcome ``interrupted`` saying how far it got, and trajectory.csv."""
     out = user / "interrupted"
+    # a test runner's worker may ignore SIGINT, and a child inherits that: the run gets Ctrl-C as a user's would
     proc = subprocess.Popen([sys.executable, "-m", "adrrt_sumo.cli", "run", "arterial_overtake", "--out",
-                             str(out)], cwd=user, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             str(out)], cwd=user, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         deadline = time.monotonic() + 300
         while not (out / "run.sumocfg").is_file() and proc.poll() is None and time.monotonic() < deadline:
