@@ -109,8 +109,9 @@ def test_the_a10kw_bridge_is_crossed_without_yielding_to_the_motorway_beneath(tm
     rows = [line.split(",") for line in (out / "trajectory.csv").read_text().splitlines()]
     col = {name: i for i, name in enumerate(rows[0])}
     bridge = [(float(r[col["route_s_m"]]), float(r[col["speed_mps"]])) for r in rows[1:] if r[col["edge"]] == "256366925"]
-    # over the motorway: the bridge but for its last 25 m, where the ego may slow for the junction at its end
-    # (32500292: a minor link, which the junction rule slows or stops for, as SUMO's drivers do)
+    # over the motorway: the bridge but for its last 25 m. Since 1204b47 the ego slows to a stop for ~1 s at
+    # the bridge's end (junction 32500292, its link major) with no leader, no yield and no red: not yet
+    # explained, and not what this test is about (the session note says so)
     over = [v for s, v in bridge if s < bridge[-1][0] - 25.0]
     assert over and min(over) > 5.0, min(over)
     assert any(r[col["edge"]] == "240042192#0" for r in rows[1:])  # over it, on the road after it
