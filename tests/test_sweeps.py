@@ -28,6 +28,8 @@ SHORT = textwrap.dedent("""
     depart_s = 1.0
     [traffic]
     end_s = 120.0
+    [planner]
+    time_budget_s = 10.0  # capped by samples only: the executors' rows are compared, on a loaded box
 """)
 BROKEN = textwrap.dedent("""
     name = "broken"
@@ -296,6 +298,9 @@ def test_penetration_sweep_over_shares_local_pool_and_dask_and_its_report(tmp_pa
         timeout_s = 600.0
         [overrides]
         "traffic.end_s" = 40.0
+        # plans capped by samples only: a plan that meets its 50 ms ceiling on a loaded machine (the suite runs
+        # on both cores) changes the run, and the two executors' rows must be equal
+        "planner.time_budget_s" = 10.0
     """))
     local = adrrt("sweep", str(sweep), "--out", str(tmp_path / "local"), "--workers", "2")
     assert local.returncode == 0, local.stderr
