@@ -32,6 +32,7 @@ import shapely
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from adrrt_sumo.obstacles.synthetic import lane_change_problem  # noqa: E402
 from adrrt_sumo.planner.api import make_planner, plan  # noqa: E402
 from adrrt_sumo.planner.collision import PolygonCollisionChecker  # noqa: E402
 from adrrt_sumo.planning_problem import PlanningProblem, load_problem, problem_from_dict, problem_to_dict  # noqa: E402
@@ -45,15 +46,6 @@ NO_CLOCK = 1e9  # s: never reached, the sample caps end every run
 TIMING = {"elapsed_s", "time_to_first_s"}
 
 
-def lane_change_problem(seed: int, radius_m: float = 5.0) -> PlanningProblem:
-    """A two-lane road with a stopped car in the start lane (as tests/test_kinematic_planning.py)."""
-    rng = np.random.default_rng(seed)
-    car_x = rng.uniform(25.0, 35.0)
-    car = [(car_x, -1.0), (car_x + 4.5, -1.0), (car_x + 4.5, 1.0), (car_x, 1.0)]
-    road = [(-5.0, -1.75), (75.0, -1.75), (75.0, 5.25), (-5.0, 5.25)]
-    return PlanningProblem.create((-5.0, -1.75, 75.0, 5.25), (0.0, 0.0), (65.0, 3.5), [car], robot_radius_m=1.2,
-                                  guide=[(0.0, 0.0), (20.0, 0.0), (40.0, 3.5), (65.0, 3.5)], drivable=road,
-                                  min_turn_radius_m=radius_m, start_heading_rad=0.0, goal_heading_rad=0.0)
 
 
 def turn_problem() -> PlanningProblem:

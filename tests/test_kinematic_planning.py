@@ -17,6 +17,7 @@ from adrrt_sumo.errors import InvalidProblem
 from adrrt_sumo.planner.api import PLANNERS, make_planner
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.kernels import dubins as kd
+from adrrt_sumo.obstacles.synthetic import lane_change_problem
 from adrrt_sumo.planning_problem import PlanningProblem, problem_from_dict, problem_to_dict, save_problem
 from adrrt_sumo.planner.result import PlanStatus, Termination
 
@@ -53,15 +54,6 @@ def test_a_straight_line_is_not_read_as_a_loop():
     assert kd.shortest(3.0, 4.0, 1.2, 3.0, 4.0, 1.2, 5.0)[0] == 0.0  # the same pose: no curve, not a circle
 
 
-def lane_change_problem(seed: int, radius_m: float = 5.0) -> PlanningProblem:
-    """A two-lane road (3.5 m lanes) with a stopped car in the start lane: move over, keep going."""
-    rng = np.random.default_rng(seed)
-    car_x = rng.uniform(25.0, 35.0)
-    car = [(car_x, -1.0), (car_x + 4.5, -1.0), (car_x + 4.5, 1.0), (car_x, 1.0)]
-    road = [(-5.0, -1.75), (75.0, -1.75), (75.0, 5.25), (-5.0, 5.25)]
-    return PlanningProblem.create((-5.0, -1.75, 75.0, 5.25), (0.0, 0.0), (65.0, 3.5), [car], robot_radius_m=1.2,
-                                  guide=[(0.0, 0.0), (20.0, 0.0), (40.0, 3.5), (65.0, 3.5)], drivable=road,
-                                  min_turn_radius_m=radius_m, start_heading_rad=0.0, goal_heading_rad=0.0)
 
 
 def turn_problem(seed: int) -> PlanningProblem:

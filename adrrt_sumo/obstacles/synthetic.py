@@ -18,7 +18,7 @@ from adrrt_sumo.obstacles.drivable import DrivableArea
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet, VehicleState
 from adrrt_sumo.planning_problem import PlanningProblem
 
-__all__ = ["corridor_world", "PAPER_SCENARIOS", "paper_scenario", "ScriptedTraffic"]
+__all__ = ["corridor_world", "lane_change_problem", "PAPER_SCENARIOS", "paper_scenario", "ScriptedTraffic"]
 
 
 def _place_boxes(rng, n, centres_fn, size_l, size_w, start, goal, clearance_m, rotate):
@@ -112,3 +112,16 @@ class ScriptedTraffic:
         moved = tuple(replace(v, x_m=v.x_m + v.speed_mps * dt * math.cos(v.heading_rad),
                               y_m=v.y_m + v.speed_mps * dt * math.sin(v.heading_rad)) for v in self._vehicles)
         return ObstacleSet(time_s, moved, self._drivable, self._signals)
+
+
+def lane_change_problem(seed: int, radius_m: float = 5.0) -> PlanningProblem:
+    """A two-lane road (3.5 m lanes) with a stopped car in the start lane, drawn by ``seed``, for paths
+    of turning radius ``radius_m`` or wider: move over, keep going (the kinematic tests and the planner
+    regression use it)."""
+    rng = np.random.default_rng(seed)
+    car_x = rng.uniform(25.0, 35.0)
+    car = [(car_x, -1.0), (car_x + 4.5, -1.0), (car_x + 4.5, 1.0), (car_x, 1.0)]
+    road = [(-5.0, -1.75), (75.0, -1.75), (75.0, 5.25), (-5.0, 5.25)]
+    return PlanningProblem.create((-5.0, -1.75, 75.0, 5.25), (0.0, 0.0), (65.0, 3.5), [car], robot_radius_m=1.2,
+                                  guide=[(0.0, 0.0), (20.0, 0.0), (40.0, 3.5), (65.0, 3.5)], drivable=road,
+                                  min_turn_radius_m=radius_m, start_heading_rad=0.0, goal_heading_rad=0.0)
