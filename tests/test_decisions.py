@@ -8,7 +8,7 @@ import pickle
 import numpy as np
 import pytest
 
-from adrrt_sumo.decision.replan import ClockOrBlocked, ReplanReason
+from adrrt_sumo.decision.replan import ClockOrBlocked, OnChange, ReplanReason
 from adrrt_sumo.decision.right_of_way import EgoOnPath, FleetRightOfWay, GeometricRightOfWay, Yield, YieldLedger
 from adrrt_sumo.lane_path import LanePath
 from adrrt_sumo.trajectory.replanner import PlanRejection
@@ -121,6 +121,29 @@ def test_a_moving_car_on_the_path_just_ahead_blocks_it_a_stopped_or_distant_one_
     assert TRIGGER.due(0.95, 0.8, EAST, s0, (0.0, 0.0), [car("s", 10.0, 0.0, math.pi, 0.0)]) is None
     assert TRIGGER.due(0.95, 0.8, EAST, s0, (0.0, 0.0), [car("f", 10.0, 8.0, math.pi, 5.0)]) is None  # beside
     assert TRIGGER.due(0.95, 0.8, EAST, s0, (-40.0, 0.0), [car("d", 10.0, 0.0, math.pi, 5.0)]) is None  # 50 m off
+
+
+def test_on_change_replans_for_a_vehicle_newly_in_the_way_once_not_while_it_stays():
+    trig = OnChange(lookahead_m=35.0, step_s=0.1, width_m=1.8)
+    s0, ego = 50.0, (0.0, 0.0)
+    assert trig.due(0.1, 0.0, EAST, s0, ego, [], 10.0) is None  # nothing changed
+    crossing = car("x", 12.0, -6.0, math.pi / 2, 8.0)  # beside the path now, on it within a second
+    assert trig.due(0.2, 0.0, EAST, s0, ego, [crossing], 10.0) is ReplanReason.NEW_CONFLICT
+    assert trig.due(0.3, 0.2, EAST, s0 + 1.0, ego, [crossing], 10.0) is None  # still there: planned for
+    parked = car("p", 0.0, -6.0, math.pi / 2, 0.0)  # stands beside the path: never in the way
+    assert trig.due(0.4, 0.2, EAST, s0 + 2.0, ego, [crossing, parked], 10.0) is None
+    assert trig.due(0.45, 0.4, EAST, s0 + 2.0, ego, [car("y", 8.0, 0.0, 0.0, 0.0)], 10.0) is None  # same step
+
+
+def test_on_change_replans_when_the_planned_stretch_runs_short_or_the_interval_passed():
+    trig = OnChange(lookahead_m=35.0, step_s=0.1, width_m=1.8)
+    assert trig.due(0.1, 0.0, EAST, 10.0, (0.0, 0.0), [], 13.9) is None  # 35 m planned ahead
+    # at 13.9 m/s it needs 13.9^2 / 9 + 5 = 26.5 m: 9 m on, 26 m are left
+    assert trig.due(0.7, 0.0, EAST, 19.0, (0.0, 0.0), [], 13.9) is ReplanReason.SHORT_REACH
+    slow = OnChange(lookahead_m=35.0, step_s=0.1, width_m=1.8)
+    assert slow.due(0.1, 0.0, EAST, 10.0, (0.0, 0.0), [], 2.0) is None
+    assert slow.due(0.9, 0.0, EAST, 12.0, (0.0, 0.0), [], 2.0) is None
+    assert slow.due(1.0, 0.0, EAST, 12.0, (0.0, 0.0), [], 2.0) is ReplanReason.CLOCK
 
 
 def test_every_reason_and_rejection_has_its_counter_in_the_summary():

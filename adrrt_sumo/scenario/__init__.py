@@ -53,7 +53,9 @@ Format (every key but ``net``, ``ego.from`` and ``ego.to`` has a default)::
 
     [planner]
     name = "ad-rrt-star"             # or "rrt-star"
-    replan_hz = 5.0
+    replan_hz = 5.0                  # with replan = "clock" (the default): replan at this rate, or when blocked
+    replan = "clock"                 # or "on-change": when a vehicle is newly in the way, the planned
+                                     # stretch runs short, or 1 s passed (decision.replan.OnChange)
     max_samples = 1000               # per plan: the cap that normally ends a plan (reproducible)
     samples_after_first = 150        # per plan: refinement samples once a path is found
     time_budget_s = 0.05             # per plan: a ceiling in case the cap is slow to reach

@@ -147,6 +147,9 @@ def draw_uniform(seed: int, key: str) -> float:
     return int.from_bytes(digest[:8], "big") / 2 ** 64
 
 
+REPLAN_RULES = ("clock", "on-change")  # decision.replan: ClockOrBlocked, OnChange
+
+
 @dataclass(frozen=True)
 class PlannerSpec:
     """The scenario's ``[planner]``; ``variant`` and ``ad_rrt_star`` (the ``[planner.ad_rrt_star]`` table,
@@ -155,6 +158,7 @@ class PlannerSpec:
     name: str = "ad-rrt-star"
     variant: str = "ours"
     replan_hz: float = 5.0
+    replan: str = "clock"
     time_budget_s: float = 0.05
     max_samples: int = 1000
     samples_after_first: int = 150
@@ -174,6 +178,8 @@ class PlannerSpec:
             raise ScenarioError(exc.message) from None
         _positive(self, "replan_hz", "time_budget_s", "lookahead_m", "perception_radius_m")
         _non_negative(self, "prediction_horizon_s")
+        if self.replan not in REPLAN_RULES:
+            raise ScenarioError(f"replan {self.replan!r} is not one of {', '.join(REPLAN_RULES)}")
         if self.replan_hz < 5.0:
             raise ScenarioError(f"replan_hz must be at least 5, got {self.replan_hz:g}")
         if isinstance(self.max_samples, bool) or not isinstance(self.max_samples, int) or self.max_samples < 1:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import logging
 import math
 
-from adrrt_sumo.decision.replan import ClockOrBlocked, ReplanTrigger
+from adrrt_sumo.decision.replan import ClockOrBlocked, OnChange, ReplanTrigger
 from adrrt_sumo.decision.junction_links import junction_links
 from adrrt_sumo.decision.junction_rules import JunctionRightOfWay
 from adrrt_sumo.decision.right_of_way import EgoOnPath, GeometricRightOfWay, RightOfWay
@@ -52,7 +52,8 @@ class PlanningDriver(Driver):
         e, ps = setup.ego, setup.planner
         self._drivable = DrivableArea(lane_graph, self.route.edges, self.corridor.junction_entries_m)
         self.right_of_way = right_of_way or self._junction_rules(lane_graph)
-        self.trigger = trigger or ClockOrBlocked(ps.replan_hz, self.dt, e.width_m)
+        self.trigger = trigger or (OnChange(ps.lookahead_m, self.dt, e.width_m) if ps.replan == "on-change"
+                                   else ClockOrBlocked(ps.replan_hz, self.dt, e.width_m))
         warm_up()  # compile or load the planner core now, not inside the first plan
         ad = split_driver(setup.driver)[0] == "ad-rrt-star"
         planner = make_planner(setup.driver, params=dict(ps.ad_rrt_star) if ad else None)
@@ -105,7 +106,7 @@ class PlanningDriver(Driver):
         rec.own_overlaps(t, footprint_overlaps(box(cx, cy, ch, e.length_m, e.width_m), others))
         s_route = self.s_route_m = self._progress(cx, cy, self.s_route_m)
         rec.summary.turns_made = self.corridor.turns_made(s_route)
-        reason = self.trigger.due(t, self._last_plan_s, ego.path, ego.s_m, (cx, cy), others)
+        reason = self.trigger.due(t, self._last_plan_s, ego.path, ego.s_m, (cx, cy), others, ego.speed_mps)
         clock.lap("collision_check")
         if reason is not None:
             self._replan(t, obstacles, s_route, reason)
