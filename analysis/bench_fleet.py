@@ -1,6 +1,10 @@
 """Fleet speed: wall time per simulated second against the number of automated vehicles, beside SUMO alone.
 
-Usage: ``python analysis/bench_fleet.py [--counts 1 5 20 50] [--seed 1] [--rounds 1] [--planner ad-rrt-star]``
+Usage: ``python analysis/bench_fleet.py [--counts 1 5 20 50] [--seed 1] [--rounds 1] [--planner ad-rrt-star]
+[--replan clock [on-change]]``
+
+With two replan rules (``[planner] replan``) each count runs under both in the same round, one after the
+other, and each rule gets its own report (``bench_fleet-<rule>.md``), so the two are measured side by side.
 
 The default grid at the demo's density (15 veh/h/km, inserted for 300 s: 55 vehicles at seed 1), run until
 the demand is done. Each configuration runs as ``adrrt run`` of a fleet scenario with ``count = N`` in its
@@ -42,6 +46,8 @@ SCENARIO = textwrap.dedent("""
     [traffic]
     density_veh_per_h_per_km = 15.0
     end_s = 300.0
+    [planner]
+    replan = "{replan}"
 """)
 
 BARE = textwrap.dedent("""
@@ -61,11 +67,11 @@ BARE = textwrap.dedent("""
 STAGES = ("perception", "planning", "collision_check", "speed_control", "write_back")
 
 
-def fleet_run(out: Path, count: int, seed: int, planner: str) -> dict:
+def fleet_run(out: Path, count: int, seed: int, planner: str, replan: str = "clock") -> dict:
     run_dir = out / f"count{count}"
     run_dir.mkdir(parents=True, exist_ok=True)
     scenario = run_dir / "scenario.toml"
-    scenario.write_text(SCENARIO.format(seed=seed, count=count))
+    scenario.write_text(SCENARIO.format(seed=seed, count=count, replan=replan))
     t0 = time.perf_counter()
     done = subprocess.run([sys.executable, "-m", "adrrt_sumo.sim.command", str(scenario), "--planner", planner,
                            "--out", str(run_dir / "run"), "--force"], capture_output=True, text=True)
@@ -106,6 +112,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--rounds", type=int, default=1)
     parser.add_argument("--planner", default="ad-rrt-star")
+    parser.add_argument("--replan", nargs="+", default=["clock"], choices=["clock", "on-change"])
     parser.add_argument("--out", default=str(ROOT / "results" / "bench_fleet"))
     parser.add_argument("--report", default=str(ROOT / "analysis" / "fleet"))
     parser.add_argument("--report-only", action="store_true", help="rebuild the report from its bench_fleet.json")
@@ -115,25 +122,31 @@ def main() -> None:
         saved = json.loads((report / "bench_fleet.json").read_text())
         for key in ("counts", "seed", "rounds", "planner"):
             setattr(args, key, saved["args"][key])
+        args.replan = saved["args"].get("replan", ["clock"])[:1]
         rounds = [{(k if k == "bare" else int(k)): v for k, v in r.items()} for r in saved["rounds"]]
-        write_report(args, rounds, saved["elapsed_s"])
+        write_report(args, rounds, saved["elapsed_s"], args.replan[0])
         return
     out = Path(args.out)
     order = [0, *args.counts]
-    rounds: list[dict] = []
+    rounds: dict[str, list[dict]] = {rule: [] for rule in args.replan}
     t_start = time.perf_counter()
     for k in range(args.rounds):
-        res = {}
+        res = {rule: {} for rule in args.replan}
         for count in (order if k % 2 == 0 else order[::-1]):
-            res[count] = fleet_run(out / f"round{k}", count, args.seed, args.planner)
-            print(f"round {k + 1}: count {count}: {res[count]['loop_ms_per_sim_s']:.1f} ms per simulated s "
-                  f"({res[count]['automated']} automated, {res[count]['outcome']})", flush=True)
-        res["bare"] = bare_run(res[0]["routes"], args.seed)
-        rounds.append(res)
-    write_report(args, rounds, time.perf_counter() - t_start)
+            for rule in (args.replan if count else args.replan[:1]):  # no automated vehicle: no rule to compare
+                r = res[rule][count] = fleet_run(out / f"round{k}" / rule, count, args.seed, args.planner, rule)
+                print(f"round {k + 1}: {rule}: count {count}: {r['loop_ms_per_sim_s']:.1f} ms per simulated s "
+                      f"({r['automated']} automated, {r['outcome']})", flush=True)
+        bare = bare_run(res[args.replan[0]][0]["routes"], args.seed)
+        for rule in args.replan:
+            res[rule][0] = res[args.replan[0]][0]
+            res[rule]["bare"] = bare
+            rounds[rule].append(res[rule])
+    for rule in args.replan:
+        write_report(args, rounds[rule], time.perf_counter() - t_start, rule)
 
 
-def write_report(args, rounds: list[dict], elapsed_s: float) -> None:
+def write_report(args, rounds: list[dict], elapsed_s: float, rule: str = "clock") -> None:
     order = [0, *args.counts]
     med = {}
     for key in [*order, "bare"]:
@@ -143,7 +156,8 @@ def write_report(args, rounds: list[dict], elapsed_s: float) -> None:
     first = med[args.counts[0]]["ms_per_automated_step"]
     lines = ["# Fleet speed: wall time per simulated second against the number of automated vehicles", "",
              f"Command: `python analysis/bench_fleet.py --counts {' '.join(map(str, args.counts))} --seed {args.seed} "
-             f"--rounds {args.rounds} --planner {args.planner}` ({elapsed_s:.0f} s)", "",
+             f"--rounds {args.rounds} --planner {args.planner} --replan {' '.join(args.replan)}` ({elapsed_s:.0f} s); "
+             f"this table: replan = \"{rule}\"", "",
              f"Machine: {describe('eclipse-sumo', 'libsumo', 'numba', 'numpy')}", "",
              "The default grid at the demo's density (15 veh/h/km inserted for 300 s), run until the demand is "
              f"done; the median of {args.rounds} round(s) in alternating order. Loop = SUMO's steps + every "
@@ -187,10 +201,11 @@ def write_report(args, rounds: list[dict], elapsed_s: float) -> None:
                   f"grows {'at most linearly' if max(per) / per[0] <= 1.25 else 'faster than linearly'} with the count."]
     report = Path(args.report)
     report.mkdir(parents=True, exist_ok=True)
-    (report / "bench_fleet.json").write_text(json.dumps({"args": vars(args), "elapsed_s": elapsed_s, "rounds": rounds,
+    name = "bench_fleet" if args.replan == ["clock"] else f"bench_fleet-{rule}"
+    (report / f"{name}.json").write_text(json.dumps({"args": vars(args), "elapsed_s": elapsed_s, "rounds": rounds,
                                                          "median": {str(k): v for k, v in med.items()}},
                                                         indent=1, default=str) + "\n")
-    (report / "bench_fleet.md").write_text("\n".join(lines) + "\n")
+    (report / f"{name}.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
 
