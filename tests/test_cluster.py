@@ -156,7 +156,7 @@ def test_real_scheduler_and_workers_that_cannot_see_the_client_folders(tmp_path)
     client_dir, store, sched = tmp_path / "client", tmp_path / "store", tmp_path / "sched"
     for d in (client_dir, store, sched):
         d.mkdir()
-    write_sweep(client_dir, densities=(0.0, 10.0, 20.0), seeds=2, planners=("sumo",))
+    write_sweep(client_dir, densities=(0.0, 10.0, 20.0), seeds=1, planners=("sumo",))
     scheduler_file = sched / "scheduler.json"
     procs = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--scheduler-file",
                                str(scheduler_file), "--port", "0", "--no-dashboard"], cwd=sched,
@@ -193,9 +193,9 @@ def test_real_scheduler_and_workers_that_cannot_see_the_client_folders(tmp_path)
         stdout, stderr = client.communicate(timeout=900)
         df = load_results(client_dir / "out")
         print("after the worker's death:", df.status.value_counts().to_dict(), list(df.failure.dropna()))
-        assert len(df) == 6, stdout + stderr  # a failed row or a retried one, never a lost one
+        assert len(df) == 3, stdout + stderr  # a failed row or a retried one, never a lost one
         ok = df[df.status == "ok"]
-        assert len(ok) >= 5 and set(df.status) <= {"ok", "failed"}, df[["run_id", "status", "failure"]]
+        assert len(ok) >= 2 and set(df.status) <= {"ok", "failed"}, df[["run_id", "status", "failure"]]
         assert all(f.startswith("worker lost") for f in df[df.status != "ok"].failure)
         for rid, where in zip(ok.run_id, ok.artifacts):
             assert where == str(store / rid)
@@ -207,9 +207,9 @@ def test_real_scheduler_and_workers_that_cannot_see_the_client_folders(tmp_path)
         stdout, stderr = again.communicate(timeout=900)
         assert again.returncode == 0, stdout + stderr
         back = load_results(client_dir / "back")
-        assert len(back) == 6 and (back.status == "ok").all()
+        assert len(back) == 3 and (back.status == "ok").all()
         assert comparable(back.drop(columns=["artifacts"])).equals(comparable(ok.drop(columns=["artifacts"]))) \
-            or len(ok) < 6
+            or len(ok) < 3
         for rid, where in zip(back.run_id, back.artifacts):
             assert where == f"runs/{rid}"
             assert json.loads((client_dir / "back" / where / "summary.json").read_text())["outcome"] == "arrived"

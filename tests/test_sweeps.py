@@ -80,11 +80,12 @@ def test_matrix_is_the_documented_product_in_order(tmp_path):
 
 
 def test_small_sweep_local_pool_and_dask_give_identical_rows_and_a_report(tmp_path):
-    sweep = write_sweep(tmp_path, planners=("ad-rrt-star", "ad-rrt-star:paper"))  # both variants (sumo: below)
+    # both variants (sumo: below); one seed: the seeds axis is tested with SUMO's driver (cheaper) elsewhere
+    sweep = write_sweep(tmp_path, seeds=1, planners=("ad-rrt-star", "ad-rrt-star:paper"))
     local = adrrt("sweep", str(sweep), "--out", str(tmp_path / "local"), "--workers", "2")
     assert local.returncode == 0, local.stderr
     df_local = load_results(tmp_path / "local")
-    assert len(df_local) == 8 and (df_local.status == "ok").all()
+    assert len(df_local) == 4 and (df_local.status == "ok").all()
     assert set(df_local.planner) == {"ad-rrt-star", "ad-rrt-star:paper"} and df_local.arrived.all()
     assert set(df_local.planner_params[df_local.planner == "ad-rrt-star"]) == {""}
     assert set(df_local.planner_params[df_local.planner == "ad-rrt-star:paper"]) == {
@@ -104,12 +105,12 @@ def test_small_sweep_local_pool_and_dask_give_identical_rows_and_a_report(tmp_pa
     pd.testing.assert_frame_equal(comparable(df_local), comparable(load_results(tmp_path / "fresh")))
     # re-running the same sweep into the same folder skips every completed run
     again = adrrt("sweep", str(sweep), "--out", str(tmp_path / "local"), "--workers", "2")
-    assert again.returncode == 0 and "8 already done, 0 run now" in again.stdout
+    assert again.returncode == 0 and "4 already done, 0 run now" in again.stdout
     rep = adrrt("report", str(tmp_path / "local"), "--out", str(tmp_path / "report"))
     assert rep.returncode == 0, rep.stderr
     table = pd.read_csv(tmp_path / "report" / "summary.csv")
     assert len(table) == 4 and set(table.planner) == {"ad-rrt-star", "ad-rrt-star:paper"}
-    assert (table.success_rate == 1.0).all() and (table.runs == 2).all()
+    assert (table.success_rate == 1.0).all() and (table.runs == 1).all()
     assert table.travel_time_mean_s.notna().all()
     text = (tmp_path / "report" / "report.md").read_text()
     assert "test-sweep" in text and "short.png" in text
