@@ -123,16 +123,16 @@ def test_a_moving_car_on_the_path_just_ahead_blocks_it_a_stopped_or_distant_one_
     assert TRIGGER.due(0.95, 0.8, EAST, s0, (-40.0, 0.0), [car("d", 10.0, 0.0, math.pi, 5.0)]) is None  # 50 m off
 
 
-def test_on_change_replans_for_a_vehicle_newly_in_the_way_once_not_while_it_stays():
+def test_on_change_replans_at_once_for_a_vehicle_newly_in_the_way_a_parked_one_is_never_in_it():
     trig = OnChange(lookahead_m=35.0, step_s=0.1, width_m=1.8)
     s0, ego = 50.0, (0.0, 0.0)
     assert trig.due(0.1, 0.0, EAST, s0, ego, [], 10.0) is None  # nothing changed
-    crossing = car("x", 12.0, -6.0, math.pi / 2, 8.0)  # beside the path now, on it within a second
-    assert trig.due(0.2, 0.0, EAST, s0, ego, [crossing], 10.0) is ReplanReason.NEW_CONFLICT
-    assert trig.due(0.3, 0.2, EAST, s0 + 1.0, ego, [crossing], 10.0) is None  # still there: planned for
     parked = car("p", 0.0, -6.0, math.pi / 2, 0.0)  # stands beside the path: never in the way
-    assert trig.due(0.4, 0.2, EAST, s0 + 2.0, ego, [crossing, parked], 10.0) is None
-    assert trig.due(0.45, 0.4, EAST, s0 + 2.0, ego, [car("y", 8.0, 0.0, 0.0, 0.0)], 10.0) is None  # same step
+    assert trig.due(0.3, 0.0, EAST, s0, ego, [parked], 10.0) is None
+    crossing = car("x", 12.0, -6.0, math.pi / 2, 8.0)  # beside the path now, on it within a second
+    assert trig.due(0.4, 0.3, EAST, s0, ego, [crossing, parked], 10.0) is ReplanReason.NEW_CONFLICT
+    assert trig.due(0.5, 0.4, EAST, s0 + 1.0, ego, [crossing, parked], 10.0) is None  # planned for a step ago
+    assert trig.due(0.55, 0.5, EAST, s0 + 2.0, ego, [car("y", 8.0, 0.0, 0.0, 0.0)], 10.0) is None  # same step
 
 
 def test_on_change_replans_when_the_planned_stretch_runs_short_or_the_interval_passed():
@@ -144,6 +144,21 @@ def test_on_change_replans_when_the_planned_stretch_runs_short_or_the_interval_p
     assert slow.due(0.1, 0.0, EAST, 10.0, (0.0, 0.0), [], 2.0) is None
     assert slow.due(0.9, 0.0, EAST, 12.0, (0.0, 0.0), [], 2.0) is None
     assert slow.due(1.0, 0.0, EAST, 12.0, (0.0, 0.0), [], 2.0) is ReplanReason.CLOCK
+
+
+def test_on_change_replans_at_the_clocks_rate_while_the_path_is_not_free_or_the_ego_brakes():
+    trig = OnChange(lookahead_m=35.0, step_s=0.1, width_m=1.8)
+    merging = car("m", 14.0, -1.5, 0.3, 3.0)  # a slow car beside the path, moving onto it
+    follow = car("f", 20.0, 0.0, 0.0, 10.0)  # a leader on the path ahead
+    assert trig.due(0.1, 0.0, EAST, 50.0, (0.0, 0.0), [merging, follow], 10.0) is ReplanReason.NEW_CONFLICT
+    # both stay in the way: the leader is followed (no replan for it), the other is not
+    assert trig.due(0.2, 0.1, EAST, 51.0, (0.0, 0.0), [merging, follow], 10.0, leader_ids=frozenset({"f"})) is None
+    assert trig.due(0.3, 0.1, EAST, 52.0, (0.0, 0.0), [merging, follow], 10.0,
+                    leader_ids=frozenset({"f"})) is ReplanReason.NOT_FREE
+    assert trig.due(0.4, 0.3, EAST, 53.0, (0.0, 0.0), [], 10.0, yielding_to=frozenset({"x"})) is None  # 0.1 s on
+    assert trig.due(0.5, 0.3, EAST, 54.0, (0.0, 0.0), [], 10.0, yielding_to=frozenset({"x"})) is ReplanReason.NOT_FREE
+    assert trig.due(0.7, 0.5, EAST, 55.0, (0.0, 0.0), [], 10.0, accel_mps2=-2.0) is ReplanReason.NOT_FREE
+    assert trig.due(0.9, 0.7, EAST, 56.0, (0.0, 0.0), [], 10.0, accel_mps2=-0.2) is None
 
 
 def test_every_reason_and_rejection_has_its_counter_in_the_summary():

@@ -32,11 +32,17 @@ class ReplanReason(Enum):
     BLOCKED = "blocked"  # a moving vehicle touches the committed path just ahead
     NEW_CONFLICT = "new_conflict"  # a vehicle not in the way at the last plan is in the way of the path ahead
     SHORT_REACH = "short_reach"  # the planned stretch ahead is shorter than the ego needs to stop or to see ahead
+    NOT_FREE = "not_free"  # a vehicle other than a leader is in the way, or the ego yields: replanned at the clock's rate
 
 
 class ReplanTrigger(Protocol):
+    """``path``: the committed path, the ego at ``s_m`` on it (centre ``ego_xy``, ``speed_mps``);
+    ``yielding_to``: whom the right of way made it yield to at its last step; ``leader_ids``: the vehicles
+    it followed then; ``accel_mps2``: its acceleration then."""
+
     def due(self, time_s: float, last_plan_s: float, path: LanePath, s_m: float, ego_xy: tuple[float, float],
-            vehicles: Sequence[VehicleState], speed_mps: float = 0.0) -> ReplanReason | None: ...
+            vehicles: Sequence[VehicleState], speed_mps: float = 0.0, yielding_to: frozenset[str] = frozenset(),
+            leader_ids: frozenset[str] = frozenset(), accel_mps2: float = 0.0) -> ReplanReason | None: ...
 
 
 @dataclass(frozen=True)
@@ -58,7 +64,8 @@ class ClockOrBlocked:
         self.interval_s, self.step_s, self.width_m, self.p = 1.0 / replan_hz, step_s, width_m, params
 
     def due(self, time_s: float, last_plan_s: float, path: LanePath, s_m: float, ego_xy: tuple[float, float],
-            vehicles: Sequence[VehicleState], speed_mps: float = 0.0) -> ReplanReason | None:
+            vehicles: Sequence[VehicleState], speed_mps: float = 0.0, yielding_to: frozenset[str] = frozenset(),
+            leader_ids: frozenset[str] = frozenset(), accel_mps2: float = 0.0) -> ReplanReason | None:
         if time_s - last_plan_s >= self.interval_s - 1e-9:
             return ReplanReason.CLOCK
         if time_s - last_plan_s < self.step_s:
@@ -83,11 +90,15 @@ class ChangeParams:
     within ``predict_s`` at its speed along its heading, touches the next ``look_min_m`` (or
     ``look_time_s`` of driving, if longer) of the committed path widened by half the ego's width plus
     ``margin_m``, within ``radius_m`` of the ego plus that look distance. The planned stretch runs short
-    when what is left of the last plan's ``lookahead_m`` is less than the ego's stopping distance at
-    ``decel_mps2`` plus ``stop_margin_m``, or than ``min_share`` of the lookahead. At the latest every
-    ``interval_s``."""
+    when what is left of the last plan's ``lookahead_m`` (or of the committed path, if it ends sooner) is
+    less than the ego's stopping distance at ``decel_mps2`` plus ``stop_margin_m``, or than ``min_share``
+    of the lookahead. While a vehicle other than a leader it follows is in the way, the ego yields to
+    one, or it brakes at ``braking_mps2`` or more, every ``busy_interval_s`` (the clock's rate: the
+    committed path may be what runs into it or what it brakes for). At the latest every ``interval_s``."""
 
     interval_s: float = 1.0
+    busy_interval_s: float = 0.2
+    braking_mps2: float = 0.5
     predict_s: float = 1.0
     look_min_m: float = 25.0
     look_time_s: float = 3.0
@@ -119,25 +130,32 @@ class OnChange:
         self._in_way: frozenset[str] = frozenset()
 
     def due(self, time_s: float, last_plan_s: float, path: LanePath, s_m: float, ego_xy: tuple[float, float],
-            vehicles: Sequence[VehicleState], speed_mps: float = 0.0) -> ReplanReason | None:
+            vehicles: Sequence[VehicleState], speed_mps: float = 0.0, yielding_to: frozenset[str] = frozenset(),
+            leader_ids: frozenset[str] = frozenset(), accel_mps2: float = 0.0) -> ReplanReason | None:
         if path is not self._plan_path:  # a new plan was committed: distances count from where it started
             self._plan_path, self._plan_s_m = path, s_m
         if time_s - last_plan_s < self.step_s - 1e-9:
             return None
-        reason = self._reason(time_s, last_plan_s, path, s_m, ego_xy, vehicles, speed_mps)
+        busy = bool(yielding_to) or accel_mps2 <= -self.p.braking_mps2
+        reason = self._reason(time_s, last_plan_s, path, s_m, ego_xy, vehicles, speed_mps, busy, leader_ids)
         if reason is not None:  # a plan that fails keeps the path: its reach counts from here all the same
             self._plan_s_m = s_m
         return reason
 
     def _reason(self, time_s: float, last_plan_s: float, path: LanePath, s_m: float, ego_xy: tuple[float, float],
-                vehicles: Sequence[VehicleState], speed_mps: float) -> ReplanReason | None:
+                vehicles: Sequence[VehicleState], speed_mps: float, busy: bool,
+                leader_ids: frozenset[str]) -> ReplanReason | None:
         in_way = self.in_way(path, s_m, ego_xy, vehicles, speed_mps)
         new, self._in_way = bool(in_way - self._in_way), in_way
         if new:
             return ReplanReason.NEW_CONFLICT
-        if time_s - last_plan_s >= self.p.interval_s - 1e-9:
+        since_s = time_s - last_plan_s
+        if (busy or in_way - leader_ids) and since_s >= self.p.busy_interval_s - 1e-9:
+            return ReplanReason.NOT_FREE
+        if since_s >= self.p.interval_s - 1e-9:
             return ReplanReason.CLOCK
-        left_m = self.lookahead_m - (s_m - self._plan_s_m)
+        # what is left of the plan's reach, and of the path itself (a lane-change target's path may end sooner)
+        left_m = min(self.lookahead_m - (s_m - self._plan_s_m), path.length_m - s_m)
         need_m = max(speed_mps ** 2 / (2 * self.p.decel_mps2) + self.p.stop_margin_m, self.p.min_share * self.lookahead_m)
         return ReplanReason.SHORT_REACH if left_m < need_m else None
 

@@ -61,6 +61,7 @@ class RunSummary:
     replans_by_blocked: int = 0  # a moving vehicle touched the committed path just ahead
     replans_by_new_conflict: int = 0  # (replan = "on-change") a vehicle newly in the way of the path ahead
     replans_by_short_reach: int = 0  # (replan = "on-change") the planned stretch ahead ran short
+    replans_by_not_free: int = 0  # (replan = "on-change") a vehicle not followed in the way, yielded to, or braking (5 Hz)
     replans_failed: int = 0  # replans that kept the previous path, the sum of the five below (trajectory.replanner.PlanRejection)
     replans_no_free_region: int = 0  # the ego's surroundings held no drivable region containing it
     replans_blocked_ends: int = 0  # no free start and goal (a vehicle right there)

@@ -67,6 +67,7 @@ class PlanningDriver(Driver):
                                     samples_after_first=ps.samples_after_first)))
         self.tracker: PathTracker | None = None  # from the departure on
         self._last_plan_s = -math.inf
+        self._leader_ids: frozenset[str] = frozenset()  # whom it followed at its last step
 
     def _junction_rules(self, lane_graph: LaneGraph) -> JunctionRightOfWay:
         """The geometric rule, with SUMO's right of way at the route's unsignalised junctions."""
@@ -106,7 +107,8 @@ class PlanningDriver(Driver):
         rec.own_overlaps(t, footprint_overlaps(box(cx, cy, ch, e.length_m, e.width_m), others))
         s_route = self.s_route_m = self._progress(cx, cy, self.s_route_m)
         rec.summary.turns_made = self.corridor.turns_made(s_route)
-        reason = self.trigger.due(t, self._last_plan_s, ego.path, ego.s_m, (cx, cy), others, ego.speed_mps)
+        reason = self.trigger.due(t, self._last_plan_s, ego.path, ego.s_m, (cx, cy), others, ego.speed_mps,
+                                  self.last_yield.to, self._leader_ids, ego.accel_mps2)
         clock.lap("collision_check")
         if reason is not None:
             self._replan(t, obstacles, s_route, reason)
@@ -130,6 +132,7 @@ class PlanningDriver(Driver):
         ego, e, rec = self.tracker, self.setup.ego, self.rec
         others = obstacles.vehicles
         leaders = self.speed.leaders(ego.path, ego.s_m, others)
+        self._leader_ids = frozenset(ld.id for ld in leaders)
         self._gap, self._ttc = gap_and_ttc(ego.s_m, ego.speed_mps, e.length_m, leaders)
         self.last_yield = self.right_of_way.decide(
             EgoOnPath(self.vehicle_id, ego.path, ego.s_m, ego.speed_mps, e.length_m, e.width_m, e.comfort_decel_mps2,
