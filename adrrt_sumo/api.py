@@ -15,7 +15,7 @@ import json
 import os
 import subprocess
 import sys
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +23,7 @@ import pandas as pd
 
 from adrrt_sumo.errors import AdrrtError, ScenarioError
 from adrrt_sumo.metrics.fleet import FleetSummary
+from adrrt_sumo.metrics.read import read_summary
 from adrrt_sumo.metrics.summary import RunSummary
 
 __all__ = ["RunResult", "run", "read_run", "run_sweep", "read_sweep"]
@@ -41,12 +42,6 @@ class RunResult:
     code: int = 0
 
 
-def _summary_of(data: dict[str, Any]) -> RunSummary | FleetSummary:
-    cls = FleetSummary if "automated" in data and "share" in data else RunSummary
-    names = {f.name for f in fields(cls)}
-    return cls(**{k: v for k, v in data.items() if k in names})
-
-
 def read_run(folder: str | os.PathLike[str]) -> RunResult:
     """A finished run's folder (``summary.json`` and its trajectory) read back; raises ``ScenarioError``
     naming the folder when it holds no run."""
@@ -54,7 +49,7 @@ def read_run(folder: str | os.PathLike[str]) -> RunResult:
     path = folder / "summary.json"
     if not path.is_file():
         raise ScenarioError(f"{folder} is not a run's folder (no summary.json)")
-    summary = _summary_of(json.loads(path.read_text()))
+    summary = read_summary(path)
     name = "trajectories.csv" if isinstance(summary, FleetSummary) else "trajectory.csv"
     table = pd.read_csv(folder / name) if (folder / name).is_file() and (folder / name).stat().st_size > 1 \
         else pd.DataFrame()
@@ -69,20 +64,24 @@ def run(scenario: str | os.PathLike[str] | None = None, *, sumocfg: str | os.Pat
         force: bool = False, lights: str | None = None, set: dict[str, Any] | None = None) -> RunResult:
     """Run one scenario as ``adrrt run`` does and read its folder: ``scenario`` a scenario file or a
     shipped scenario's name, or ``sumocfg`` with ``ego_id`` (or ``origin`` and ``destination``);
-    ``set`` overrides scenario keys (``{"duration_s": 60}``). Bad input raises ``AdrrtError`` with the
-    command's one-line message; nothing is written then."""
+    ``set`` overrides scenario keys (``{"duration_s": 60}``). ``out`` is the run's folder; without it,
+    ``adrrt run``'s own default, ``results/NAME-PLANNER-seedK`` under the current folder (reused by the
+    next run of the same name, planner and seed, as on the command line). Bad input raises ``AdrrtError``
+    with the command's one-line message; nothing is written then."""
+    from adrrt_sumo.sim.command import run_folder
+
     if (scenario is None) == (sumocfg is None):
         raise ScenarioError("give a scenario (a file or a shipped scenario's name) or sumocfg=, not both")
-    if out is None:
-        raise ScenarioError("give out= (the run's folder)")
     argv = [str(scenario)] if scenario is not None else ["--sumocfg", str(sumocfg)]
     for flag, value in (("--ego-id", ego_id), ("--from", origin), ("--to", destination), ("--planner", planner),
-                        ("--seed", seed), ("--out", out), ("--lights", lights)):
+                        ("--seed", seed), ("--lights", lights)):
         if value is not None:
             argv.append(f"{flag}={value}")
-    argv += ["--force"] if force else []
     for key, value in (set or {}).items():
         argv += ["--set", f"{key}={json.dumps(value)}"]
+    if out is None:  # the command line's default folder, which it reuses (as --force would)
+        out, force = run_folder(argv), True
+    argv += [f"--out={out}"] + (["--force"] if force else [])
     done = subprocess.run([sys.executable, "-m", "adrrt_sumo.sim.command", *argv], capture_output=True, text=True,
                           env={**os.environ, "ADRRT_NO_PROGRESS": "1"})
     if done.returncode == 2 or not (Path(out) / "summary.json").is_file():

@@ -136,8 +136,13 @@ INTERRUPTED = "interrupted"  # a run's outcome after Ctrl-C (exit code 130)
 
 
 def _how_far(summary) -> str:
-    """'Ctrl-C at 35.2 s simulated, 210 m driven of 1200 m' from what a summary holds so far."""
-    parts = [f"Ctrl-C at {summary.sim_time_s:g} s simulated" if getattr(summary, "sim_time_s", None) else "Ctrl-C"]
+    """'Ctrl-C after 35.2 s simulated, 210 m driven of 1200 m' from what a summary holds so far (with the
+    clock reached when the run began later than 0 s)."""
+    parts = ["Ctrl-C"]
+    if getattr(summary, "sim_time_s", None):
+        begin = getattr(summary, "begin_s", 0.0) or 0.0
+        parts[0] += f" after {summary.sim_time_s:g} s simulated" + (
+            f" (SUMO's clock at {begin + summary.sim_time_s:g} s, from its begin at {begin:g} s)" if begin else "")
     if getattr(summary, "distance_m", None) is not None and getattr(summary, "route_length_m", None):
         parts.append(f"{summary.distance_m:.0f} m driven of the route's {summary.route_length_m:.0f} m")
     if getattr(summary, "automated", None):

@@ -53,12 +53,22 @@ def test_table1_folder_reports_like_a_sweep(tmp_path):
     text = (tmp_path / "report" / "report.md").read_text()
     assert meta["command"] in text and "benchmark.png" in text
     assert (tmp_path / "report" / "benchmark.png").stat().st_size > 10_000
+    # without --out the report goes into the results folder, and says where
+    rep = adrrt("report", str(bench))
+    assert rep.returncode == 0 and str(bench / "report" / "report.md") in rep.stdout, rep.stdout + rep.stderr
+    assert (bench / "report" / "summary.csv").read_text() == (tmp_path / "report" / "summary.csv").read_text()
 
 
 def test_report_of_a_folder_that_is_neither(tmp_path):
     res = adrrt("report", str(tmp_path), "--out", str(tmp_path / "report"))
     assert res.returncode == 2 and len(res.stderr.strip().splitlines()) == 1
     assert "benchmark.json" in res.stderr
+    res = adrrt("report", str(tmp_path))  # the default --out is not made for a folder that has no report
+    assert res.returncode == 2 and len(res.stderr.strip().splitlines()) == 1 and not (tmp_path / "report").exists()
+    (tmp_path / "run").mkdir()
+    (tmp_path / "run" / "summary.json").write_text('{"outcome": "arrived"}')  # not a run's summary
+    res = adrrt("report", str(tmp_path / "run"))
+    assert res.returncode == 2 and "summary.json" in res.stderr and len(res.stderr.strip().splitlines()) == 1
     (tmp_path / "benchmark.json").write_text("{not json")
     res = adrrt("report", str(tmp_path), "--out", str(tmp_path / "report"))
     assert res.returncode == 2 and "benchmark.json" in res.stderr and len(res.stderr.strip().splitlines()) == 1

@@ -94,3 +94,52 @@ def test_sumo_drivers_lateral_acceleration_is_measured_as_ours(sumo_driver_run):
     again = driven_metrics(traj.time_s, traj.x_m, traj.y_m)
     assert again.max_lat_accel_mps2 == pytest.approx(s["max_lat_accel_mps2"], rel=0.02, abs=0.02)
     assert s["max_lat_accel_mps2"] < 8.0
+
+
+def test_a_long_turn_label_is_moved_inside_its_axes_and_off_its_marker():
+    """A turn's label at the view's edge (cross's 'left at 0' reached into the colour bar; an
+    OpenStreetMap junction id is a long cluster name) is moved back inside the axes, clear of the point
+    it names."""
+    from adrrt_sumo.report.plots import labels_inside, pyplot
+
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(8, 3))
+    ax.set_xlim(0, 200)
+    ax.set_ylim(150, 230)
+    label = ax.annotate("left at cluster_25245787_266236…", (186.0, 199.0), xytext=(28, 0), textcoords="offset points",
+                        ha="left", va="center", fontsize=8, bbox={"boxstyle": "round,pad=0.2", "fc": "white"},
+                        arrowprops={"arrowstyle": "-"})
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    frame = ax.get_window_extent(renderer)
+    assert label.get_bbox_patch().get_window_extent(renderer).x1 > frame.x1  # it spills
+    labels_inside(fig)
+    fig.canvas.draw()
+    moved = label.get_bbox_patch().get_window_extent(renderer)
+    assert frame.x0 <= moved.x0 and moved.x1 <= frame.x1 and frame.y0 <= moved.y0 and moved.y1 <= frame.y1
+    px, py = ax.transData.transform(label.xy)
+    assert not (moved.x0 <= px <= moved.x1 and moved.y0 <= py <= moved.y1)  # not over its marker
+    plt.close(fig)
+
+
+def test_path_png_marks_the_very_lane_changes_the_summary_counts():
+    """The recorder flags the row of each lane change it counts (``lane_change`` in trajectory.csv), and
+    path.png draws those rows: a swing into lane 1 for 0.5 s after a tight turn is neither counted nor
+    drawn; the same definition applied again to the rows' lanes finds the same rows."""
+    from adrrt_sumo.metrics.recorder import RunRecorder, lane_changes_at
+    from adrrt_sumo.metrics.summary import RunSummary
+    from adrrt_sumo.report.plots import run_lane_changes
+
+    lanes = [("a", 0)] * 20 + [None] * 5 + [("b", 1)] * 5 + [("b", 0)] * 20 + [("b", 1)] * 15 + [("b", 0)] * 3
+    rec = RunRecorder(RunSummary("s", "ad-rrt-star", 1), "ego", 0.1)
+    for k, lane in enumerate(lanes):
+        rec.tick(k * 0.1)
+        rec.ego_step((k * 1.0, 0.0), lane, math.inf, math.inf)
+        rec.row(time_s=round(k * 0.1, 3), x_m=k * 1.0, y_m=0.0, speed_mps=10.0, edge=lane and lane[0],
+                lane_index=lane and lane[1])
+    flagged = [i for i, r in enumerate(rec.rows) if r["lane_change"]]
+    assert rec.summary.lane_changes == 1 and flagged == [50]  # the swing (rows 25-29) is not one
+    assert run_lane_changes(rec.rows) == flagged == lane_changes_at(lanes, 0.1)
+    # read back from trajectory.csv (pandas' booleans), the same rows
+    table = pd.DataFrame(rec.rows)
+    assert run_lane_changes(table.to_dict("records")) == flagged

@@ -66,6 +66,17 @@ def test_own_sumocfg_with_relative_paths_and_its_replay(user, elsewhere, name):
     assert summary["outcome"] != "error", summary["reason"]
     assert summary["travel_time_s"] is not None or summary["outcome"] in ("timeout", "blocked")
     assert "Retrying" not in res.stdout
+    # SUMO's own messages (A10KW's configuration is verbose) go to a log in the run folder, said in one
+    # line; our stdout is ours
+    assert "Loading" not in res.stdout and "sumo.log" in res.stderr, res.stdout
+    if name == "A10KW":
+        assert "Loading net-file" in (user / out / "sumo.log").read_text()
+    # simulated time counts from the configuration's begin (fokr_bs_demo's is 54,000 s)
+    begin = {"fokr_bs_demo": 54000.0}.get(name, 0.0)
+    assert summary["begin_s"] == begin and 0 < summary["sim_time_s"] <= 61, summary["sim_time_s"]
+    last = res.stdout.strip().splitlines()[-1]
+    assert last.startswith(f"{summary['sim_time_s']:.1f} s simulated"), last
+    assert (f"SUMO's clock {begin:g}-" in last) == bool(begin), last
     if name in ("A10KW", "cross"):  # the game's held lights are replaced, said in one line
         assert "fixed-time copies" in res.stderr and (user / out / "fixed_lights.add.xml").is_file()
     folder = user / out
@@ -84,6 +95,11 @@ def test_own_sumocfg_with_relative_paths_and_its_replay(user, elsewhere, name):
     # dumps tlsstate.xml and netstate.xml, which a replay used to rewrite in the run folder)
     after = {p: (p.stat().st_mtime_ns, p.stat().st_size) for p in folder.iterdir() if p.is_file()}
     assert after == before
+    # the run's folder reported on one screen, from another folder, without --out
+    rep = adrrt(elsewhere, "report", str(folder))
+    assert rep.returncode == 0, rep.stdout + rep.stderr
+    assert rep.stdout.splitlines()[0].startswith(f"{summary['scenario']} [ad-rrt-star, seed 1]: {summary['outcome']}")
+    assert "s simulated" in rep.stdout and "path.png" in rep.stdout and len(rep.stdout.splitlines()) < 25
 
 
 def test_shipped_scenario_by_name_from_any_folder(user):
@@ -184,3 +200,60 @@ def test_a_red_light_stops_the_stall_clock():
     assert abs(clock.stalled_s(150.1) - 60.1) < 1e-6
     clock.update(150.2, 101.0, waiting_for_red=False)
     assert clock.stalled_s(150.2) == 0.0
+
+
+PROGRAM_PROBE = """
+import json, sys, libsumo
+libsumo.start(["sumo", "-c", sys.argv[1], "--end", "1", "--no-step-log", "true"])
+out = {}
+for tls in libsumo.trafficlight.getIDList():
+    running = libsumo.trafficlight.getProgram(tls)
+    logic = [lg for lg in libsumo.trafficlight.getAllProgramLogics(tls) if lg.programID == running][0]
+    out[tls] = [p.duration for p in logic.phases]
+libsumo.close()
+print(json.dumps(out))
+"""
+
+
+def test_lights_fixed_runs_fixed_time_copies_in_sumo(user):
+    """``--lights fixed`` on the arterial (its lights cycle 42 s greens, which ``auto`` keeps): every light
+    runs a copy of its program with each phase at most 30 s, as SUMO itself reports from the run's own
+    configuration, and the run says so in one line."""
+    res = adrrt(user, "run", "arterial_overtake", "--planner", "sumo", "--lights", "fixed", "--set", "duration_s=3",
+                "--out", "fixed")
+    assert res.returncode in (0, 1), res.stdout + res.stderr
+    said = [ln for ln in res.stderr.splitlines() if "fixed-time copies" in ln]
+    assert len(said) == 1 and "(--lights fixed)" in said[0], res.stderr
+    net = re.findall(r'<phase duration="([0-9.]+)"', (ROOT / "sumo_nets" / "arterial.net.xml").read_text())
+    assert max(map(float, net)) > 30
+    probe = subprocess.run([sys.executable, "-c", PROGRAM_PROBE, str(user / "fixed" / "run.sumocfg")],
+                           capture_output=True, text=True, timeout=120, cwd=user)
+    programs = json.loads(probe.stdout.strip().splitlines()[-1])
+    assert sorted(programs) == ["J1", "J2"], programs
+    for tls, phases in programs.items():
+        assert max(phases) <= 30 and len(phases) == 4, (tls, phases)
+    # the default (auto) leaves lights that cycle as they are
+    from adrrt_sumo.sim.lights import fixed_lights
+
+    assert fixed_lights("auto", ROOT / "sumo_nets" / "arterial.net.xml", (), user, "arterial") is None
+
+
+def test_an_ego_not_inserted_says_why(user):
+    """A car standing on the ego's departure position all run long: SUMO tries to insert the ego every
+    step, and the run ends saying its departure lane was full, with who stands there; a departure past
+    the run's end is refused before anything runs."""
+    scenario = user / "blocked.toml"
+    scenario.write_text('name = "blocked-departure"\nnet = "arterial"\nduration_s = 4.0\n'
+                        '[ego]\nfrom = "W_J1_0"\nto = "J2_E"\ndepart_s = 1.0\ndepart_speed_mps = 8.0\n'
+                        '[[vehicles]]\nid = "standing"\nroute = ["W_J1", "J1_J2", "J2_E"]\ndepart_s = 0.0\n'
+                        'depart_lane = 0\ndepart_pos_m = 5.0\nstop_lane = 0\nstop_pos_m = 10.0\n'
+                        'stop_duration_s = 1000.0\n')
+    res = adrrt(user, "run", "blocked.toml", "--planner", "sumo", "--out", "blocked")
+    assert res.returncode == 1, res.stdout + res.stderr
+    summary = json.loads((user / "blocked" / "summary.json").read_text())
+    assert summary["outcome"] == "error" and summary["reason"].startswith(
+        "the ego was never inserted: its departure lane was full on W_J1 (1 vehicles there at the end, 1 of them "
+        "standing); SUMO tried every step from 1 s to 4"), summary["reason"]
+    late = adrrt(user, "run", "blocked.toml", "--planner", "sumo", "--set", "ego.depart_s=5", "--out", "late")
+    assert late.returncode == 2 and "ego.depart_s 5 is not before duration_s 4" in late.stderr, late.stderr
+    assert len(late.stderr.splitlines()) == 1 and not (user / "late").exists()

@@ -101,12 +101,48 @@ def merge_command(args: argparse.Namespace) -> int:
 
 
 def report_command(args: argparse.Namespace) -> int:
+    """``adrrt report``: a sweep's (or a planner benchmark's) report into ``--out`` (default
+    ``RESULTS_DIR/report``); one run's folder as one screen of text on stdout (and with ``--out`` in
+    ``report.md`` there too)."""
+    from pathlib import Path
+
     from adrrt_sumo.report.benchmark import is_benchmark, write_benchmark_report
     from adrrt_sumo.report.sweep import write_report
 
+    results = Path(args.results)
+    if (results / "summary.json").is_file() and not (results / "results").is_dir():
+        return _report_run(results, args.out)
+    out = args.out if args.out is not None else results / "report"
     # a sweep's results folder, or a planner benchmark's (analysis/table1.py writes one)
-    path = (write_benchmark_report if is_benchmark(args.results) else write_report)(args.results, args.out)
+    path = (write_benchmark_report if is_benchmark(results) else write_report)(results, out)
     print(f"report written to {path}")
+    return 0
+
+
+def _report_run(folder, out) -> int:
+    """One run's folder: what ``adrrt run`` printed at its end, and the files it holds."""
+    import contextlib
+    import io
+    from pathlib import Path
+
+    from adrrt_sumo.files import prepare_out_dir
+    from adrrt_sumo.metrics.fleet import FleetSummary
+    from adrrt_sumo.metrics.read import read_summary
+    from adrrt_sumo.sim.command import print_fleet, print_summary
+
+    summary = read_summary(folder / "summary.json")
+    text = io.StringIO()
+    with contextlib.redirect_stdout(text):
+        (print_fleet if isinstance(summary, FleetSummary) else print_summary)(summary, folder)
+        files = sorted(p.name for p in folder.iterdir() if p.is_file())
+        print(f"files: {', '.join(files)}")
+        if (folder / "path.png").is_file():
+            print(f"the driven path: {folder / 'path.png'}")
+    print(text.getvalue(), end="")
+    if out is not None:
+        path = Path(prepare_out_dir(out)) / "report.md"
+        path.write_text(f"# Run {folder.name}\n\n```\n{text.getvalue()}```\n")
+        print(f"report written to {path}")
     return 0
 
 
@@ -138,5 +174,7 @@ def add_merge_arguments(p: argparse.ArgumentParser) -> None:
 
 def add_report_arguments(p: argparse.ArgumentParser) -> None:
     """The arguments of ``adrrt report``."""
-    p.add_argument("results", metavar="RESULTS_DIR")
-    p.add_argument("--out", required=True, metavar="REPORT_DIR")
+    p.add_argument("results", metavar="RESULTS_DIR", help="a sweep's --out folder (or a planner benchmark's), or "
+                   "one run's folder (printed as text)")
+    p.add_argument("--out", metavar="REPORT_DIR", help="where the report goes (default: RESULTS_DIR/report; "
+                   "for one run's folder: stdout only)")

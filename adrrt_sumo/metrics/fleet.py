@@ -70,7 +70,8 @@ class FleetSummary:
     av_replans: int = 0
     av_replans_failed: int = 0
     av_plans_time_capped: int = 0
-    sim_time_s: float = 0.0
+    begin_s: float = 0.0  # SUMO's clock when the run began (a configuration's begin)
+    sim_time_s: float = 0.0  # simulated since begin_s (a duration; updated every step, so also after Ctrl-C)
     steps: int = 0
     automated_steps: int = 0  # vehicle-steps our planner drove
     wall_time_s: float = 0.0

@@ -125,8 +125,10 @@ class RunRecorder:
         self._odometer_m = 0.0
         self._prev_xy: tuple[float, float] | None = None
         self._lane_changes = LaneChangeCounter(step_length_s)
+        self._lane_rows: list[int] = []  # per ego_step call: the index its step's row gets
         self._min_gap_m = math.inf
         self._min_ttc_s = math.inf
+        self._clearance: tuple[float, str] | None = None  # this step's, for its row
         self._depart_s: float | None = None
         self._depart_wall: float | None = None
         self.clock = StageClock()
@@ -134,7 +136,8 @@ class RunRecorder:
 
     # per step ----------------------------------------------------------------------------------------------
     def tick(self, time_s: float) -> None:
-        self.summary.sim_time_s = round(time_s, 3)
+        """A step that ended at SUMO's clock ``time_s``: the summary's time simulated since its ``begin_s``."""
+        self.summary.sim_time_s = round(time_s - self.summary.begin_s, 3)
         self.summary.steps += 1
 
     def departed(self, time_s: float) -> None:
@@ -158,16 +161,34 @@ class RunRecorder:
         if self._prev_xy is not None:
             self._odometer_m += math.dist(self._prev_xy, xy)
         self._prev_xy = xy
-        if self._lane_changes.update(lane) is not None:
+        self._lane_rows.append(len(self.rows))
+        entered = self._lane_changes.update(lane)
+        if entered is not None:  # the row of the step it entered that lane says so (path.png marks those)
             self.summary.lane_changes += 1
+            row = self._lane_rows[entered]
+            if row < len(self.rows):
+                self.rows[row]["lane_change"] = True
         self._min_gap_m, self._min_ttc_s = min(self._min_gap_m, gap_m), min(self._min_ttc_s, ttc_s)
+
+    def clearance(self, time_s: float, nearest: tuple[float, str] | None) -> None:
+        """This step's clearance (``metrics.safety.nearest_clearance``: metres to the nearest box, and
+        whose; None when none is near), kept for the step's row and the run's minimum."""
+        self._clearance = nearest
+        s = self.summary
+        if nearest is not None and (s.own_min_clearance_m is None or nearest[0] < s.own_min_clearance_m):
+            s.own_min_clearance_m, s.min_clearance_vehicle = nearest
+            s.min_clearance_time_s = round(time_s, 3)
 
     def pose(self, time_s: float, x_m: float, y_m: float, heading_rad: float) -> None:
         """The ego's centre pose as written to SUMO this step (unrounded; ``metrics.driven`` reads them)."""
         self._poses.append((time_s, x_m, y_m, heading_rad))
 
     def row(self, **values) -> None:
-        self.rows.append(values)
+        """The step's row of trajectory.csv, with its clearance (empty when no vehicle is near)."""
+        near = self._clearance
+        self.rows.append({**values, "clearance_m": None if near is None else near[0],
+                          "clearance_to": None if near is None else near[1], "lane_change": False})
+        self._clearance = None
 
     # plans -------------------------------------------------------------------------------------------------
     def replan_started(self, reason) -> int:
@@ -188,7 +209,8 @@ class RunRecorder:
             self._plan_costs_m.append(out.cost_m)
         if out.rejected is not None:
             self.summary.replans_failed += 1
-            log.debug("t=%.1f s: replan keeps the previous path (%s)", self.summary.sim_time_s, out.rejected.value)
+            log.debug("t=%.1f s: replan keeps the previous path (%s)", self.summary.begin_s + self.summary.sim_time_s,
+                      out.rejected.value)
             name = f"replans_{out.rejected.value}"
             setattr(self.summary, name, getattr(self.summary, name) + 1)
 

@@ -10,7 +10,10 @@ import shapely
 
 from adrrt_sumo.obstacles.obstacle_set import VehicleState
 
-__all__ = ["CollisionLog", "footprint_overlaps", "gap_and_ttc", "time_to_collision_s"]
+__all__ = ["CollisionLog", "footprint_overlaps", "nearest_clearance", "CLEARANCE_RANGE_M", "gap_and_ttc",
+           "time_to_collision_s"]
+
+CLEARANCE_RANGE_M = 5.0  # the clearance is measured to the vehicles whose boxes come this close to the ego's
 
 
 @dataclass
@@ -55,6 +58,31 @@ def footprint_overlaps(ego: shapely.Polygon, others: list[VehicleState]) -> list
         if ego.intersects(v.footprint()):
             hits.append(v.id)
     return hits
+
+
+def nearest_clearance(ego: shapely.Polygon, others: list[VehicleState],
+                      range_m: float = CLEARANCE_RANGE_M) -> tuple[float, str] | None:
+    """(the smallest distance between the ego's box and another vehicle's box, m; that vehicle) over the
+    vehicles within ``range_m`` of the ego's box, in any direction: a car beside the ego while it passes
+    has a clearance where it has no gap along the lane; 0 when the boxes touch or overlap; None when no
+    vehicle is that close.
+
+    >>> from adrrt_sumo.geometry import box
+    >>> beside = VehicleState("b", 0.0, 2.5, 0.0, 4.5, 1.8, 0.0)
+    >>> nearest_clearance(box(0.0, 0.0, 0.0, 4.5, 1.8), [beside])
+    (0.7, 'b')
+    """
+    centre = ego.centroid
+    cx, cy = centre.x, centre.y
+    ego_r = max(math.hypot(x - cx, y - cy) for x, y in ego.exterior.coords)
+    best: tuple[float, str] | None = None
+    for v in others:
+        if math.hypot(v.x_m - cx, v.y_m - cy) > ego_r + 0.5 * math.hypot(v.length_m, v.width_m) + range_m:
+            continue
+        d = ego.distance(v.footprint())
+        if d <= range_m and (best is None or d < best[0]):
+            best = (round(d, 3), v.id)
+    return best
 
 
 def time_to_collision_s(gap_m: float, closing_mps: float) -> float:

@@ -46,6 +46,12 @@ class RunSummary:
     min_ttc_encounter: str | None = None  # SSM's type of that conflict: following, merging, crossing ...
     own_min_gap_m: float | None = None
     own_min_ttc_s: float | None = None
+    # the smallest distance between the ego's box and another's in any direction (a car beside it while
+    # it passes has a clearance but no gap along the lane), measured each step on the poses SUMO has, to
+    # the vehicles within metrics.safety.CLEARANCE_RANGE_M; that vehicle and when
+    own_min_clearance_m: float | None = None
+    min_clearance_vehicle: str | None = None
+    min_clearance_time_s: float | None = None
     ssm_conflicts: int | None = None
     ssm_max_drac_mps2: float | None = None
     ssm_min_pet_s: float | None = None
@@ -87,6 +93,9 @@ class RunSummary:
     tight_turns_on_route: int = 0
     tightest_route_radius_m: float | None = None
     max_tracking_error_m: float | None = None
+    # SUMO's clock when the run began (a configuration's begin: fokr_bs_demo's is 54,000 s), and the time
+    # simulated since then (a duration, not a clock reading: the clock reached begin_s + sim_time_s)
+    begin_s: float = 0.0
     sim_time_s: float = 0.0
     wall_time_s: float = 0.0
     steps: int = 0

@@ -11,8 +11,8 @@ if TYPE_CHECKING:
     from adrrt_sumo.network.lane_graph import LaneGraph
     from adrrt_sumo.route.route import Route
 
-__all__ = ["pyplot", "plot_route", "plot_plan", "plot_run", "run_lane_changes", "draw_problem", "draw_result",
-           "draw_sector"]
+__all__ = ["pyplot", "plot_route", "plot_plan", "plot_run", "run_lane_changes", "labels_inside", "draw_problem",
+           "draw_result", "draw_sector"]
 
 TURN_COLOURS = {"left": "tab:blue", "right": "tab:orange", "u-turn": "tab:red", "slight left": "tab:cyan",
                 "slight right": "gold"}
@@ -37,7 +37,7 @@ def plot_route(lane_graph: LaneGraph, route: Route, out_path: str | os.PathLike[
 
     fig, ax = plt.subplots(figsize=(9, 9))
     lines = [lane_graph.shape_of(lane) for lane in lane_graph.graph.nodes]
-    ax.add_collection(LineCollection(lines, colors="0.75", linewidths=0.8))
+    ax.add_collection(LineCollection(lines, colors="0.75", linewidths=0.8, label="lanes (centre lines)"))
     rp = route.reference_path
     ax.plot(rp.x_m, rp.y_m, color="crimson", lw=2.2, label=f"route {route.length_m:.0f} m")
     ax.plot(rp.x_m[:1], rp.y_m[:1], "o", color="green", ms=9, label="origin")
@@ -61,6 +61,7 @@ def plot_route(lane_graph: LaneGraph, route: Route, out_path: str | os.PathLike[
     ax.set_title(f"{os.path.basename(route.net)}: {route.origin.query} -> {route.destination.query}")
     ax.legend(loc="best", fontsize=8)
     fig.tight_layout()
+    labels_inside(fig)
     fig.savefig(out_path, dpi=110)
     plt.close(fig)
 
@@ -146,6 +147,7 @@ def plot_plan(problem, result, out_path, title: str | None = None) -> None:
     plt.close(fig)
 
 
+VIEW_PAD_M = 40.0  # path.png shows the driven path and this much around it
 STRIP_RATIO = 4.0  # a driven path this many times longer one way than the other gets zoomed panels
 ZOOM_CLUSTER_M = 100.0  # events closer than this along x (or y) share a zoomed panel
 MAX_ZOOMS = 3
@@ -160,9 +162,13 @@ def _lanes_of_rows(rows) -> list[tuple[str, int] | None]:
 
 
 def run_lane_changes(rows, step_length_s: float | None = None) -> list[int]:
-    """The rows at which the ego entered a lane it changed into, as the summary counts lane changes
-    (``metrics.recorder.LaneChangeCounter``)."""
+    """The rows at which the ego entered a lane it changed into: those the run's recorder marked
+    (``lane_change``, the very events the summary counts), or for rows without that column (an older
+    trajectory.csv) the same definition applied again (``metrics.recorder.LaneChangeCounter``)."""
     from adrrt_sumo.metrics.recorder import lane_changes_at
+
+    if rows and all("lane_change" in r for r in rows):
+        return [i for i, r in enumerate(rows) if r["lane_change"] is True or r["lane_change"] == 1]
 
     if step_length_s is None:
         import numpy as np
@@ -182,11 +188,15 @@ class _RunPicture:
         self.ys = np.asarray([r["y_m"] for r in rows], dtype=float)
         self.speeds = np.asarray([r["speed_mps"] for r in rows], dtype=float)
         self.rp = rp = route.reference_path
-        self.turns = [t for t in route.turns if t.kind != "straight"]
-        self.turn_xy = [rp.position_at(t.at_m) for t in self.turns]
         self.change_xy = [(self.xs[i], self.ys[i]) for i in (run_lane_changes(rows, step_length_s) if rows else [])]
         xs, ys = (self.xs, self.ys) if len(self.xs) else (rp.x_m, rp.y_m)
-        self.bounds = (float(xs.min()), float(xs.max()), float(ys.min()), float(ys.max()))
+        self.bounds = x0, x1, y0, y1 = (float(xs.min()), float(xs.max()), float(ys.min()), float(ys.max()))
+        # the route's turns in view (a run that ended early has turns it never reached: not drawn, nor
+        # in the legend)
+        turns = [(t, rp.position_at(t.at_m)) for t in route.turns if t.kind != "straight"]
+        turns = [(t, p) for t, p in turns if x0 - VIEW_PAD_M <= p[0] <= x1 + VIEW_PAD_M
+                 and y0 - VIEW_PAD_M <= p[1] <= y1 + VIEW_PAD_M]
+        self.turns, self.turn_xy = [t for t, _ in turns], [p for _, p in turns]
         self.centre = np.array([0.5 * (self.bounds[0] + self.bounds[1]), 0.5 * (self.bounds[2] + self.bounds[3])])
         self.lines = [lane_graph.shape_of(lane) for lane in lane_graph.graph.nodes]
 
@@ -194,7 +204,8 @@ class _RunPicture:
         """Lanes, reference, the driven path coloured by speed, markers; the speed scatter (or None)."""
         from matplotlib.collections import LineCollection
 
-        ax.add_collection(LineCollection(self.lines, colors="0.8", linewidths=0.7))
+        ax.add_collection(LineCollection(self.lines, colors="0.8", linewidths=0.7,
+                                         label="lanes (centre lines)" if labels else None))
         ax.plot(self.rp.x_m, self.rp.y_m, color="0.4", lw=1, ls="--", label="route reference path" if labels else None)
         sc = None
         if len(self.xs):
@@ -221,11 +232,45 @@ class _RunPicture:
 
         d = np.array([x, y]) - self.centre
         d = d / np.linalg.norm(d) if np.linalg.norm(d) > 1.0 else np.array([0.0, 1.0])
-        ax.annotate(f"{turn.kind} at {turn.junction}", (x, y), xytext=tuple(28 * d), textcoords="offset points",
+        junction = turn.junction if len(turn.junction) <= MAX_LABEL_ID else turn.junction[:MAX_LABEL_ID - 1] + "…"
+        ax.annotate(f"{turn.kind} at {junction}", (x, y), xytext=tuple(28 * d), textcoords="offset points",
                     ha="left" if d[0] > 0.3 else "right" if d[0] < -0.3 else "center",
                     va="bottom" if d[1] > 0.3 else "top" if d[1] < -0.3 else "center",
                     fontsize=8, color="0.15", zorder=6, bbox={"boxstyle": "round,pad=0.2", "fc": "white", "alpha": 0.9},
                     arrowprops={"arrowstyle": "-", "color": "0.4", "lw": 0.7})
+
+
+MAX_LABEL_ID = 24  # a junction id longer than this (OpenStreetMap clusters) is shortened in a label
+
+
+def labels_inside(fig, margin_px: float = 4.0) -> None:
+    """Move every annotation's text (a turn's label) that reaches past its axes' edge back inside, along
+    its pointer; call once the figure's layout is final."""
+    from matplotlib.text import Annotation, Text
+
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    to_points = 72.0 / fig.dpi
+    for ax in fig.axes:
+        box = ax.get_window_extent(renderer)
+        for text in ax.texts:
+            if not isinstance(text, Annotation) or not text.get_visible() or text.get_anncoords() != "offset points":
+                continue
+            bb = Text.get_window_extent(text, renderer)
+            patch = text.get_bbox_patch()
+            if patch is not None:
+                bb = patch.get_window_extent(renderer)
+            dx = max(0.0, box.x0 + margin_px - bb.x0) + min(0.0, box.x1 - margin_px - bb.x1)
+            dy = max(0.0, box.y0 + margin_px - bb.y0) + min(0.0, box.y1 - margin_px - bb.y1)
+            px, py = ax.transData.transform(text.xy)
+            clear = 10.0  # pixels between the moved label and the point it names (not over its marker)
+            if bb.x0 + dx - clear < px < bb.x1 + dx + clear and bb.y0 + dy - clear < py < bb.y1 + dy + clear:
+                above = py + clear - (bb.y0 + dy)
+                below = py - clear - (bb.y1 + dy)
+                dy += above if bb.y1 + dy + above < box.y1 - margin_px else below
+            if dx or dy:
+                ox, oy = text.xyann
+                text.xyann = (ox + dx * to_points, oy + dy * to_points)
 
 
 def plot_run(lane_graph, route, rows, summary, out_path, step_length_s: float | None = None) -> None:
@@ -235,7 +280,7 @@ def plot_run(lane_graph, route, rows, summary, out_path, step_length_s: float | 
     plt = pyplot()
     pic = _RunPicture(lane_graph, route, rows, step_length_s)
     x0, x1, y0, y1 = pic.bounds
-    pad = 40.0
+    pad = VIEW_PAD_M
     span_x, span_y = x1 - x0 + 2 * pad, y1 - y0 + 2 * pad
     title = (f"{summary.scenario} ({summary.driver}, seed {summary.seed}): {summary.outcome}"
              f"{', ' + format(summary.travel_time_s, '.1f') + ' s' if summary.travel_time_s else ''}"
@@ -253,6 +298,7 @@ def plot_run(lane_graph, route, rows, summary, out_path, step_length_s: float | 
         ax.legend(loc="best", fontsize=8, framealpha=0.9)
         if sc is not None:
             fig.colorbar(sc, ax=ax, label="speed [m/s]", shrink=0.7)
+    labels_inside(fig)
     fig.savefig(out_path, dpi=150, bbox_inches="tight")
     plt.close(fig)
 
@@ -288,7 +334,8 @@ def _plot_strip(plt, pic: _RunPicture, title: str, along_x: bool, pad: float):
             axz.set_ylabel("y [m]")
         ax.add_patch(_rectangle(zx0, zy0, zx1 - zx0, zy1 - zy0))
     if sc is not None:
-        fig.colorbar(sc, ax=fig.axes, label="speed [m/s]", shrink=0.6)
+        # low on the right, below the overview's legend
+        fig.colorbar(sc, ax=fig.axes, label="speed [m/s]", shrink=0.5, anchor=(0.0, 0.15))
     return fig
 
 

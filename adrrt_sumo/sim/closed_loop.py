@@ -53,7 +53,8 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
     out_dir.mkdir(parents=True, exist_ok=True)
     summary = RunSummary(scenario=scenario.name, driver=driver_name, seed=seed, ego_id=ego_id,
                          route_length_m=prepared.route.reference_path.length_m,
-                         turns_on_route=sum(1 for t in prepared.route.turns if t.kind != "straight"))
+                         turns_on_route=sum(1 for t in prepared.route.turns if t.kind != "straight"),
+                         begin_s=scenario.begin_s)
     driver = None
     t_wall = time.perf_counter()
     with errors_into(summary):
@@ -65,6 +66,7 @@ def run_scenario(scenario: Scenario, out_dir: Path, *, planner: str | None = Non
                          outputs_dir=out_dir if write_outputs else None, ssm_vehicles=(ego_id,),
                          demand_scale=scenario.demand_scale, interface=interface,
                          **user_sumo_args(prepared, out_dir, interface)) as session:
+            summary.begin_s = session.time_s()  # SUMO's clock at the begin: simulated time counts from it
             if write_outputs:
                 write_replay_files(out_dir, session.args, prepared, driver_name, fcd_radius_m)
             setup = DriverSetup(ego_id, scenario.ego, prepared.route, scenario.planner, driver_name, seed,

@@ -11,7 +11,8 @@ from collections.abc import Sequence
 
 from adrrt_sumo.errors import run_guarded
 
-__all__ = ["RUN_DESCRIPTION", "add_run_arguments", "run_command", "main"]
+__all__ = ["RUN_DESCRIPTION", "add_run_arguments", "run_command", "main", "simulated", "print_summary", "print_fleet",
+           "default_folder", "run_folder"]
 
 RUN_DESCRIPTION = "Exit code 0: arrived without collision; 1: not; 2: bad input."
 
@@ -57,7 +58,23 @@ def _count(n: int, noun: str) -> str:
     return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
-def _print_summary(summary, out_dir, limits=None) -> None:
+def simulated(summary) -> str:
+    """The simulated time of a run's summary, counted from the run's begin, with SUMO's clock when the
+    run began later than 0 s.
+
+    >>> from adrrt_sumo.metrics.summary import RunSummary
+    >>> print(simulated(RunSummary("s", "sumo", 1, begin_s=54000.0, sim_time_s=28.1)))
+    28.1 s simulated (SUMO's clock 54000-54028.1 s)
+    >>> print(simulated(RunSummary("s", "sumo", 1, sim_time_s=28.1)))
+    28.1 s simulated
+    """
+    text = f"{summary.sim_time_s:.1f} s simulated"
+    if summary.begin_s:
+        text += f" (SUMO's clock {summary.begin_s:g}-{summary.begin_s + summary.sim_time_s:.1f} s)"
+    return text
+
+
+def print_summary(summary, out_dir, limits=None) -> None:
     """``limits``: the scenario's ego (its ``max_lat_accel_mps2`` and ``min_turn_radius_m``), printed
     beside what was driven."""
     s = summary
@@ -74,6 +91,9 @@ def _print_summary(summary, out_dir, limits=None) -> None:
         own_gap = "-" if s.own_min_gap_m is None else f"{s.own_min_gap_m:g} m"
         own_ttc = "-" if s.own_min_ttc_s is None else f"{s.own_min_ttc_s:g} s"
         ttc += f" (SUMO's SSM, {s.ssm_conflicts} conflict(s); our own per-step measure: gap {own_gap}, TTC {own_ttc})"
+    if s.own_min_clearance_m is not None:  # in any direction: also a car beside the ego
+        ttc += (f"; closest {s.own_min_clearance_m:g} m box to box (to {s.min_clearance_vehicle} at "
+                f"{s.min_clearance_time_s:g} s)")
     print(f"{_count(s.lane_changes, 'lane change')}, turns {s.turns_made}/{s.turns_on_route}, "
           f"{_count(s.collisions, 'collision')} (SUMO saw {s.collisions_sumo}, our overlap check {s.collisions_own}), "
           f"min gap {gap}, min TTC {ttc}")
@@ -104,14 +124,14 @@ def _print_summary(summary, out_dir, limits=None) -> None:
     if s.plans_time_capped:
         print(f"{s.plans_time_capped} plan(s) ended at their time ceiling, not their sample cap: this run depends "
               f"on the machine's speed")
-    print(f"{s.sim_time_s:.1f} s simulated in {s.wall_time_s:.1f} s; outputs in {out_dir}")
+    print(f"{simulated(s)} in {s.wall_time_s:.1f} s; outputs in {out_dir}")
 
 
 def run_command(args: argparse.Namespace) -> int:
     """``adrrt run``: one closed-loop run (and with ``--baseline`` SUMO's driver on the same trip)."""
     from pathlib import Path
 
-    from adrrt_sumo.files import prepare_out_dir, safe_name
+    from adrrt_sumo.files import prepare_out_dir
     from adrrt_sumo.planner.names import SUMO_DRIVER
     from adrrt_sumo.sim.closed_loop import RUN_OUTPUTS
     from adrrt_sumo.errors import ScenarioError
@@ -130,8 +150,7 @@ def run_command(args: argparse.Namespace) -> int:
     fcd_radius = getattr(args, "fcd_radius", 0.0)
     if not (math.isfinite(fcd_radius) and fcd_radius >= 0):
         raise ScenarioError(f"--fcd-radius must be a finite number of metres >= 0, got {fcd_radius:g}")
-    out = Path(args.out) if args.out else Path("results") / safe_name(f"{scenario.name}{_trip_tag(args, scenario)}-"
-                                                                      f"{planner}-seed{seed}")
+    out = Path(args.out) if args.out else default_folder(args, scenario, planner, seed)
     if "--" in str(out.resolve()):  # SUMO echoes its options into an XML comment in every output
         raise ScenarioError(f"--out {out}: SUMO cannot write outputs under a path that contains '--'")
     # an earlier run's outputs in a folder the user named are kept unless --force; our default folder's
@@ -141,7 +160,7 @@ def run_command(args: argparse.Namespace) -> int:
     # SUMO resolves a relative path inside a file against that file's folder: the run's paths are absolute
     summary = run_scenario(scenario, out.resolve(), planner=planner, seed=seed, prepared=prepared,
                            fcd_radius_m=fcd_radius, interface=interface)
-    _print_summary(summary, out, scenario.ego)
+    print_summary(summary, out, scenario.ego)
     if args.baseline and planner != SUMO_DRIVER and summary.outcome != "interrupted":
         # libsumo runs one simulation per process (a second start in the same process can crash), so the
         # baseline runs in a child process
@@ -154,6 +173,34 @@ def run_command(args: argparse.Namespace) -> int:
     if summary.outcome == "interrupted":  # its outputs so far are written; the baseline is not run
         return 130
     return 0 if summary.outcome == "arrived" else 1  # a run with a collision has outcome "collision"
+
+
+def default_folder(args: argparse.Namespace, scenario, planner: str, seed: int):
+    """The run's folder without ``--out``: ``results/NAME[-TRIP]-PLANNER-seedK`` under the current folder
+    (a fleet's: ``results/NAME-PLANNER-seedK``)."""
+    from pathlib import Path
+
+    from adrrt_sumo.files import safe_name
+
+    tag = "" if scenario.automated is not None else _trip_tag(args, scenario)
+    return Path("results") / safe_name(f"{scenario.name}{tag}-{planner}-seed{seed}")
+
+
+def run_folder(argv: Sequence[str]):
+    """The folder ``adrrt run ARGV`` writes into: its ``--out``, or the default one (``default_folder``).
+    Bad input raises the ``AdrrtError`` the run would."""
+    from pathlib import Path
+
+    from adrrt_sumo.scenario import parse_override
+
+    parser = argparse.ArgumentParser(prog="adrrt run")
+    add_run_arguments(parser)
+    args = parser.parse_args(list(argv))
+    if args.out:
+        return Path(args.out)
+    scenario = _scenario_of(args, dict(parse_override(o) for o in (args.set or [])))
+    return default_folder(args, scenario, args.planner or scenario.planner.driver,
+                          scenario.seed if args.seed is None else args.seed)
 
 
 def _trip_tag(args: argparse.Namespace, scenario) -> str:
@@ -172,7 +219,7 @@ def _run_fleet_command(args: argparse.Namespace, scenario, planner: str) -> int:
     from pathlib import Path
 
     from adrrt_sumo.errors import ScenarioError
-    from adrrt_sumo.files import prepare_out_dir, safe_name
+    from adrrt_sumo.files import prepare_out_dir
     from adrrt_sumo.scenario import SEED_MAX
     from adrrt_sumo.sim.fleet import FLEET_OUTPUTS, prepare_fleet, run_fleet
 
@@ -185,16 +232,16 @@ def _run_fleet_command(args: argparse.Namespace, scenario, planner: str) -> int:
     seed = scenario.seed if args.seed is None else args.seed
     if not 0 <= seed <= SEED_MAX:
         raise ScenarioError(f"--seed must lie in [0, {SEED_MAX}] (SUMO's range), got {seed}")
-    out = Path(args.out) if args.out else Path("results") / safe_name(f"{scenario.name}-{planner}-seed{seed}")
+    out = Path(args.out) if args.out else default_folder(args, scenario, planner, seed)
     if "--" in str(out.resolve()):
         raise ScenarioError(f"--out {out}: SUMO cannot write outputs under a path that contains '--'")
     prepare_out_dir(out, owned=FLEET_OUTPUTS, force=getattr(args, "force", False) or not args.out)
     s = run_fleet(scenario, out.resolve(), planner=planner, seed=seed, prepared=prepared)
-    _print_fleet(s, out)
+    print_fleet(s, out)
     return 130 if s.outcome == "interrupted" else 0 if s.outcome == "arrived" else 1
 
 
-def _print_fleet(s, out_dir) -> None:
+def print_fleet(s, out_dir) -> None:
     def f(v, unit=""):
         return "-" if v is None else f"{v:g}{unit}"
 
@@ -219,7 +266,7 @@ def _print_fleet(s, out_dir) -> None:
           f"automated vehicle)")
     per = "" if s.wall_per_automated_step_ms is None else \
         f", {s.wall_per_automated_step_ms:g} ms per automated vehicle per step"
-    print(f"{s.sim_time_s:.1f} s simulated in {s.wall_time_s:.1f} s (SUMO {s.wall_sumo_step_s:.1f} s, automated "
+    print(f"{simulated(s)} in {s.wall_time_s:.1f} s (SUMO {s.wall_sumo_step_s:.1f} s, automated "
           f"vehicles {s.wall_automated_s:.1f} s{per}); outputs in {out_dir}")
 
 

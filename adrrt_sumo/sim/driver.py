@@ -18,8 +18,10 @@ from dataclasses import dataclass
 
 from adrrt_sumo.decision.right_of_way import Yield
 from adrrt_sumo.decision.stall import StallClock, red_ahead
+from adrrt_sumo.geometry import box
 from adrrt_sumo.maneuver.corridor import RouteCorridor
 from adrrt_sumo.metrics.recorder import RunRecorder
+from adrrt_sumo.metrics.safety import nearest_clearance
 from adrrt_sumo.metrics.summary import RunSummary
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.drivable import DrivableArea
@@ -149,6 +151,8 @@ class Driver(ABC):
         if self.vehicle_id not in snapshot.present:
             self._finish_missing(t)
             return True
+        rec.clearance(t, nearest_clearance(box(*self.ego.centre_pose(), setup.ego.length_m, setup.ego.width_m),
+                                           obstacles.vehicles))
         done, speed = self._drive(t, obstacles)
         self._stall.update(t, self.s_route_m, self._waiting_for_red(obstacles))
         waited = self._stall.stalled_s(t)
@@ -183,7 +187,7 @@ class Driver(ABC):
         try:
             now = self.session.time_s()
         except Exception:  # noqa: BLE001 - SUMO died: the error that did it is the one to report
-            now = self.rec.summary.sim_time_s
+            now = self.rec.summary.begin_s + self.rec.summary.sim_time_s
         self.rec.finish(now)
 
     # what each kind does ---------------------------------------------------------------------------------

@@ -80,7 +80,8 @@ def run_fleet(scenario: Scenario, out_dir: Path, *, planner: str | None = None, 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     a = scenario.automated
-    summary = FleetSummary(scenario=scenario.name, driver=driver, seed=seed, share=a.share, count=a.count)
+    summary = FleetSummary(scenario=scenario.name, driver=driver, seed=seed, share=a.share, count=a.count,
+                           begin_s=scenario.begin_s)
     t_wall = time.perf_counter()
     loop = None
     with errors_into(summary):
@@ -92,6 +93,7 @@ def run_fleet(scenario: Scenario, out_dir: Path, *, planner: str | None = None, 
                          step_length_s=scenario.step_length_s, seed=seed, end_s=scenario.duration_s + 1,
                          outputs_dir=out_dir, ssm_vehicles="all", demand_scale=scenario.demand_scale,
                          **user_sumo_args(prepared, out_dir, "libsumo")) as session:
+            summary.begin_s = session.time_s()  # SUMO's clock at the begin: simulated time counts from it
             loop = FleetLoop(session, prepared, driver, seed, summary, files)
             loop.run()
     summary.wall_time_s = round(time.perf_counter() - t_wall, 3)
@@ -174,8 +176,8 @@ class FleetLoop:
                 wall["automated"] += time.perf_counter() - t1
                 steps += 1
                 s.max_automated_at_once = max(s.max_automated_at_once, len(self.active))
+                s.sim_time_s = round(t - s.begin_s, 3)  # every step: an interrupted run says how far it got
                 if traci.simulation.getMinExpectedNumber() == 0 or t >= self.sc.duration_s:
-                    s.sim_time_s = round(t, 3)
                     break
         finally:
             for d in self.active:  # still driving when the run ended (an error, or the time limit)

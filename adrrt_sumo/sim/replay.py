@@ -59,7 +59,8 @@ def replay_run(run_dir: Path, out_dir: Path, *, gui: bool = False) -> Path:
 
     args = [str(sumo_binary("sumo-gui" if gui else "sumo")), "-c", str(run_dir / "run.sumocfg"),
             "--fcd-output", str(out_dir / "fcd.xml"), "--device.fcd.explicit", ego,
-            "--tripinfo-output", str(out_dir / "tripinfo.xml"), *_additional_into(run_dir, out_dir)]
+            "--tripinfo-output", str(out_dir / "tripinfo.xml"), *_additional_into(run_dir, out_dir),
+            "--log", str(out_dir / "sumo.log"), "--verbose", "false"]  # SUMO's messages: not the run's log, not stdout
     if meta.get("fcd_radius_m"):
         args += ["--device.fcd.radius", f"{meta['fcd_radius_m']:g}"]
     if gui:

@@ -23,18 +23,20 @@ from adrrt_sumo.sim.traffic import generate_background_traffic
 from adrrt_sumo.sumo_config import LOOP_NEEDS, loop_options, output_options, redirect_additional_outputs, \
     runnable_config, write_run_config
 
-__all__ = ["RUN_OUTPUTS", "FLEET_OUTPUTS", "write_demand", "user_sumo_args", "write_replay_files",
+__all__ = ["SUMO_LOG", "RUN_OUTPUTS", "FLEET_OUTPUTS", "write_demand", "user_sumo_args", "write_replay_files",
            "read_sumo_outputs", "write_run_outputs", "write_fleet_outputs"]
 
 log = logging.getLogger(__name__)
 
+SUMO_LOG = "sumo.log"  # SUMO's own messages, for a run of a user's configuration
+
 # the files a run writes into its folder (an earlier run's are replaced only when asked)
 RUN_OUTPUTS = ("summary.json", "trajectory.csv", "fcd.xml", "path.png", "scripted.rou.xml", "background.rou.xml",
                "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
-               "statistics.xml", "run.sumocfg", "replay.json", "user.sumocfg", LIGHTS_FILE)
+               "statistics.xml", "run.sumocfg", "replay.json", "user.sumocfg", LIGHTS_FILE, SUMO_LOG)
 FLEET_OUTPUTS = ("summary.json", "vehicles.csv", "trajectories.csv", "scripted.rou.xml", "background.rou.xml",
                  "background.trips.xml", "background.rou.alt.xml", "tripinfo.xml", "ssm.xml", "collisions.xml",
-                 "statistics.xml", LIGHTS_FILE)
+                 "statistics.xml", LIGHTS_FILE, SUMO_LOG)
 
 
 def write_demand(scenario: Scenario, net_path: Path, out_dir: Path, seed: int, *, with_ego: bool) -> list[Path]:
@@ -74,6 +76,13 @@ def user_sumo_args(prepared: PreparedRun, out_dir: Path, interface: str) -> dict
     lateral = None if "lateral-resolution" in options else 0.8
     if lateral is not None:
         notes.append("--lateral-resolution 0.8 (the sublane model, so that other drivers see a lane change)")
+    # SUMO's messages (a configuration's verbose loading report, its statistics) go to a log in the run
+    # folder (the user's own log is moved there already), not to our stdout; warnings and errors still
+    # go to stderr as well
+    extra += ["--verbose", "false"]
+    if not any(options.get(name) for name in ("log", "log-file")):
+        extra += ["--log", str(out_dir / SUMO_LOG)]
+        notes.append(f"its messages in {SUMO_LOG} (in the run folder), not on stdout")
     if notes:
         log.warning("%s: SUMO runs with %s", where, "; ".join(notes))
     config = runnable_config(prepared.sumo_config, out_dir, gui=interface == "gui") if prepared.sumo_config else None

@@ -12,7 +12,7 @@ import libsumo
 from adrrt_sumo.errors import SimulationError
 from adrrt_sumo.sumo_home import sumo_binary, sumo_environ
 
-__all__ = ["SumoSession", "start_sumo"]
+__all__ = ["SumoSession", "start_sumo", "progress_label"]
 
 log = logging.getLogger(__name__)
 
@@ -61,6 +61,16 @@ def _output_args(outputs_dir: Path | None, ssm_vehicles: tuple[str, ...] | str, 
             if fcd_radius_m > 0:
                 args += ["--device.fcd.radius", f"{fcd_radius_m:g}"]
     return args
+
+
+def progress_label(begin_s: float) -> str:
+    """The progress bar's label: the bar counts simulated seconds from the run's begin, which it names
+    when the run begins later than 0 s.
+
+    >>> progress_label(0.0), progress_label(54000.0)
+    ('simulated', 'simulated since 54000 s')
+    """
+    return "simulated" if not begin_s else f"simulated since {begin_s:g} s"
 
 
 class SumoSession:
@@ -133,7 +143,7 @@ class SumoSession:
             return
         begin = self.time_s()
         self._bar = tqdm(total=round(self._end_s - begin, 1), initial=0, unit="s", unit_scale=False, delay=3.0,
-                         desc="simulated", file=sys.stderr, leave=False, dynamic_ncols=True,
+                         desc=progress_label(begin), file=sys.stderr, leave=False, dynamic_ncols=True,
                          bar_format="{desc} {n:.0f}/{total:.0f} s |{bar}| {elapsed}<{remaining}")
         self._bar_t = begin
 
