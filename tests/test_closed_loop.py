@@ -45,9 +45,9 @@ def test_lane_changes_around_slow_and_stopped_vehicles(tmp_path):
     passing = traj[(traj.edge == "J1_J2") & (traj.route_s_m.between(500 + 150, 500 + 170))]
     assert len(passing) > 0 and (passing.lane_index >= 1).all()
     # beside it the ego has no leader (gap_m is blank) but a clearance, box to box, to the stopped car
-    beside = passing[passing.gap_m.isna()]
-    assert len(beside) > 0 and beside.clearance_m.notna().all() and (beside.clearance_to == "stopped").all()
-    assert 0.2 < beside.clearance_m.min() < 2.0, beside.clearance_m.min()
+    beside = traj[(traj.clearance_to == "stopped") & (traj.clearance_m < 1.0)]
+    assert len(beside) >= 3 and beside.gap_m.isna().all(), beside
+    assert 0.2 < beside.clearance_m.min(), beside.clearance_m.min()
     assert summary["own_min_clearance_m"] <= beside.clearance_m.min() and summary["min_clearance_vehicle"]
     for name in ("summary.json", "trajectory.csv", "fcd.xml", "path.png"):
         assert (tmp_path / name).stat().st_size > 0

@@ -257,3 +257,54 @@ def test_an_ego_not_inserted_says_why(user):
     late = adrrt(user, "run", "blocked.toml", "--planner", "sumo", "--set", "ego.depart_s=5", "--out", "late")
     assert late.returncode == 2 and "ego.depart_s 5 is not before duration_s 4" in late.stderr, late.stderr
     assert len(late.stderr.splitlines()) == 1 and not (user / "late").exists()
+
+
+FLEET_CTRL_C = """
+import os, signal, sys
+from adrrt_sumo.cli import main
+from adrrt_sumo.sim.session import SumoSession
+
+steps, real_step = int(sys.argv[1]), SumoSession.step
+
+def step(self):  # Ctrl-C (a real SIGINT to this process) once SUMO has made that many steps
+    t = real_step(self)
+    step.n = getattr(step, "n", 0) + 1
+    if step.n == steps:
+        os.kill(os.getpid(), signal.SIGINT)
+    return t
+
+SumoSession.step = step
+sys.exit(main(sys.argv[2:]))
+"""
+
+
+def test_ctrl_c_during_a_fleet_run_says_how_far_it_got(user):
+    """A fleet (two vehicles of the grid's traffic, SUMO's driver) interrupted after 100 steps: exit code
+    130, an ``interrupted`` summary whose reason and ``sim_time_s`` give the simulated time reached."""
+    scenario = user / "fleet.toml"
+    scenario.write_text((ROOT / "scenarios" / "grid_penetration.toml").read_text()
+                        .replace("share = 0.2", "count = 2").replace("end_s = 150.0", "end_s = 40.0"))
+    done = subprocess.run([sys.executable, "-c", FLEET_CTRL_C, "100", "run", str(scenario), "--planner", "sumo",
+                           "--out", "fleet"], capture_output=True, text=True, timeout=600, cwd=user,
+                          preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    assert done.returncode == 130, done.stdout + done.stderr
+    summary = json.loads((user / "fleet" / "summary.json").read_text())
+    assert summary["outcome"] == "interrupted" and summary["begin_s"] == 0.0
+    assert abs(summary["sim_time_s"] - 10.0) < 0.15, summary["sim_time_s"]
+    assert summary["reason"].startswith(f"Ctrl-C after {summary['sim_time_s']:g} s simulated"), summary["reason"]
+    assert "interrupted" in done.stdout
+
+
+def test_api_run_without_out_uses_the_command_lines_default_folder(user):
+    """``api.run`` without ``out=``: the folder ``adrrt run`` would use, under the current folder."""
+    from adrrt_sumo import api
+
+    cwd = os.getcwd()
+    os.chdir(user)
+    try:
+        result = api.run("arterial_overtake", planner="sumo", seed=3, set={"duration_s": 5})
+        again = api.run("arterial_overtake", planner="sumo", seed=3, set={"duration_s": 5})  # reused, as the CLI does
+    finally:
+        os.chdir(cwd)
+    assert result.folder == Path("results/arterial-overtake-sumo-seed3") == again.folder
+    assert (user / result.folder / "summary.json").is_file() and result.summary.seed == 3

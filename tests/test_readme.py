@@ -73,3 +73,22 @@ def test_readme_python_examples_run(monkeypatch):
     monkeypatch.chdir(ROOT)
     for code in blocks:
         exec(compile(code, "README.md", "exec"), {})
+
+
+def test_the_command_table_names_only_what_the_parser_accepts():
+    """Each row of the README's command table is a subcommand the CLI has, with options it accepts (and
+    `adrrt report` takes RESULTS_DIR alone: --out has a default); every subcommand has a row."""
+    from adrrt_sumo.cli import build_parser
+
+    table = (ROOT / "README.md").read_text().split("## Commands", 1)[1].split("\n## ", 1)[0]
+    rows = re.findall(r"^\| `adrrt (\w+)([^`]*)`", table, flags=re.M)
+    assert rows
+    sub = next(a for a in build_parser()._actions if a.__class__.__name__ == "_SubParsersAction")
+    for name, rest in rows:
+        assert name in sub.choices, name
+        known = {s for a in sub.choices[name]._actions for s in a.option_strings}
+        for flag in re.findall(r"--[a-z][a-z-]*", rest):
+            assert flag in known, (name, flag)
+    assert set(sub.choices) == {name for name, _ in rows}
+    report = sub.choices["report"].parse_args(["some/folder"])
+    assert report.out is None and report.results == "some/folder"

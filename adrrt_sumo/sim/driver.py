@@ -162,7 +162,10 @@ class Driver(ABC):
             return True
         if t >= setup.duration_s:
             rec.summary.outcome = "timeout"
-            rec.summary.reason = f"not arrived after {setup.duration_s:g} s{self._waiting_at(obstacles, waited)}"
+            begin = rec.summary.begin_s  # the scenario's duration_s is SUMO's clock at the end
+            after = f"{setup.duration_s - begin:g} s (SUMO's clock {setup.duration_s:g} s)" if begin else \
+                f"{setup.duration_s:g} s"
+            rec.summary.reason = f"not arrived after {after}{self._waiting_at(obstacles, waited)}"
             return True
         if waited > self.trip.stall_s:
             rec.summary.outcome = "blocked"

@@ -78,8 +78,9 @@ def user_sumo_args(prepared: PreparedRun, out_dir: Path, interface: str) -> dict
         notes.append("--lateral-resolution 0.8 (the sublane model, so that other drivers see a lane change)")
     # SUMO's messages (a configuration's verbose loading report, its statistics) go to a log in the run
     # folder (the user's own log is moved there already), not to our stdout; warnings and errors still
-    # go to stderr as well
-    extra += ["--verbose", "false"]
+    # go to stderr as well; a scenario's own sumo_options.verbose is the user's choice (and SUMO refuses
+    # an option given twice)
+    extra += [] if "verbose" in given else ["--verbose", "false"]
     if not any(options.get(name) for name in ("log", "log-file")):
         extra += ["--log", str(out_dir / SUMO_LOG)]
         notes.append(f"its messages in {SUMO_LOG} (in the run folder), not on stdout")
