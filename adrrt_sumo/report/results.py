@@ -68,7 +68,7 @@ def _not_a_sweep(folder: Path) -> str:
         return f"{folder} is one run's folder, not a sweep's (its summary.json is the run's result; give {what})"
     if runs:
         return (f"{folder} holds run folders ({runs[0]}{f' and {len(runs) - 1} more' if len(runs) > 1 else ''}), "
-                f"not a sweep: adrrt report reads {what}")
+                f"not a sweep: `adrrt report {folder / runs[0]}` reports one run; for many, give {what}")
     return f"{folder} is not a sweep's folder (no results/ in it; give {what})"
 
 
