@@ -50,7 +50,8 @@ def plot_route(lane_graph: LaneGraph, route: Route, out_path: str | os.PathLike[
         label = turn.kind if turn.kind not in shown else None
         shown.add(turn.kind)
         ax.plot([x], [y], "^", color=TURN_COLOURS.get(turn.kind, "purple"), ms=10, label=label)
-        ax.annotate(turn.kind, (x, y), textcoords="offset points", xytext=(6, 6), fontsize=8)
+        ax.annotate(turn.kind, (x, y), textcoords="offset points", xytext=(8, 8), fontsize=8, zorder=6,
+                    bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "0.6", "alpha": 0.9})
     for i, change in enumerate(route.lane_changes):
         x, y = rp.position_at(0.5 * (change.earliest_m + change.latest_m))
         ax.plot([x], [y], "D", color="magenta", ms=6, label="lane change" if i == 0 else None)
