@@ -29,6 +29,7 @@ sys.path.insert(0, str(ROOT))
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from adrrt_sumo.planner.ad_rrt_star import ADRRTStar  # noqa: E402
 from adrrt_sumo.planner.api import make_planner  # noqa: E402
 from adrrt_sumo.planner.collision import PolygonCollisionChecker  # noqa: E402
 from adrrt_sumo.planner.oracle import optimal_path  # noqa: E402
@@ -46,6 +47,8 @@ PAPER = {
     "S6": (13198, 56.48, 888.39, 11834, 56.27, 830.62), "S100": (16785, 99.72, 954.15, 12567, 88.23, 893.23),
 }
 PAPER_ROWS = [n for n in SCENARIOS if PAPER[n]]
+GUIDE_NOTE = {True: "searched in the first run of a scenario and reused by its later runs (the same path)",
+              False: "searched in every run"}
 
 
 def _problems():
@@ -55,10 +58,20 @@ def _problems():
         yield name, problem, checker, optimal_path(problem, checker).cost_m
 
 
-def run(runs: int, after_first: int, max_time: float) -> pd.DataFrame:
+def make_planners(reuse_guide: bool = True) -> dict:
+    """The three planners; ``reuse_guide=False``: AD-RRT* searches its grid guide in every run, not once per
+    scenario (``ADRRTStar(reuse_guide=...)``; the results are the same)."""
+    planners = {p: make_planner(p) for p in PLANNERS}
+    if not reuse_guide:
+        planners = {p: ADRRTStar(a.core, a.params, reuse_guide=False) if isinstance(a, ADRRTStar) else a
+                    for p, a in planners.items()}
+    return planners
+
+
+def run(runs: int, after_first: int, max_time: float, reuse_guide: bool = True) -> pd.DataFrame:
     rows = []
     term = Termination(time_budget_s=max_time, samples_after_first=after_first)
-    planners = {p: make_planner(p) for p in PLANNERS}
+    planners = make_planners(reuse_guide)
     for name, problem, checker, optimum in _problems():
         for seed in range(runs):
             for planner, algo in planners.items():
@@ -71,11 +84,11 @@ def run(runs: int, after_first: int, max_time: float) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def run_budgets(seeds: int, budgets: list[float]) -> pd.DataFrame:
+def run_budgets(seeds: int, budgets: list[float], reuse_guide: bool = True) -> pd.DataFrame:
     """Cost at each budget, read from one run of the longest budget per planner and seed."""
     rows = []
     term = Termination(time_budget_s=max(budgets))
-    planners = {p: make_planner(p) for p in PLANNERS}
+    planners = make_planners(reuse_guide)
     for name, problem, checker, optimum in _problems():
         for seed in range(seeds):
             for planner, algo in planners.items():
@@ -196,14 +209,14 @@ def speedups(summary: pd.DataFrame) -> list[str]:
     return out
 
 
-def where_time_goes(runs: int, after_first: int, max_time: float) -> list[str]:
+def where_time_goes(runs: int, after_first: int, max_time: float, reuse_guide: bool = True) -> list[str]:
     """Per sample: time in the compiled RRT* core (one call per batch) and everywhere else (drawing samples,
     the region's bookkeeping, pruning, path extraction, the guide), by timing the core's calls in the same
     runs; the guide's time per run apart."""
     import time
 
-    import adrrt_sumo.planner.ad_rrt_star as ad
-    import adrrt_sumo.planner.steering as base  # the compiled core is called from the steering model
+    import adrrt_sumo.planner.guide as ad  # the grid search behind the guide, reused or not
+    from adrrt_sumo.planner.steering import StraightSteering as base  # the compiled core's caller
 
     spent = {"core": 0.0, "guide": 0.0}
 
@@ -216,11 +229,11 @@ def where_time_goes(runs: int, after_first: int, max_time: float) -> list[str]:
                 spent[key] += time.perf_counter() - t
         return wrapper
 
-    core, guide = base.extend_tree, ad.grid_guide
-    base.extend_tree, ad.grid_guide = timed(core, "core"), timed(guide, "guide")
+    core, guide = base.extend, ad.grid_guide
+    base.extend, ad.grid_guide = timed(core, "core"), timed(guide, "guide")
     try:
         term = Termination(time_budget_s=max_time, samples_after_first=after_first)
-        planners = {p: make_planner(p) for p in PLANNERS}
+        planners = make_planners(reuse_guide)
         rows = []
         for name, problem, checker, _ in _problems():
             acc = {p: [0.0, 0.0, 0.0, 0] for p in PLANNERS}
@@ -235,10 +248,10 @@ def where_time_goes(runs: int, after_first: int, max_time: float) -> list[str]:
                     a[3] += r.samples
             rows.append((name, acc))
     finally:
-        base.extend_tree, ad.grid_guide = core, guide
+        base.extend, ad.grid_guide = core, guide
     out = ["## Where the time goes", "",
            f"Microseconds per sample in the compiled core and elsewhere (sampling, the region, pruning, paths), and "
-           f"the grid guide's milliseconds per run, over seeds 0..{runs - 1} under the rule above (the core's calls "
+           f"the grid guide's milliseconds per run ({GUIDE_NOTE[reuse_guide]}), over seeds 0..{runs - 1} under the rule above (the core's calls "
            f"timed inside the same runs). The core costs more per sample in AD-RRT*'s trees because its samples "
            f"land where its nodes are dense (the neighbourhoods it rewires hold more nodes).", "",
            "| scenario | " + " | ".join(f"{p} core / rest / guide" for p in PLANNERS) + " |",
@@ -282,23 +295,27 @@ def main() -> None:
     parser.add_argument("--budget-seeds", type=int, default=10, help="seeds of the fixed-budget runs (0: none)")
     parser.add_argument("--budgets", type=float, nargs="+", default=[0.05, 0.2, 1.0])
     parser.add_argument("--out", default=str(ROOT / "analysis" / "table1"))
+    parser.add_argument("--no-guide-reuse", dest="reuse_guide", action="store_false",
+                        help="AD-RRT* searches its grid guide in every run (default: once per scenario)")
     args = parser.parse_args()
     budgets = sorted(args.budgets)
     cmd = (f"python analysis/table1.py --runs {args.runs} --after-first {args.after_first} "
            f"--max-time {args.max_time:g} --budget-seeds {args.budget_seeds} "
-           f"--budgets {' '.join(f'{b:g}' for b in budgets)}")
+           f"--budgets {' '.join(f'{b:g}' for b in budgets)}{'' if args.reuse_guide else ' --no-guide-reuse'}")
     header = (f"# Table I, reproduced\n\nMachine: {describe('numpy', 'numba')}\n\nCommand: `{cmd}`\n\n"
               f"Termination: {args.after_first} samples after the first solution or {args.max_time:g} s. "
               f"Seeds 0..{args.runs - 1} (seed k for run k, every planner). Map 100 m x 100 m, obstacles of "
               f"2-6 m side (2-4 m in S2, S3), robot radius 0.5 m (`scenarios/paper/`). Planners: base RRT*; "
-              f"`ad-rrt-star`, our variant (obstacle-aware grid guide, guide-point samples, informed and "
+              f"`ad-rrt-star`, our variant (obstacle-aware grid guide, "
+              f"{GUIDE_NOTE[args.reuse_guide]}, "
+              f"guide-point samples, informed and "
               f"path-biased refinement, Prune Path after every improvement, radius doubling); "
               f"`ad-rrt-star:paper`, Algorithm 1 as written (straight-line road guide, samples and goal bias "
               f"inside the sector, Prune Path once before Return); `adrrt_sumo/planner/params.py`.")
-    df = run(args.runs, args.after_first, args.max_time)
+    df = run(args.runs, args.after_first, args.max_time, args.reuse_guide)
     summary = summarise(df)
-    b = run_budgets(args.budget_seeds, budgets) if args.budget_seeds > 0 else pd.DataFrame()
-    split = where_time_goes(min(args.runs, 10), args.after_first, args.max_time)
+    b = run_budgets(args.budget_seeds, budgets, args.reuse_guide) if args.budget_seeds > 0 else pd.DataFrame()
+    split = where_time_goes(min(args.runs, 10), args.after_first, args.max_time, args.reuse_guide)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     summary.to_csv(out / "table1.csv", index=False)

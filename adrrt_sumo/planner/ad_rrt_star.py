@@ -53,9 +53,10 @@ import numpy as np
 
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels import tree as kt
+from adrrt_sumo.planner.kernels.calls import BoundKernel
 from adrrt_sumo.planner.base import Run, SamplingPlanner
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
-from adrrt_sumo.planner.guide import grid_guide
+from adrrt_sumo.planner.guide import grid_guide, reused_grid_guide
 from adrrt_sumo.planner.params import ADDITIONS, VARIANTS, ADRRTStarParams, CoreParams, variant_params
 from adrrt_sumo.planner.region import GlobalPath, SectorRegion, project_on_polyline
 from adrrt_sumo.planner.result import ADRRTStarReport
@@ -63,6 +64,16 @@ from adrrt_sumo.planner.sampling import informed_into, near_path_into, sample_bo
 
 __all__ = ["ADRRTStar", "ADRRTStarParams", "RegionSearch", "SectorRegion", "VARIANTS", "ADDITIONS", "variant_params",
            "project_on_polyline"]
+
+
+class _RunKernels:
+    """The kernels one run calls between batches, each bound to that run's argument types."""
+
+    def __init__(self) -> None:
+        self.sector_points, self.polyline_points = BoundKernel(kg.sector_points), BoundKernel(kg.polyline_points)
+        self.advance_scan, self.polyline_cum = BoundKernel(kg.advance_scan), BoundKernel(kg.polyline_cum)
+        self.ellipse_points, self.sector_contains = BoundKernel(kg.ellipse_points), BoundKernel(kg.sector_contains)
+        self.prune_tree, self.rebuild_grid = BoundKernel(kt.prune_tree), BoundKernel(kt.rebuild_grid)
 
 
 @dataclass(eq=False)
@@ -97,21 +108,27 @@ class RegionSearch:
     lengthenings: int = 0
     advances: int = 0
     pruned: int = 0
+    kernels: _RunKernels = field(default_factory=_RunKernels)
 
 
 class ADRRTStar(SamplingPlanner[RegionSearch]):
     """AD-RRT* on the shared RRT* core. ``record_samples`` keeps every batch, goal-bias samples included,
     with the region it came from, in the result's ``ad_rrt_star.recorded`` (for tests and figures): a
     ``SectorRegion`` while searching; after the first path ``("informed", c_best, n)`` or
-    ``("sector", region, n)``, whose first n samples were drawn near the best path (``path_bias``)."""
+    ``("sector", region, n)``, whose first n samples were drawn near the best path (``path_bias``).
+    ``reuse_guide`` (on by default; it changes no result, only the time) has a solve with the same
+    collision checker, ends and grid as an earlier one reuse that solve's grid guide
+    (``guide.reused_grid_guide``): the first solve of a problem pays for the search, later ones (seeds,
+    replans of one problem) do not."""
 
     name = "ad-rrt-star"
 
     def __init__(self, core: CoreParams | None = None, params: ADRRTStarParams | None = None,
-                 record_samples: bool = False) -> None:
+                 record_samples: bool = False, reuse_guide: bool = True) -> None:
         super().__init__(core)
         self.params = params or ADRRTStarParams()
         self.record_samples = record_samples
+        self.reuse_guide = reuse_guide
 
     # set-up ---------------------------------------------------------------------------------------------
     def _begin(self, run: Run) -> RegionSearch:
@@ -139,8 +156,10 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
                 return GlobalPath.through(straight, problem.goal, "roads (straight line: no drivable area)")
             checker = PolygonCollisionChecker(problem.bounds, (), problem.space)
         cell = p.guide_cell_m or size / 100.0
+        # with the problem's own checker (``guide="obstacles"``), a guide found in an earlier solve is reused
+        search = reused_grid_guide if self.reuse_guide and p.guide == "obstacles" else grid_guide
         for _ in range(3):  # a grid too coarse to see a narrow gap: halve the cells (twice at most)
-            guide = grid_guide(problem.start, problem.goal, problem.bounds, checker, cell, p.guide_weight)
+            guide = search(problem.start, problem.goal, problem.bounds, checker, cell, p.guide_weight)
             if guide is not None:
                 return GlobalPath.through(guide, problem.goal, f"{p.guide}: grid A* ({cell:g} m cells)")
             cell /= 2
@@ -191,10 +210,11 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
         if r.half_angle_rad >= math.pi and r.length_m >= st.max_length_m:  # the whole map: plain RRT*
             pts = sample_box(rng, k, run.problem.bounds)
         else:
-            n_guide = int(rng.binomial(k, self.params.guide_bias))
+            # binomial(k, 0) is 0 and draws no number: skipping it leaves the stream as it was
+            n_guide = int(rng.binomial(k, self.params.guide_bias)) if self.params.guide_bias > 0 else 0
             pts = np.empty((k, 2))
             self._guide_samples(run, st, pts, n_guide)
-            kg.sector_points(pts, n_guide, rng.random(3 * (k - n_guide)), r.apex[0], r.apex[1], r.axis_rad,
+            st.kernels.sector_points(pts, n_guide, rng.random(3 * (k - n_guide)), r.apex[0], r.apex[1], r.axis_rad,
                              r.length_m, r.half_angle_rad, r.band_m)
         st.label = r
         return pts
@@ -207,13 +227,13 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
         pts = np.empty((k, 2))
         if n_path:
             sigma = p.path_sigma_m or run.step_m / 2
-            near_path_into(pts, n_path, rng, st.best_path, st.best_cum, sigma)
+            near_path_into(pts, n_path, rng, st.best_path, st.best_cum, sigma, st.kernels.polyline_points)
         if p.informed:
-            informed_into(pts, n_path, rng, run.problem.start, run.problem.goal, st.c_best)
+            informed_into(pts, n_path, rng, run.problem.start, run.problem.goal, st.c_best, st.kernels.ellipse_points)
             st.label = ("informed", st.c_best, n_path)
         else:
             r = st.region
-            kg.sector_points(pts, n_path, rng.random(3 * (k - n_path)), r.apex[0], r.apex[1], r.axis_rad,
+            st.kernels.sector_points(pts, n_path, rng.random(3 * (k - n_path)), r.apex[0], r.apex[1], r.axis_rad,
                              r.length_m, r.half_angle_rad, r.band_m)
             st.label = ("sector", r, n_path)
         return pts
@@ -226,10 +246,14 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
         r = st.region
         if st.goal_region is not r:  # whether the region holds the goal, once per region
             st.goal_region = r
-            st.goal_inside = bool(r.contains(np.asarray(run.problem.goal, dtype=float))[0])
+            goal = np.array([run.problem.goal], dtype=float)
+            st.goal_inside = bool(r.contains(goal)[0] if r.guide_piece else st.kernels.sector_contains(
+                goal, float(r.apex[0]), float(r.apex[1]), float(r.axis_rad), float(r.length_m),
+                float(r.half_angle_rad), float(r.band_m), 1e-9)[0])  # r.contains, without its conversions
         if st.goal_inside:
             return super()._place_goal_samples(run, st, samples, mask)
-        samples[mask] = r.tip
+        tx, ty = r.tip
+        run.place_points(samples, mask, tx, ty)
         return np.zeros(len(mask), dtype=bool)
 
     def _batch_cap(self, st: RegionSearch) -> int | None:
@@ -249,7 +273,7 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
         end = min(st.s_apex + st.length_m, st.guide.length_m)
         lo = min(max(st.s_front, st.s_apex), end)
         s = lo + run.rng.random(k) * (min(lo + 2 * run.step_m, end) - lo)
-        kg.polyline_points(out, 0, st.guide.points, st.guide.cum, s)
+        st.kernels.polyline_points(out, 0, st.guide.points, st.guide.cum, s)
 
     # between batches -------------------------------------------------------------------------------------
     def _after_batch(self, run: Run, st: RegionSearch, samples, accepted, improved) -> None:
@@ -263,7 +287,7 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
         st.solved = True
         st.c_best = run.best_cost
         st.best_path = np.ascontiguousarray(run.goal_path(run.best_node))
-        st.best_cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(st.best_path, axis=0).T))])
+        st.best_cum = st.kernels.polyline_cum(st.best_path)
         if not self.params.informed:
             st.region = self._region_between_ends(run, st)
             st.goal_region, st.goal_inside = st.region, True  # the best path ends at the goal
@@ -273,19 +297,17 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
     def _advance(self, run: Run, st: RegionSearch, accepted: np.ndarray) -> bool:
         """Section 3: move the apex to a new node far enough along the guide (and reset the angle);
         whether it moved. Also moves the tree's front along the guide."""
-        new = accepted[accepted >= 0]
-        if not len(new):
-            return False
         tree = run.tree
-        s, dist = kg.project_polyline(st.guide.points, st.guide.cum, tree.X[new])
-        near_guide = dist <= 0.25 * run.step_m
-        if near_guide.any():
-            st.s_front = max(st.s_front, float(s[near_guide].max()))
-        best = int(np.argmax(s))
-        if s[best] < st.s_apex + self.params.advance_fraction * st.length_m:
+        count, front, node, s_best = st.kernels.advance_scan(st.guide.points, st.guide.cum, tree.X, accepted,
+                                                             0.25 * run.step_m)
+        if not count:
             return False
-        st.apex = tree.X[new[best]].copy()
-        st.s_apex = float(s[best])
+        if front > -math.inf:
+            st.s_front = max(st.s_front, front)
+        if s_best < st.s_apex + self.params.advance_fraction * st.length_m:
+            return False
+        st.apex = tree.X[node].copy()
+        st.s_apex = s_best
         st.angle_rad = math.radians(self.params.initial_angle_deg)
         st.stall = 0
         st.advances += 1
@@ -313,9 +335,9 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
     def _prune(self, run: Run, st: RegionSearch) -> None:
         """[21] Prune Path: drop every node that cannot lie on a path cheaper than the best."""
         gx, gy = run.problem.goal
-        removed = kt.prune_tree(run.tree.arrays, gx, gy, run.best_cost)
+        removed = st.kernels.prune_tree(run.tree.arrays, gx, gy, run.best_cost)
         if removed:
-            kt.rebuild_grid(run.tree.arrays)
+            st.kernels.rebuild_grid(run.tree.arrays)
             st.pruned += int(removed)
 
     def _before_return(self, run: Run, st: RegionSearch) -> None:

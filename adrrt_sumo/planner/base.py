@@ -18,6 +18,8 @@ from typing import Generic, TypeVar
 import numpy as np
 
 from adrrt_sumo.planner.collision import CollisionChecker
+from adrrt_sumo.planner.kernels.calls import BoundKernel
+from adrrt_sumo.planner.kernels.guide import place_points
 from adrrt_sumo.planner.params import CoreParams
 from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.result import ADRRTStarReport, PlanResult, PlanStatus, StopReason, Termination
@@ -54,6 +56,7 @@ class Run:
     samples_at_first: int | None = None
     time_first_s: float | None = None
     trace: list[tuple[float, float]] = field(default_factory=list)
+    place_points: BoundKernel = field(default_factory=lambda: BoundKernel(place_points))
 
     def goal_path(self, node: int) -> np.ndarray:
         """The path (n, 2) from the root through ``node`` to the exact goal (for curves, their chords)."""
@@ -109,7 +112,8 @@ class SamplingPlanner(ABC, Generic[StateT]):
     def _place_goal_samples(self, run: Run, state: StateT, samples: np.ndarray, mask: np.ndarray) -> np.ndarray:
         """The core's goal bias: ``samples[mask]`` become the goal point. Returns which samples are the
         goal (they get the goal's heading)."""
-        samples[mask] = run.problem.goal
+        gx, gy = run.problem.goal
+        run.place_points(samples, mask, gx, gy)  # samples[mask] = goal, in one compiled call
         return mask
 
     def _batch_cap(self, state: StateT) -> int | None:
@@ -149,17 +153,19 @@ class SamplingPlanner(ABC, Generic[StateT]):
         # the free-space measure is a property of the problem (computed once, like the checker), not
         # planning work: it stays outside the timed part
         gamma = near_gamma(checker.free_area_m2, self.core.gamma_factor)
+        cap = self.core.near_cap
+        cap_density = cap * math.pi / max(checker.free_area_m2, 1e-9) if cap else 0.0
         t0 = time.perf_counter()
         xmin, ymin, xmax, ymax = problem.bounds
         step = self.core.step_m or max(xmax - xmin, ymax - ymin) / 40.0
         steering = steering_for(problem, self.core, step)
         run = Run(problem, checker, rng, step, steering, steering.new_tree(), t0)
         state = self._begin(run)
-        stopped_by = self._grow(run, state, term, gamma)
+        stopped_by = self._grow(run, state, term, gamma, cap_density)
         self._before_return(run, state)
         return self._result(run, state, stopped_by, seed)
 
-    def _grow(self, run: Run, state: StateT, term: Termination, gamma: float) -> StopReason:
+    def _grow(self, run: Run, state: StateT, term: Termination, gamma: float, cap_density: float) -> StopReason:
         """Batches until a limit of ``term`` is reached; returns which."""
         cd = run.checker.kernel_data()
         batch = 32
@@ -171,7 +177,7 @@ class SamplingPlanner(ABC, Generic[StateT]):
             k = _batch_size(term, run, batch)
             samples = self._batch(run, state, k)
             run.tree.ensure_capacity(k + 1)
-            run.steering.extend(run.tree, cd, samples, gamma, accepted[:k])
+            run.steering.extend(run.tree, cd, samples, gamma, cap_density, accepted[:k])
             run.samples_done += k
             improved, first = self._take_best(run)
             if first and term.stop_at_first:

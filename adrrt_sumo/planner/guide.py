@@ -6,13 +6,36 @@ valid motion, both asked of the collision checker, so the guide is itself a coll
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 
 from adrrt_sumo.planner.kernels.guide import grid_astar
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.smoothing import shortcut
 
-__all__ = ["grid_guide"]
+__all__ = ["grid_guide", "reused_grid_guide"]
+
+# per collision checker (one per problem, built once and handed to every solve): the guides found with it
+_FOUND: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def reused_grid_guide(start, goal, bounds, checker: PolygonCollisionChecker, cell_m: float,
+                      heuristic_weight: float = 1.0) -> np.ndarray | None:
+    """``grid_guide``, searched once per checker and arguments: a later call with the same ones (another
+    solve of the same problem: a seed of a benchmark, a replan of one local problem) gets the same path
+    (a copy) without the search. The guide is a function of those arguments alone (the checker is
+    immutable), so reusing it changes no result, only the time."""
+    key = (tuple(map(float, start)), tuple(map(float, goal)), tuple(map(float, bounds)), float(cell_m),
+           float(heuristic_weight))
+    try:
+        found = _FOUND.setdefault(checker, {})
+    except TypeError:  # a checker that cannot be weakly referenced: search every time
+        return grid_guide(start, goal, bounds, checker, cell_m, heuristic_weight)
+    if key not in found:
+        found[key] = grid_guide(start, goal, bounds, checker, cell_m, heuristic_weight)
+    path = found[key]
+    return None if path is None else path.copy()
 
 
 def grid_guide(start, goal, bounds, checker: PolygonCollisionChecker, cell_m: float,

@@ -32,6 +32,10 @@ class CoreParams:
     neighbours in the three dimensions of a pose); a sample's heading is the guide's (the
     problem's guide, else the straight line from start to goal) at the sample's projection on it, plus
     a normal jitter of ``heading_jitter_rad``, and the goal's own heading for goal-bias samples.
+    ``near_cap`` (None: off): Near keeps at most ``near_cap`` times as many of its nearest nodes as the
+    radius law expects in its ball, n pi r^2 / mu(X_free) for the n alive nodes spread uniformly (with
+    r at its law, 6 gamma_factor^2 log n): a tree denser than uniform where the samples go (AD-RRT*'s
+    regions) does not make each sample dearer.
     """
 
     step_m: float | None = None
@@ -43,6 +47,7 @@ class CoreParams:
     max_detour_turns: float = math.pi
     near_k_factor: float = 4.0
     heading_jitter_rad: float = 0.1
+    near_cap: float | None = None
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ import numpy as np
 
 from adrrt_sumo.planner.kernels import dubins as kd
 from adrrt_sumo.planner.kernels import guide as kg
+from adrrt_sumo.planner.kernels.calls import BoundKernel
 from adrrt_sumo.planner.kernels.tree import best_goal, extend_tree
 from adrrt_sumo.planner.params import CoreParams
 from adrrt_sumo.planning_problem import PlanningProblem
@@ -37,8 +38,10 @@ class Steering(ABC):
         """The batch the core gets for samples ``pts`` (k, 2), of which ``goal_mask`` are the goal."""
 
     @abstractmethod
-    def extend(self, tree: Tree, cd, samples: np.ndarray, gamma: float, accepted: np.ndarray) -> None:
-        """Grow ``tree`` by one batch (``accepted[i]``: the node sample i became, or -1)."""
+    def extend(self, tree: Tree, cd, samples: np.ndarray, gamma: float, cap_density: float,
+               accepted: np.ndarray) -> None:
+        """Grow ``tree`` by one batch (``accepted[i]``: the node sample i became, or -1); ``cap_density``
+        bounds the near set (``kernels.tree.near_cap``; 0: no bound)."""
 
     @abstractmethod
     def best_goal(self, tree: Tree) -> tuple[int, float]:
@@ -61,16 +64,18 @@ class StraightSteering(Steering):
         super().__init__(problem, step_m)
         self.step_m = step_m
         self.goal = problem.goal
+        self._extend, self._best = BoundKernel(extend_tree), BoundKernel(best_goal)
 
     def headed(self, rng, pts, goal_mask):
         return pts
 
-    def extend(self, tree, cd, samples, gamma, accepted) -> None:
+    def extend(self, tree, cd, samples, gamma, cap_density, accepted) -> None:
         gx, gy = self.goal
-        extend_tree(tree.arrays, cd, samples, self.step_m, gamma, gx, gy, self.problem.goal_tolerance_m, accepted)
+        self._extend(tree.arrays, cd, samples, self.step_m, gamma, gx, gy, self.problem.goal_tolerance_m, cap_density,
+                     accepted)
 
     def best_goal(self, tree):
-        node, cost = best_goal(tree.arrays, *self.goal)
+        node, cost = self._best(tree.arrays, *self.goal)
         return int(node), float(cost)
 
     def goal_path(self, tree, node):
@@ -101,6 +106,8 @@ class DubinsSteering(Steering):
         self.hguide = np.ascontiguousarray(g)
         self.hcum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(g, axis=0).T))])
         self.hheading = np.arctan2(*np.diff(g, axis=0)[:, ::-1].T)
+        self._extend, self._best = BoundKernel(kd.extend_tree_dubins), BoundKernel(kd.best_goal_dubins)
+        self._project = BoundKernel(kg.project_polyline)
 
     def new_tree(self) -> Tree:
         tree = super().new_tree()
@@ -110,7 +117,7 @@ class DubinsSteering(Steering):
     def headed(self, rng, pts, goal_mask):
         """Poses (k, 3): the guide's heading at each sample's projection on it, plus a normal jitter; the
         goal's heading for goal samples."""
-        s = kg.project_polyline(self.hguide, self.hcum, np.ascontiguousarray(pts))[0]
+        s = self._project(self.hguide, self.hcum, np.ascontiguousarray(pts))[0]
         seg = np.clip(np.searchsorted(self.hcum, s, side="right") - 1, 0, len(self.hheading) - 1)
         h = self.hheading[seg]
         if self.core.heading_jitter_rad > 0:
@@ -118,15 +125,15 @@ class DubinsSteering(Steering):
         h[goal_mask] = self.goal_heading_rad
         return np.column_stack([pts, h])
 
-    def extend(self, tree, cd, samples, gamma, accepted) -> None:
+    def extend(self, tree, cd, samples, gamma, cap_density, accepted) -> None:
         p, core, rho = self.problem, self.core, self.rho
         gx, gy = p.goal
-        kd.extend_tree_dubins(tree.arrays, tree.TH, tree.goal_len, cd, samples, self.step_m, gamma, rho, self.chord_m,
+        self._extend(tree.arrays, tree.TH, tree.goal_len, cd, samples, self.step_m, gamma, rho, self.chord_m,
                               gx, gy, p.goal_heading_rad, self.goal_radius_m, core.max_detour_turns * rho,
-                              core.near_k_factor, accepted)
+                     core.near_k_factor, cap_density, accepted)
 
     def best_goal(self, tree):
-        node, cost = kd.best_goal_dubins(tree.arrays, tree.goal_len)
+        node, cost = self._best(tree.arrays, tree.goal_len)
         return int(node), float(cost)
 
     def goal_path(self, tree, node):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from adrrt_sumo.planner.kernels.calls import BoundKernel
 from adrrt_sumo.planner.kernels.tree import TreeArrays, path_indices
 from adrrt_sumo.planner.result import TreeSnapshot
 
@@ -25,6 +26,7 @@ class Tree:
         self._meta = np.zeros(4, dtype=np.int64)
         self._buffers = (np.zeros(NEAR_BUFFER, dtype=np.int64), np.zeros(NEAR_BUFFER), np.zeros(NEAR_BUFFER),
                          np.zeros(NEAR_BUFFER, dtype=np.int64))
+        self._path_indices = BoundKernel(path_indices)
         self._alloc(capacity)
         self.X[0] = root
         self.cost[0] = 0.0
@@ -52,6 +54,9 @@ class Tree:
         self.stack = np.zeros(capacity, dtype=np.int64)
         self.TH = np.zeros(capacity)  # headings (rad), used by curvature-bounded steering only
         self.goal_len = np.full(capacity, np.inf)  # each goal-list node's curve to the goal pose (m)
+        self._arrays = TreeArrays(self.X, self.parent, self.cost, self.alive, self.first_child, self.next_sibling,
+                                  self._cell_head, self.cell_next, self._tg, self._meta, self.goal_ids, *self._buffers,
+                                  self.stack)
 
     def ensure_capacity(self, extra: int) -> None:
         n = int(self._meta[0])
@@ -69,9 +74,7 @@ class Tree:
     @property
     def arrays(self) -> TreeArrays:
         """The arrays the compiled core reads and updates (``kernels.tree.TreeArrays``)."""
-        return TreeArrays(self.X, self.parent, self.cost, self.alive, self.first_child, self.next_sibling,
-                          self._cell_head, self.cell_next, self._tg, self._meta, self.goal_ids, *self._buffers,
-                          self.stack)
+        return self._arrays
 
     @property
     def n_total(self) -> int:
@@ -83,7 +86,7 @@ class Tree:
 
     def path_to(self, node: int, with_heading: bool = False) -> np.ndarray:
         """The nodes from the root to ``node``: (k, 2) positions, or (k, 3) poses ``with_heading``."""
-        idx = path_indices(self.parent, int(node), self.stack)
+        idx = self._path_indices(self.parent, int(node), self.stack)
         return np.column_stack([self.X[idx], self.TH[idx]]) if with_heading else self.X[idx]
 
     def snapshot(self) -> TreeSnapshot:

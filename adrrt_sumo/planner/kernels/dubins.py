@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import point_free, segment_free
-from adrrt_sumo.planner.kernels.tree import gather_near, insert_node, nearest_node, reparent, steer
+from adrrt_sumo.planner.kernels.tree import gather_near, insert_node, keep_nearest, near_cap, nearest_node, reparent, steer
 
 __all__ = ["WORDS", "shortest", "pose_on", "chord_step", "curve_free", "curve_points", "extend_tree_dubins",
            "best_goal_dubins", "path_points", "shortcut_poses", "relax_radii"]
@@ -193,7 +193,7 @@ def curve_points(out, start, x0, y0, h0, rho, word, t, p, q, step):
 
 @njit(cache=True)
 def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, gx, gy, gh, goal_radius,
-                       max_detour, k_near, accepted):
+                       max_detour, k_near, cap_density, accepted):
     """The RRT* core of ``kernels.tree.extend_tree`` with headings ``TH`` and Dubins edges of radius
     ``rho`` (costs are curve lengths). ``samples`` are poses (k, 3); Steer moves a sample farther than
     ``eta`` from its nearest node (Euclidean) to ``eta`` from it, keeping the sample's heading, and the
@@ -201,7 +201,8 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
     ``goal_radius`` whose curve to the goal pose is free (and no loop) enters the goal list,
     ``goal_len`` holding that curve's length. A curve longer than its chord by more than
     ``max_detour`` m (a loop) is never tried; ChooseParent tries the ``k_near`` log(n) cheapest candidates
-    at most. Returns the number of nodes added."""
+    at most; with ``cap_density`` > 0 the near set keeps at most ``kernels.tree.near_cap`` of its nearest
+    nodes (Euclidean). Returns the number of nodes added."""
     (X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, goal_ids,
      near_buf, near_d, near_c, near_ok, stack) = tree
     added = 0
@@ -226,6 +227,7 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
         r = max(min(gamma * math.sqrt(math.log(n_alive + 1.0) / (n_alive + 1.0)), eta), 1e-9)
         # Near: alive nodes within r (Euclidean, a lower bound of the curve length), plus the nearest
         k = gather_near(X, alive, cell_head, cell_next, tg, nx_, ny_, r, nn, near_buf, near_d)
+        k = keep_nearest(near_buf, near_d, k, near_cap(cap_density, n_alive, r))
         # ChooseParent checks at most k_near log(n) candidates (the steps are long: the radius alone takes in
         # most of the tree, and a sample no candidate reaches would have them all checked)
         k_max = max(1, int(math.ceil(k_near * math.log(n_alive + 1.0))))

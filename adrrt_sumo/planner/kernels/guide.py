@@ -12,8 +12,8 @@ from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import point_free, segment_free
 
-__all__ = ["grid_astar", "project_polyline", "sector_points", "polyline_points", "ellipse_points",
-           "sector_contains"]
+__all__ = ["grid_astar", "project_polyline", "advance_scan", "polyline_cum", "sector_points", "polyline_points",
+           "ellipse_points", "sector_contains", "place_points"]
 
 
 @njit(cache=True)
@@ -90,6 +90,29 @@ def grid_astar(cd, x0, y0, h, ncx, ncy, si, sj, gi, gj, weight=1.0):
     return out
 
 
+@njit(cache=True, inline="always")
+def _project_point(poly, cum, px, py):
+    """(arc length, squared distance) of the closest point of ``poly`` to (px, py)."""
+    m = poly.shape[0] - 1
+    best = np.inf
+    best_s = 0.0
+    for i in range(m):
+        ax = poly[i, 0]
+        ay = poly[i, 1]
+        dx = poly[i + 1, 0] - ax
+        dy = poly[i + 1, 1] - ay
+        l2 = max(dx * dx + dy * dy, 1e-18)
+        t = ((px - ax) * dx + (py - ay) * dy) / l2
+        t = min(max(t, 0.0), 1.0)
+        ex = px - (ax + t * dx)
+        ey = py - (ay + t * dy)
+        d2 = ex * ex + ey * ey
+        if d2 < best:
+            best = d2
+            best_s = cum[i] + t * math.sqrt(l2)
+    return best_s, best
+
+
 @njit(cache=True)
 def project_polyline(poly, cum, pts):
     """Arc length along ``poly`` (cumulative lengths ``cum``) of each point's closest point on it, and
@@ -97,29 +120,45 @@ def project_polyline(poly, cum, pts):
     n = pts.shape[0]
     s_out = np.empty(n)
     d_out = np.empty(n)
-    m = poly.shape[0] - 1
     for k in range(n):
-        px = pts[k, 0]
-        py = pts[k, 1]
-        best = np.inf
-        best_s = 0.0
-        for i in range(m):
-            ax = poly[i, 0]
-            ay = poly[i, 1]
-            dx = poly[i + 1, 0] - ax
-            dy = poly[i + 1, 1] - ay
-            l2 = max(dx * dx + dy * dy, 1e-18)
-            t = ((px - ax) * dx + (py - ay) * dy) / l2
-            t = min(max(t, 0.0), 1.0)
-            ex = px - (ax + t * dx)
-            ey = py - (ay + t * dy)
-            d2 = ex * ex + ey * ey
-            if d2 < best:
-                best = d2
-                best_s = cum[i] + t * math.sqrt(l2)
+        best_s, best = _project_point(poly, cum, pts[k, 0], pts[k, 1])
         s_out[k] = best_s
         d_out[k] = math.sqrt(best)
     return s_out, d_out
+
+
+@njit(cache=True)
+def advance_scan(poly, cum, X, accepted, near_m):
+    """AD-RRT*'s look at a batch's new nodes (``accepted`` >= 0, rows of ``X``) along the guide ``poly``:
+    (how many, the farthest arc length among those within ``near_m`` of it (-inf: none), the node
+    farthest along it (the first of equals) and its arc length), as ``project_polyline`` measures."""
+    count = 0
+    front = -np.inf
+    best_node = -1
+    best_s = -np.inf
+    for q in range(accepted.shape[0]):
+        node = accepted[q]
+        if node < 0:
+            continue
+        count += 1
+        s, d2 = _project_point(poly, cum, X[node, 0], X[node, 1])
+        if math.sqrt(d2) <= near_m and s > front:
+            front = s
+        if s > best_s or best_node < 0:
+            best_s = s
+            best_node = node
+    return count, front, best_node, best_s
+
+
+@njit(cache=True)
+def polyline_cum(poly):
+    """The cumulative lengths of ``poly`` (0 first), as numpy's ``concatenate([[0], cumsum(hypot(diff))])``."""
+    n = poly.shape[0]
+    out = np.empty(n)
+    out[0] = 0.0
+    for i in range(1, n):
+        out[i] = out[i - 1] + math.hypot(poly[i, 0] - poly[i - 1, 0], poly[i, 1] - poly[i - 1, 1])
+    return out
 
 
 @njit(cache=True)
@@ -200,3 +239,12 @@ def polyline_points(out, row0, poly, cum, s):
         t = (v - cum[i]) / span if span > 0 else 0.0
         out[row0 + k, 0] = poly[i, 0] + t * (poly[i + 1, 0] - poly[i, 0])
         out[row0 + k, 1] = poly[i, 1] + t * (poly[i + 1, 1] - poly[i, 1])
+
+
+@njit(cache=True)
+def place_points(out, mask, x, y):
+    """``out[mask] = (x, y)``: the rows of ``out`` where ``mask`` holds become the point (x, y)."""
+    for i in range(mask.shape[0]):
+        if mask[i]:
+            out[i, 0] = x
+            out[i, 1] = y

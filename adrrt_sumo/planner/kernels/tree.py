@@ -19,7 +19,7 @@ from numba import njit
 from adrrt_sumo.planner.kernels.collision import leaf, point_free, segment_free
 
 __all__ = ["TreeArrays", "extend_tree", "best_goal", "prune_tree", "rebuild_grid", "path_indices", "nearest_node", "gather_near",
-           "insert_node", "reparent", "steer"]
+           "keep_nearest", "near_cap", "insert_node", "reparent", "steer"]
 
 TreeArrays = namedtuple("TreeArrays", [
     "X", "parent", "cost", "alive", "first_child", "next_sibling", "cell_head", "cell_next", "tgrid", "meta",
@@ -151,6 +151,52 @@ def gather_near(X, alive, cell_head, cell_next, tg, x, y, r, nn, near_buf, near_
 
 
 @leaf
+def keep_nearest(near_buf, near_d, k, m):
+    """Reorder ``near_buf[:k]`` and ``near_d[:k]`` so that the first ``m`` are the ``m`` nearest (by
+    ``near_d``; among equal distances, in no set order but the same on every run): quickselect in place.
+    Returns min(k, m)."""
+    if m >= k:
+        return k
+    lo = 0
+    hi = k - 1
+    while lo < hi:
+        pivot = near_d[(lo + hi) // 2]
+        i = lo
+        j = hi
+        while i <= j:
+            while near_d[i] < pivot:
+                i += 1
+            while near_d[j] > pivot:
+                j -= 1
+            if i <= j:
+                td = near_d[i]
+                near_d[i] = near_d[j]
+                near_d[j] = td
+                tb = near_buf[i]
+                near_buf[i] = near_buf[j]
+                near_buf[j] = tb
+                i += 1
+                j -= 1
+        if m - 1 <= j:
+            hi = j
+        elif m - 1 >= i:
+            lo = i
+        else:
+            break
+    return m
+
+
+@njit(cache=True, inline="always")
+def near_cap(cap_density, n_alive, r):
+    """The most neighbours the radius law expects in a ball of radius ``r`` when the tree's ``n_alive``
+    nodes (+1, the new one) are spread uniformly over the free space, times the cap's factor
+    (``cap_density`` = factor x pi / free area, 1/m^2); 0: no cap (returns a count no near set reaches)."""
+    if cap_density <= 0.0:
+        return 1 << 62
+    return max(1, int(math.ceil(cap_density * (n_alive + 1.0) * r * r)))
+
+
+@leaf
 def insert_node(X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, x, y, c, p):
     """Insert a node at (x, y) with cost-to-come ``c`` under parent ``p``; returns its index."""
     node = meta[0]
@@ -193,9 +239,10 @@ def steer(X, nn, sx, sy, eta):
 
 
 @njit(cache=True)
-def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
+def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, cap_density, accepted):
     """Run the RRT* core (Nearest, Steer, CollisionCheck, Near, ChooseParent, Insert, Rewire) once per
-    sample. ``accepted[k]`` is set to the new node's index or -1. Returns the number of nodes added."""
+    sample. ``accepted[k]`` is set to the new node's index or -1. With ``cap_density`` > 0 the near set
+    keeps no more of its nearest nodes than ``near_cap`` allows. Returns the number of nodes added."""
     (X, parent, cost, alive, first_child, next_sibling, cell_head, cell_next, tg, meta, goal_ids,
      near_buf, near_d, near_c, near_ok, stack) = tree
     added = 0
@@ -217,6 +264,7 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, accepted):
         n_alive = meta[1]
         r = min(gamma * math.sqrt(math.log(n_alive + 1.0) / (n_alive + 1.0)), eta)
         k = gather_near(X, alive, cell_head, cell_next, tg, nx_, ny_, r, nn, near_buf, near_d)
+        k = keep_nearest(near_buf, near_d, k, near_cap(cap_density, n_alive, r))
         # ChooseParent: cheapest cost-to-come whose motion is free (checked in cost order, lazily)
         for q in range(k):
             near_c[q] = cost[near_buf[q]] + near_d[q]
