@@ -7,7 +7,8 @@ import math
 import numpy as np
 
 from adrrt_sumo.decision.junction_links import FoeLink, JunctionLink
-from adrrt_sumo.decision.junction_rules import (JunctionParams, JunctionRightOfWay, ego_clears_first, ego_times,
+from adrrt_sumo.decision.junction_row import JunctionRightOfWay
+from adrrt_sumo.decision.junction_rules import (JunctionParams, ego_clears_first, ego_times,
                                                 gap_is_free, minor_command, yields_to_ego)
 from adrrt_sumo.decision.right_of_way import ConflictParams, EgoOnPath, GeometricRightOfWay, Yield
 from adrrt_sumo.lane_path import LanePath

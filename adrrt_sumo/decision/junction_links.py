@@ -1,12 +1,14 @@
-"""SUMO's junction model for one route, as plain records: for each unsignalised junction the route passes,
-the state of its link (``M`` major, ``m`` minor, ``s`` stop, ...), the approach lanes whose vehicles must
-yield to it, and the links it must yield to with where the two paths meet.
+"""SUMO's junction model for one route, as plain records: for each junction the route passes, the state of
+its link (``M`` major, ``m`` minor, ``s`` stop, ...), the approach lanes whose vehicles must yield to it,
+and the links it must yield to with where the two paths meet.
 
 Read once per route from sumolib's network (a connection's ``getState``, the junction's request matrix:
 ``forbids`` is SUMO's ``response``, ``areFoes`` its ``foes``); the right-of-way rules
 (``decision.junction_rules``) then see only these records and the step's ``VehicleState`` values.
-Signalised junctions get no record (their link states change with the light: the geometric rule and the
-speed controller's red-light stop keep them).
+At a signalised junction the states change with the light: its record holds every link whose path meets
+the ego's (``signal_foes``), each with its index in the light's state and SUMO's response between the two
+(which holds for the signal's states as well: a ``g`` link yields to the links its response names);
+``decision.signal_rules`` makes the static record of the light's state at each step.
 """
 
 from __future__ import annotations
@@ -35,6 +37,9 @@ class FoeLink:
     foe_out_m: float
     ego_in_m: float
     ego_out_m: float
+    tl_link: int = -1  # signalised: its index in the light's state
+    ego_yields: bool = False  # signalised: SUMO's response has the ego's link yield to it
+    yields: bool = False  # signalised: SUMO's response has it yield to the ego's link
 
 
 @dataclass(frozen=True)
@@ -42,7 +47,9 @@ class JunctionLink:
     """The ego's link through junction ``junction``: SUMO's ``state`` of it, the arc lengths (on the
     route's reference) of its stop line (``entry_m``) and of the junction's far side (``exit_m``);
     ``yielding``: the links that must yield to it, from the approach lanes whose every link that meets
-    the ego's must; ``foes``: the links it must yield to."""
+    the ego's must; ``foes``: the links it must yield to; ``to_lane``: the lane it leads into. At a
+    signalised junction, ``tls`` and ``tl_link`` name the ego's light and its index there, and
+    ``signal_foes`` holds every link whose path meets the ego's (``yielding`` and ``foes`` are empty)."""
 
     junction: str
     state: str
@@ -50,6 +57,10 @@ class JunctionLink:
     exit_m: float
     yielding: tuple[FoeLink, ...]
     foes: tuple[FoeLink, ...]
+    to_lane: str = ""
+    tls: str = ""
+    tl_link: int = -1
+    signal_foes: tuple[FoeLink, ...] = ()
 
     @property
     def minor(self) -> bool:
@@ -80,7 +91,7 @@ def _connection(net, from_lane: str, to_lane: str):
     return None
 
 
-def _foe_link(net, conn, ego_line: shapely.LineString, half_width_m: float) -> FoeLink:
+def _foe_link(net, conn, ego_line: shapely.LineString, half_width_m: float, **signal) -> FoeLink:
     via, lanes, offset = [], [], 0.0
     lane_id = conn.getViaLaneID()
     while lane_id:  # an internal lane with an internal junction continues into the next one
@@ -96,21 +107,20 @@ def _foe_link(net, conn, ego_line: shapely.LineString, half_width_m: float) -> F
     f_in, f_out = _overlap(foe_line, ego_line, half_width_m)
     e_in, e_out = _overlap(ego_line, foe_line, half_width_m)
     approach = conn.getFromLane()
-    return FoeLink(approach.getID(), approach.getLength(), tuple(via), f_in, f_out, e_in, e_out)
+    return FoeLink(approach.getID(), approach.getLength(), tuple(via), f_in, f_out, e_in, e_out, **signal)
 
 
 def junction_links(net, turns, entries_m: Sequence[float], exits_m: Sequence[float],
                    half_width_m: float = 2.0) -> tuple[JunctionLink, ...]:
-    """A ``JunctionLink`` for each of the route's ``turns`` (``route.Turn``) at an unsignalised junction
-    whose link state is one of ``RULED_STATES``, at the reference arc lengths ``entries_m`` / ``exits_m``;
+    """A ``JunctionLink`` for each of the route's ``turns`` (``route.Turn``) at a signalised junction, or
+    at an unsignalised one whose link state is one of ``RULED_STATES``, at the reference arc lengths
+    ``entries_m`` / ``exits_m``;
     two paths meet where they come within ``half_width_m`` twice (two half cars and a margin).
     ``net`` is sumolib's network read with its internal lanes."""
     out = []
     for turn, entry, exit_ in zip(turns, entries_m, exits_m):
-        if turn.tls:
-            continue
         conn = _connection(net, turn.from_lane, turn.to_lane)
-        if conn is None or conn.getState() not in RULED_STATES:
+        if conn is None or not (turn.tls and conn.getTLLinkIndex() >= 0 or conn.getState() in RULED_STATES):
             continue
         node = net.getNode(turn.junction)
         me = node.getLinkIndex(conn)
@@ -128,6 +138,8 @@ def _link(net, node, conn, me: int, turn, half_width_m: float) -> JunctionLink:
     """The ``JunctionLink`` of ``conn`` (link ``me`` of ``node``), its arc lengths left at 0."""
     ego_line = _path_line(net, turn.via) if turn.via else shapely.LineString(
         [conn.getFromLane().getShape()[-1][:2], conn.getToLane().getShape()[0][:2]])
+    if turn.tls:
+        return _signal_link(net, node, conn, me, turn, ego_line, half_width_m)
     yields, keeps, foes = [], set(), []
     for edge in node.getIncoming():
         for lane in edge.getLanes():
@@ -143,4 +155,20 @@ def _link(net, node, conn, me: int, turn, half_width_m: float) -> JunctionLink:
                 else:
                     keeps.add(lane.getID())
     return JunctionLink(turn.junction, conn.getState(), 0.0, 0.0,
-                        tuple(f for f in yields if f.approach_lane not in keeps), tuple(foes))
+                        tuple(f for f in yields if f.approach_lane not in keeps), tuple(foes), turn.to_lane)
+
+
+def _signal_link(net, node, conn, me: int, turn, ego_line: shapely.LineString, half_width_m: float) -> JunctionLink:
+    """The signalised ``JunctionLink`` of ``conn``: every link of ``node`` that is a foe of link ``me`` by
+    SUMO's matrix, with its light index and the response either way."""
+    foes = []
+    for edge in node.getIncoming():
+        for lane in edge.getLanes():
+            for other in lane.getOutgoing():
+                k = node.getLinkIndex(other)
+                if k < 0 or k == me or not node.areFoes(me, k) or other.getTLLinkIndex() < 0:
+                    continue
+                foes.append(_foe_link(net, other, ego_line, half_width_m, tl_link=other.getTLLinkIndex(),
+                                      ego_yields=node.forbids(other, conn), yields=node.forbids(conn, other)))
+    return JunctionLink(turn.junction, conn.getState(), 0.0, 0.0, (), (), turn.to_lane, conn.getTLSID(),
+                        conn.getTLLinkIndex(), tuple(foes))

@@ -13,26 +13,31 @@
 - ``gap_is_free``: whether a priority foe leaves the ego its clearing time plus a post-encroachment
   margin (or passes well before);
 - ``minor_command``: on a minor or stop link, what the ego does at its line: slow to the approach speed
-  near it, stop at it (a stop link: first of all), or go.
+  near it, stop at it (a stop link: first of all), or go;
+- ``exit_blocked``: the ego never enters a junction it cannot clear: a vehicle on the lane after it that
+  leaves less room than the ego's length and a gap (at the place it can stop at its speed) holds the ego
+  at its line, as SUMO's junction blocking rules hold SUMO's drivers.
 
-``JunctionRightOfWay`` composes them around a base policy (the geometric rule), which still decides for
-every vehicle that is not a junction conflict settled here.
+At a signalised junction ``decision.signal_rules`` makes the step's static record of the light's state.
+
+``decision.junction_row.JunctionRightOfWay`` composes them around a base policy (the geometric rule), which
+still decides for every vehicle that is not a junction conflict settled here.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 
 import numpy as np
 
 from adrrt_sumo.decision.junction_links import FoeLink, JunctionLink
-from adrrt_sumo.decision.right_of_way import EgoOnPath, RightOfWay, Yield
+from adrrt_sumo.decision.right_of_way import EgoOnPath
 from adrrt_sumo.obstacles.obstacle_set import VehicleState
 
-__all__ = ["JunctionParams", "yields_to_ego", "ego_clears_first", "foe_distance_m", "ego_times", "gap_is_free", "minor_command",
-           "JunctionRightOfWay"]
+__all__ = ["JunctionParams", "yields_to_ego", "ego_clears_first", "foe_distance_m", "ego_times", "gap_is_free",
+           "leaves_before", "foe_gaps", "minor_command", "exit_blocked", "LineCommand"]
 
 
 @dataclass(frozen=True)
@@ -42,12 +47,14 @@ class JunctionParams:
     Foes: a yielding vehicle stops for its line at up to ``foe_comfort_decel_mps2`` (SUMO's default
     decel), at up to ``foe_brake_decel_mps2`` once it brakes harder than ``slowing_mps2``; below
     ``stopped_mps`` it stands. A priority foe is taken to reach the conflict at its speed plus
-    ``foe_accel_mps2``. The ego on a minor link slows to ``approach_speed_mps`` by ``visibility_m``
+    ``foe_accel_mps2``, and to pass it slowing on as it slows now (unless it brakes harder than
+    ``foe_braking_mps2``: then it may stop). The ego on a minor link slows to ``approach_speed_mps`` by ``visibility_m``
     before its line (SUMO's drivers: 3.1 m/s at 4.6 m), accelerating at ``ego_accel_mps2`` after it,
     and enters only with ``pet_margin_s`` between it and each priority foe in the conflict area; on a
     link with priority it holds on for a yielding foe it clears ``clear_margin_s`` before it arrives; it
     stops at its line unless that needs more than ``ego_stop_decel_mps2``. Links are looked at from
-    ``lookahead_m`` before their line."""
+    ``lookahead_m`` before their line. It enters only with room for its length and ``exit_gap_m`` (SUMO's
+    minGap) on the lane after the junction."""
 
     foe_comfort_decel_mps2: float = 4.5
     foe_brake_decel_mps2: float = 7.0
@@ -62,6 +69,8 @@ class JunctionParams:
     ego_stop_decel_mps2: float = 4.0
     lookahead_m: float = 150.0
     time_step_s: float = 0.1
+    exit_gap_m: float = 2.5
+    foe_braking_mps2: float = 2.0
 
 
 def yields_to_ego(v: VehicleState, link: JunctionLink, p: JunctionParams = JunctionParams()) -> bool:
@@ -144,12 +153,53 @@ def gap_is_free(foe_m: float, foe: VehicleState, conflict_m: float, ego_in_s: fl
                 p: JunctionParams = JunctionParams()) -> bool:
     """Whether a priority foe ``foe_m`` from its conflict entry (``conflict_m`` long on its path) leaves
     the ego, in the conflict from ``ego_in_s`` to ``ego_out_s``, ``pet_margin_s`` either way: it arrives
-    after the ego has left, or (at its speed, not slowing) has left before the ego arrives."""
+    after the ego has left, or has left before the ego arrives (``leaves_before``)."""
     if foe_arrival_s(foe_m, foe.speed_mps, p.foe_accel_mps2) >= ego_out_s + p.pet_margin_s:
         return True
-    if foe.speed_mps < p.approach_speed_mps or foe.accel_mps2 <= -p.slowing_mps2:
+    return leaves_before(foe_m, foe, conflict_m, ego_in_s, p)
+
+
+def leaves_before(foe_m: float, foe: VehicleState, conflict_m: float, ego_in_s: float,
+                  p: JunctionParams = JunctionParams()) -> bool:
+    """Whether a priority foe (as in ``gap_is_free``), at its speed and slowing on as it slows now, has
+    left the conflict ``pet_margin_s`` before the ego arrives at ``ego_in_s``; braking harder than
+    ``foe_braking_mps2``, or slower than ``approach_speed_mps``, it may stop in the way. (Taking any
+    slowing as "it may stop" held the ego for the dawdling of SUMO's Krauss drivers: their speed
+    flickers by +-0.1 m/s a step, -1 m/s^2, at their desired speed.)"""
+    if foe.speed_mps < p.approach_speed_mps or foe.accel_mps2 <= -p.foe_braking_mps2:
         return False
-    return (foe_m + conflict_m + foe.length_m) / foe.speed_mps + p.pet_margin_s <= ego_in_s
+    return _pass_s(foe_m + conflict_m + foe.length_m, foe.speed_mps, min(foe.accel_mps2, 0.0)) + p.pet_margin_s <= ego_in_s
+
+
+def foe_gaps(foes: Sequence[FoeLink], vehicles: Sequence[VehicleState], to_line_m: float, ego: EgoOnPath,
+             v_max_mps: float, p: JunctionParams = JunctionParams()) -> tuple[frozenset[str], frozenset[str]]:
+    """Of the ``vehicles`` on ``foes``, with the ego ``to_line_m`` before its line driving as ``ego_times``
+    says with ``p``: those that leave it no gap (``gap_is_free``), and those that leave the conflict
+    before it gets there (``leaves_before``: no conflict for the base rule either, while the ego is short
+    of that conflict)."""
+    waits, gone = set(), set()
+    for foe in foes:
+        runs = [(veh, d) for veh in vehicles if (d := foe_distance_m(veh, foe)) is not None]
+        if not runs:
+            continue
+        t_in, t_out = ego_times(to_line_m, ego.speed_mps, v_max_mps,
+                                (to_line_m + foe.ego_in_m, to_line_m + foe.ego_out_m + ego.length_m), p)
+        conflict = foe.foe_out_m - foe.foe_in_m
+        waits.update(veh.id for veh, d in runs if not gap_is_free(d, veh, conflict, t_in, t_out, p))
+        if to_line_m + foe.ego_in_m > 0.0:
+            gone.update(veh.id for veh, d in runs if leaves_before(d, veh, conflict, t_in, p))
+    return frozenset(waits), frozenset(gone - waits)
+
+
+def _pass_s(distance_m: float, speed_mps: float, accel_mps2: float) -> float:
+    """When a vehicle at ``speed_mps`` slowing at ``accel_mps2`` (<= 0) has covered ``distance_m`` (inf: it
+    stops short)."""
+    if distance_m <= 0.0:
+        return 0.0
+    if accel_mps2 > -1e-6:
+        return distance_m / speed_mps
+    disc = speed_mps * speed_mps + 2.0 * accel_mps2 * distance_m
+    return math.inf if disc < 0.0 else (speed_mps - math.sqrt(disc)) / -accel_mps2
 
 
 @dataclass(frozen=True)
@@ -172,52 +222,23 @@ def minor_command(link: JunctionLink, to_line_m: float, ego: EgoOnPath, v_max_mp
     at_line = LineCommand(max(to_line_m, 0.0), 0.0)
     if link.state == "s" and not stopped:
         return at_line, frozenset()
-    waits = set()
-    for foe in link.foes:
-        runs = [(veh, d) for veh in vehicles if (d := foe_distance_m(veh, foe)) is not None]
-        if not runs:
-            continue
-        t_in, t_out = ego_times(to_line_m, v, v_max_mps, (to_line_m + foe.ego_in_m,
-                                                           to_line_m + foe.ego_out_m + ego.length_m), p)
-        waits.update(veh.id for veh, d in runs if not gap_is_free(d, veh, foe.foe_out_m - foe.foe_in_m, t_in, t_out, p))
+    waits, _ = foe_gaps(link.foes, vehicles, to_line_m, ego, v_max_mps, p)
     if waits:
-        return at_line, frozenset(waits)
+        return at_line, waits
     if to_line_m > p.visibility_m:
         return LineCommand(to_line_m - p.visibility_m, p.approach_speed_mps), frozenset()
     return None, frozenset()
 
 
-@dataclass
-class JunctionRightOfWay:
-    """``base`` (the geometric rule) among the vehicles that are no junction conflict, with the ego's line
-    at a minor link ahead; ``links``: the route's ``JunctionLink`` records; ``v_max_mps``: the ego's top
-    speed. Remembers at which stop lines the ego has stood."""
-
-    base: RightOfWay
-    links: tuple[JunctionLink, ...]
-    v_max_mps: float = 13.89
-    params: JunctionParams = JunctionParams()
-    _stood: set[str] = field(default_factory=set)
-
-    def decide(self, ego: EgoOnPath, vehicles: Sequence[VehicleState], leader_ids: set[str]) -> Yield:
-        if ego.s_route_m is None:
-            return self.base.decide(ego, vehicles, leader_ids)
-        front = ego.s_route_m + ego.length_m / 2
-        rear = ego.s_route_m - ego.length_m / 2
-        near = [k for k in self.links if k.entry_m - front <= self.params.lookahead_m and rear <= k.exit_m]
-        if not near:
-            return self.base.decide(ego, vehicles, leader_ids)
-        exempt = {v.id for v in vehicles for k in near if yields_to_ego(v, k, self.params) or
-                  ego_clears_first(k.entry_m - front, ego, v, k, self.params)}
-        y = self.base.decide(ego, [v for v in vehicles if v.id not in exempt], leader_ids)
-        minor = next((k for k in near if k.minor and front <= k.entry_m + 0.5), None)
-        if minor is None:
-            return y
-        to_line = minor.entry_m - front
-        if ego.speed_mps < 0.1 and to_line < 3.0:
-            self._stood.add(minor.junction)
-        command, waits = minor_command(minor, to_line, ego, self.v_max_mps, vehicles,
-                                       minor.junction in self._stood, self.params)
-        if command is None:
-            return y
-        return replace(y, to=y.to | waits, line_m=command.gap_m, line_speed_mps=command.speed_mps)
+def exit_blocked(link: JunctionLink, vehicles: Sequence[VehicleState], ego_length_m: float,
+                 p: JunctionParams = JunctionParams()) -> str | None:
+    """The vehicle on ``link``'s lane after the junction that leaves the ego no room there (its rear,
+    where it can stop at its speed at ``foe_comfort_decel_mps2``, within the ego's length plus
+    ``exit_gap_m`` of the lane's start), or None."""
+    for v in vehicles:
+        if v.lane_id != link.to_lane:
+            continue
+        room = v.lane_pos_m - v.length_m + v.speed_mps ** 2 / (2.0 * p.foe_comfort_decel_mps2)
+        if room < ego_length_m + p.exit_gap_m:
+            return v.id
+    return None

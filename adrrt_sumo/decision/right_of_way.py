@@ -1,8 +1,8 @@
 """Right of way: whom the ego yields to on its path ahead, and where it must be able to stop for them.
 
 A ``RightOfWay`` policy sees plain values only: the ego on its committed path (``EgoOnPath``), the other
-vehicles as the step's snapshot has them, and the ids of its leaders (followed by the speed controller,
-so not conflicts). It answers with a ``Yield``: the distance (m) from the ego's front to the first point of
+vehicles as the step's snapshot has them, the ids of its leaders (followed by the speed controller,
+so not conflicts) and the states of the lights on its route (id -> SUMO's state string). It answers with a ``Yield``: the distance (m) from the ego's front to the first point of
 its path another vehicle may occupy, and the ids it yields to.
 
 - ``GeometricRightOfWay`` (the first policy): every vehicle whose predicted region over a short horizon
@@ -62,7 +62,8 @@ class Yield:
 class RightOfWay(Protocol):
     """Whom the ego yields to, and where."""
 
-    def decide(self, ego: EgoOnPath, vehicles: Sequence[VehicleState], leader_ids: set[str]) -> Yield: ...
+    def decide(self, ego: EgoOnPath, vehicles: Sequence[VehicleState], leader_ids: set[str],
+               signals: Mapping[str, str] | None = None) -> Yield: ...
 
 
 @dataclass(frozen=True)
@@ -85,7 +86,8 @@ class GeometricRightOfWay:
         self.lanes = lanes
         self.p = params
 
-    def decide(self, ego: EgoOnPath, vehicles: Sequence[VehicleState], leader_ids: set[str]) -> Yield:
+    def decide(self, ego: EgoOnPath, vehicles: Sequence[VehicleState], leader_ids: set[str],
+               signals: Mapping[str, str] | None = None) -> Yield:
         path, s_m, speed, p = ego.path, ego.s_m, ego.speed_mps, self.p
         cx, cy, ch = path.pose_at(s_m)
         front = s_m + ego.length_m / 2
@@ -166,6 +168,7 @@ class FleetRightOfWay:
     def __init__(self, base: RightOfWay, ledger: YieldLedger) -> None:
         self.base, self.ledger = base, ledger
 
-    def decide(self, ego: EgoOnPath, vehicles: Sequence[VehicleState], leader_ids: set[str]) -> Yield:
+    def decide(self, ego: EgoOnPath, vehicles: Sequence[VehicleState], leader_ids: set[str],
+               signals: Mapping[str, str] | None = None) -> Yield:
         candidates = [v for v in vehicles if not self.ledger.gives_way(v.id, ego.vehicle_id)]
-        return self.base.decide(ego, candidates, leader_ids)
+        return self.base.decide(ego, candidates, leader_ids, signals)

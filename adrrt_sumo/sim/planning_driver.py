@@ -15,7 +15,7 @@ import math
 
 from adrrt_sumo.decision.replan import ClockOrBlocked, ReplanTrigger
 from adrrt_sumo.decision.junction_links import junction_links
-from adrrt_sumo.decision.junction_rules import JunctionRightOfWay
+from adrrt_sumo.decision.junction_row import JunctionRightOfWay
 from adrrt_sumo.decision.right_of_way import EgoOnPath, GeometricRightOfWay, RightOfWay
 from adrrt_sumo.geometry import box
 from adrrt_sumo.maneuver.local_problem import LocalProblemParams
@@ -43,7 +43,8 @@ REPLAN_SEED_STRIDE = 100003  # a replan's planner seed: the driver's seed x this
 class PlanningDriver(Driver):
     """A vehicle driven by our planner (``setup.driver``: rrt-star, ad-rrt-star, ad-rrt-star:paper).
     ``right_of_way`` and ``trigger`` are the decision seams (default: SUMO's junction rules at the
-    route's unsignalised junctions around the geometric rule, and the clock or a blocked path)."""
+    route's junctions, signalised ones by their lights' states, around the geometric rule; and the clock
+    or a blocked path)."""
 
     def __init__(self, session: SumoSession, lane_graph: LaneGraph, setup: DriverSetup, summary: RunSummary, *,
                  right_of_way: RightOfWay | None = None, trigger: ReplanTrigger | None = None,
@@ -68,7 +69,7 @@ class PlanningDriver(Driver):
         self._last_plan_s = -math.inf
 
     def _junction_rules(self, lane_graph: LaneGraph) -> JunctionRightOfWay:
-        """The geometric rule, with SUMO's right of way at the route's unsignalised junctions."""
+        """The geometric rule, with SUMO's right of way at the route's junctions."""
         c = self.corridor
         exits = [ends[-1][0] if ends else s for s, ends in zip(c.junction_entries_m, c.junction_lanes)]
         links = junction_links(lane_graph.net, self.route.turns, c.junction_entries_m, exits)
@@ -133,7 +134,7 @@ class PlanningDriver(Driver):
         self.last_yield = self.right_of_way.decide(
             EgoOnPath(self.vehicle_id, ego.path, ego.s_m, ego.speed_mps, e.length_m, e.width_m, e.comfort_decel_mps2,
                       s_route),
-            others, {ld.id for ld in leaders})
+            others, {ld.id for ld in leaders}, obstacles.signals)
         y = self.last_yield
         v_limit = min(e.max_speed_mps, self.corridor.speed_limit_at(s_route))
         stop_gap = self.speed.red_light_gap(self.corridor.stop_lines, obstacles, s_route, ego.speed_mps)
