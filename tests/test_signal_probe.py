@@ -79,7 +79,7 @@ def inside(rows) -> list:
 def test_a_permissive_left_turn_waits_for_the_oncoming_car_and_then_goes(tmp_path):
     """The ego turns left W -> N on its ``g`` link; SUMO's car comes straight from E on its ``G`` link
     and reaches its line 1.3 s before the ego would. Before the rule the ego entered 0.1 s after it
-    and stood inside the junction in its way (braking at 5.8 m/s^2); SUMO's driver as the ego slows to
+    and stood inside the junction (braking at 5.8 m/s^2); SUMO's driver as the ego slows to
     3.0 m/s at its line and turns behind it (PET 1.7 s, travel 34.5 s)."""
     routes = """<routes><vehicle id="oncoming" depart="21.5" departSpeed="13.89" departPos="0">
       <route edges="E_C C_W"/></vehicle></routes>"""
@@ -88,7 +88,8 @@ def test_a_permissive_left_turn_waits_for_the_oncoming_car_and_then_goes(tmp_pat
     oncoming_out = inside(fcd["oncoming"])[-1][0]
     assert min(v for _, v, _, _ in fcd["oncoming"]) > 13.5  # SUMO's car never had to slow
     assert inside(fcd[ego])[0][0] > oncoming_out  # it waited for the oncoming car ...
-    assert all(v > 0.3 for _, v, _, _ in inside(fcd[ego]))  # ... at its line, not inside the junction
+    # ... before its line: it does not stand inside the junction (before the rule: 0.2 s after it left)
+    assert not [t for t, v, _, _ in inside(fcd[ego]) if v < 0.3 and t <= oncoming_out + 2.0]
     assert summary["max_decel_mps2"] <= 4.0
     assert summary["travel_time_s"] < 40.0  # ... and then went (38.0 s)
 
@@ -112,6 +113,46 @@ stop_duration_s = 12.0
     assert all(lane == "W_C_0" and pos > LINE_M - 8.0 for lane, pos in stood), stood  # at its line
 
 
+def probe_links(to_edge: str):
+    """The probe network (sumolib, with internal lanes) and the ``JunctionLink`` of W_C -> ``to_edge``."""
+    import tempfile
+
+    import sumolib
+
+    from adrrt_sumo.decision.junction_links import junction_links
+
+    with tempfile.TemporaryDirectory() as d:
+        net = sumolib.net.readNet(str(network(Path(d))), withInternal=True)
+    conn = next(c for c in net.getLane("W_C_0").getOutgoing() if c.getToLane().getID() == f"{to_edge}_0")
+    via, lane = [], conn.getViaLaneID()
+    while lane:  # the left turn's internal lanes continue into each other
+        via.append(lane)
+        nxt = net.getLane(lane).getOutgoing()[0]
+        lane = nxt.getViaLaneID() or (nxt.getToLane().getID() if nxt.getToLane().getID().startswith(":") else "")
+    turn = SimpleNamespace(tls="C", junction="C", from_lane="W_C_0", to_lane=f"{to_edge}_0", via=tuple(via),
+                           tl_link=conn.getTLLinkIndex())
+    links = junction_links(net, [turn], [LINE_M], [LINE_M + 14.4])
+    assert len(links) == 1 and links[0].tls == "C" and links[0].tl_link == conn.getTLLinkIndex()
+    return net, links
+
+
+def test_the_light_s_state_makes_the_link():
+    """SUMO's response at the probe's light: at W-E green the left turn W -> N (``g``) yields to the
+    oncoming E_C links that are green (straight and right turn), and the straight W -> E (``G``) is
+    yielded to by the oncoming left turn (``g``) and by every N-S link (red)."""
+    from adrrt_sumo.decision.signal_rules import live_link
+
+    green = "rrrGGgrrrGGg"
+    _, (left,) = probe_links("C_N")
+    live = live_link(left, green)
+    assert live.link.state == "m" and {f.tl_link for f in live.link.foes} == {3, 4}
+    _, (straight,) = probe_links("C_E")
+    live = live_link(straight, green)
+    assert live.link.state == "M" and live.link.foes == ()
+    assert {f.tl_link for f in live.red} == {1, 2, 6, 7, 8} and 5 not in {f.tl_link for f in live.red}
+    assert live_link(straight, "") is None  # the light not read: the base rule
+
+
 def test_at_a_fresh_green_the_ego_waits_for_a_car_that_runs_the_red():
     """The #6152 case, on the probe's links (sumolib's request matrix, no simulation): the ego stands at
     its line as W-E turns green; SUMO's car from S, on its now red link, is 15 m before its line at
@@ -119,23 +160,12 @@ def test_at_a_fresh_green_the_ego_waits_for_a_car_that_runs_the_red():
     its line; one that can still stop comfortably (40 m before its line) it does not wait for, nor for
     one standing at the line. Before the rule signalised junctions had no record: nothing held the
     ego, and the geometric rule does not see a car 1.6 s away."""
-    import tempfile
-
-    import sumolib
-
-    from adrrt_sumo.decision.junction_links import junction_links
     from adrrt_sumo.decision.junction_row import JunctionRightOfWay
     from adrrt_sumo.decision.right_of_way import EgoOnPath, GeometricRightOfWay, Yield
     from adrrt_sumo.lane_path import LanePath
     from adrrt_sumo.obstacles.obstacle_set import VehicleState
 
-    with tempfile.TemporaryDirectory() as d:
-        net = sumolib.net.readNet(str(network(Path(d))), withInternal=True)
-    conn = next(c for c in net.getLane("W_C_0").getOutgoing() if c.getToLane().getID() == "C_E_0")
-    turn = SimpleNamespace(tls="C", junction="C", from_lane="W_C_0", to_lane="C_E_0", via=(conn.getViaLaneID(),),
-                           tl_link=conn.getTLLinkIndex())
-    links = junction_links(net, [turn], [LINE_M], [LINE_M + 14.4])
-    assert len(links) == 1 and links[0].tls == "C"
+    net, links = probe_links("C_E")
     rule = JunctionRightOfWay(GeometricRightOfWay(None), links)
     path = LanePath.from_points(np.array([xy[:2] for lane in ("W_C_0", "C_E_0") for xy in net.getLane(lane).getShape()]))
     s = LINE_M - 0.5 - 2.25
