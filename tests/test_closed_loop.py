@@ -149,6 +149,47 @@ def test_sumo_logs_no_emergency_braking_of_the_ego_at_its_takeover_or_its_arriva
     assert seen["warnings"] == []
 
 
+FOKR_EGO = "1695567604691660"  # fokr_bs_demo's car from -3 to 5: a left turn through junction 38's two internal lanes
+
+
+def _fokr_ego_only(tmp_path: Path) -> Path:
+    """fokr_bs_demo with its network, vehicle types and lights, and of its demand only the one car (the
+    ego's own warnings come from its poses, not its neighbours), 60 s from 15:00."""
+    from adrrt_sumo.sumo_home import sumo_home
+
+    game = Path(sumo_home()) / "tools" / "game" / "fokr_bs_demo"
+    (tmp_path / "ego.trips.xml").write_text(
+        f'<routes>\n    <trip id="{FOKR_EGO}" depart="54001.116" type="veh_car" from="-3" to="5" departLane="5" '
+        'departPos="13.059" departSpeed="7.724" speedFactor="1.000" arrivalPos="max"/>\n</routes>\n')
+    cfg = tmp_path / "fokr_ego.sumocfg"
+    cfg.write_text(textwrap.dedent(f"""\
+        <sumoConfiguration>
+            <input>
+                <net-file value="{game / 'fokr_bs.net.xml.gz'}"/>
+                <route-files value="ego.trips.xml"/>
+                <additional-files value="{game / 'vtypes_default.add.xml'},{game / 'signalPlan.add.xml'}"/>
+            </input>
+            <time><begin value="54000"/><end value="54060"/><step-length value="0.05"/></time>
+        </sumoConfiguration>
+        """))
+    return cfg
+
+
+@pytest.mark.parametrize("planner", ["ad-rrt-star", "sumo"])
+def test_sumo_logs_no_emergency_braking_of_an_ego_turning_through_a_junction(tmp_path, planner):
+    """SUMO derives a moved vehicle's speed from its lane position, the lane's nearest point to the front:
+    beside an internal lane's centre line that lags the speed driven, stands still at the polyline's
+    corners, and was capped at other connections' limits when the pose was mapped onto their lanes.
+    Before: 19 warnings of 10-89 m/s2 in junction 38 (and at 0.05 s steps 0.45 m/s less than the speed set
+    is already an emergency). Now the pose is hinted onto the route's internal lane, SUMO is told the speed
+    along that lane, and the ego keeps to the internal lane's limit. SUMO's own driver logs none either."""
+    res = adrrt("run", "--sumocfg", str(_fokr_ego_only(tmp_path)), "--ego-id", FOKR_EGO, "--planner", planner,
+                "--out", str(tmp_path / "run"))
+    assert res.returncode == 0, res.stderr[-2000:]
+    assert json.loads((tmp_path / "run" / "summary.json").read_text())["turns_made"] == 1
+    assert [ln for ln in res.stderr.splitlines() if "emergency braking" in ln or "implied speed" in ln] == []
+
+
 def test_ego_moved_off_its_lanes_is_still_present(tmp_path):
     """SUMO leaves an ego moved off its lanes out of its own context subscription (an A10KW run was
     scored "removed" in a junction corner this way); the traffic view must not take it for gone."""

@@ -94,13 +94,16 @@ class RouteCorridor:
         """Where a point at arc length ``s_m`` is on the route: (its label as SUMO's outputs name it,
         the hint to give ``moveToXY``, the route step). The label is (internal edge, None) inside a junction
         (SUMO's FCD shows its internal lane), else (the route's edge there, its lane nearest to the point):
-        never a crossing or oncoming edge. The hint is always an edge of the route (the one after the
-        junction while inside it), so SUMO keeps the ego's route."""
+        never a crossing or oncoming edge. The hint is the route's lane there, inside a junction its
+        internal lane: SUMO's mapping prefers the lane named so when the point is within half its width,
+        and keeps the ego's route (hinted with the edge after the junction, SUMO mapped poses inside
+        fokr_bs_demo's junction 38 onto other connections' internal lanes, gave the ego their one-edge
+        routes and capped its speed at their limits)."""
         i, inside = self.route_step_at(s_m)
         if inside:
             via = self.internal_lane_at(s_m)
-            edge = self.route.edges[i + 1]
-            return (via.rsplit("_", 1)[0], None), (edge, self._nearest_lane_of(edge, x, y)), i
+            edge, index = via.rsplit("_", 1)
+            return (edge, None), (edge, int(index)), i
         edge = self.route.edges[i]
         lane = self._nearest_lane_of(edge, x, y)
         return (edge, lane), (edge, lane), i
@@ -122,6 +125,12 @@ class RouteCorridor:
         return self.lane_graph.graph.nodes[lane][key] if lane in self.lane_graph.graph else default
 
     def speed_limit_at(self, s_m: float) -> float:
+        """The speed limit (m/s) at arc length ``s_m``: inside a junction its internal lane's (SUMO caps the
+        speed it derives for a moved vehicle at its lane's limit: driven 10% over it through fokr_bs_demo's
+        junction 38, the ego was logged as braking at 10-17 m/s2)."""
+        via = self.internal_lane_at(s_m)
+        if via is not None:
+            return float(self.lane_graph.net.getLane(via).getSpeed())
         return self._lane_attr(s_m, "speed_mps", DEFAULT_SPEED_LIMIT_MPS)
 
     def lane_width_at(self, s_m: float) -> float:

@@ -112,10 +112,10 @@ class SumoEgo:
         return self._traci.vehicle.getSpeed(self.id)
 
     def write_pose(self, cx: float, cy: float, heading_rad: float, edge: str, lane_index: int, time_s: float,
-                   on_route: bool = False, speed_mps: float | None = None) -> None:
+                   speed_mps: float | None = None) -> None:
         """Move the ego to a centre pose (takes effect at the next step; keepRoute=2 keeps the exact
-        pose; ``on_route``: keepRoute=1, mapped onto its route's lanes, so a pose past the route's end
-        stays on its last edge; ``speed_mps``: the speed driven, which SUMO's other drivers then react to).
+        pose; ``edge``, ``lane_index``: the lane SUMO should map it onto; ``speed_mps``: the speed SUMO's
+        other drivers then react to, which SUMO compares with the speed it derives from the move).
         Raises ``SimulationError`` for a non-finite pose or one that jumps farther than the ego
         could drive in a step."""
         fx, fy, angle = centre_to_sumo(cx, cy, heading_rad, self.length_m)
@@ -124,7 +124,7 @@ class SumoEgo:
         if self._last_front is not None and math.dist(self._last_front, (fx, fy)) > self._max_step_m:
             raise SimulationError(f"ego pose jumped {math.dist(self._last_front, (fx, fy)):.2f} m at t={time_s:g} s")
         self._last_front = (fx, fy)
-        self._traci.vehicle.moveToXY(self.id, edge, lane_index, fx, fy, angle, 1 if on_route else 2)
+        self._traci.vehicle.moveToXY(self.id, edge, lane_index, fx, fy, angle, 2)
         if speed_mps is not None:  # SUMO's drivers (and its log) see the speed driven, not one implied by the move
             self._traci.vehicle.setPreviousSpeed(self.id, speed_mps)
 

@@ -31,6 +31,7 @@ from adrrt_sumo.planner.params import params_difference
 from adrrt_sumo.planner.result import Termination
 from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.sim.driver import Driver, DriverSetup, Say, TripParams, log
+from adrrt_sumo.sim.lane_speed import LaneSpeed
 from adrrt_sumo.sim.session import SumoSession
 from adrrt_sumo.trajectory.track import PathTracker, TrackerParams
 
@@ -65,6 +66,7 @@ class PlanningDriver(Driver):
             termination=Termination(time_budget_s=ps.time_budget_s, max_samples=ps.max_samples,
                                     samples_after_first=ps.samples_after_first)))
         self.tracker: PathTracker | None = None  # from the departure on
+        self._lane_speed = LaneSpeed(session.traci.lane, self._route_lanes())
         self._last_plan_s = -math.inf
 
     def _junction_rules(self, lane_graph: LaneGraph) -> JunctionRightOfWay:
@@ -73,6 +75,15 @@ class PlanningDriver(Driver):
         exits = [ends[-1][0] if ends else s for s, ends in zip(c.junction_entries_m, c.junction_lanes)]
         links = junction_links(lane_graph.net, self.route.turns, c.junction_entries_m, exits)
         return JunctionRightOfWay(GeometricRightOfWay(lane_graph), links, self.setup.ego.max_speed_mps)
+
+    def _route_lanes(self) -> list[str]:
+        """One lane of each of the route's edges in driving order, each junction's internal lanes between."""
+        lanes = []
+        for i, edge in enumerate(self.route.edges):
+            lanes.append([lane for lane in self.route.lanes if lane.rsplit("_", 1)[0] == edge][-1])
+            if i < len(self.route.turns):
+                lanes += list(self.route.turns[i].via)
+        return lanes
 
     def drivable(self) -> DrivableArea:
         return self._drivable
@@ -112,8 +123,8 @@ class PlanningDriver(Driver):
             clock.lap("planning")
         self._control(obstacles, s_route)
         clock.lap("speed_control")
-        self._write_back(t, s_route, replanned=reason is not None)
-        return s_route + e.length_m / 2 >= self.ref.length_m - self.trip.arrival_m, ego.speed_mps  # its front
+        arrived = self._write_back(t, s_route, replanned=reason is not None)
+        return arrived or s_route + e.length_m / 2 >= self.ref.length_m - self.trip.arrival_m, ego.speed_mps
 
     def _replan(self, t: float, obstacles: ObstacleSet, s_route: float, reason) -> None:
         rec = self.rec
@@ -145,23 +156,31 @@ class PlanningDriver(Driver):
         if rec.summary.max_tracking_error_m is None or err > rec.summary.max_tracking_error_m:
             rec.summary.max_tracking_error_m = round(err, 3)
 
-    def _write_pose(self, t: float, s_route: float) -> tuple[float, float, float, str, int | None]:
+    def _write_pose(self, t: float, s_route: float) -> tuple[float, float, float, str, int | None, bool]:
         """The tracker's pose to SUMO, on the lane SUMO names for its front; (x, y, heading, that edge and
-        lane index)."""
+        lane index, whether it arrived). A pose whose front reaches the route's end is not written: SUMO
+        would put the front at the end of its last lane, short of where it is, and derive a speed that
+        much lower (A10KW's veh185, 0.5 s steps, was logged braking at 13.5 m/s2 at its arrival); SUMO moves
+        the vehicle out through the end instead (``hand_back``)."""
         nx, ny, nh = self.tracker.pose()
         s_front = self._progress(nx, ny, s_route) + self.setup.ego.length_m / 2
-        (edge, lane_index), hint, step = self.corridor.place(*self._front(nx, ny, nh), s_front)
-        # at the route's end a pose past it would be mapped onto whatever edge lies there (and SUMO would
-        # give the vehicle that edge as its route): mapped onto the route instead
-        self.ego.write_pose(nx, ny, nh, *hint, t, on_route=s_front > self.ref.length_m - self.trip.arrival_m,
-                            speed_mps=self.tracker.speed_mps)
+        fx, fy = self._front(nx, ny, nh)
+        (edge, lane_index), hint, step = self.corridor.place(fx, fy, s_front)
+        if s_front >= self.ref.length_m - self.trip.arrival_m:
+            return nx, ny, nh, edge, lane_index, True
+        # the speed along the lane SUMO will have the ego on: the speed SUMO derives from the move (module
+        # sim.lane_speed); the tracker's own differs beside the lane's centre line and stands at its corners
+        ls = self._lane_speed
+        speed = ls.speed_mps(f"{hint[0]}_{hint[1]}", fx, fy, self.tracker.speed_mps, self.dt,
+                             ls.now(self.session.traci.vehicle, self.vehicle_id))
+        self.ego.write_pose(nx, ny, nh, *hint, t, speed_mps=speed)
         self.ego.keep_route(self.route.edges, step)
-        return nx, ny, nh, edge, lane_index
+        return nx, ny, nh, edge, lane_index, False
 
-    def _write_back(self, t: float, s_route: float, replanned: bool) -> None:
-        """The new pose to SUMO and the step's record."""
+    def _write_back(self, t: float, s_route: float, replanned: bool) -> bool:
+        """The new pose to SUMO and the step's record; whether the pose reached the route's end."""
         ego, rec = self.tracker, self.rec
-        nx, ny, nh, edge, lane_index = self._write_pose(t, s_route)
+        nx, ny, nh, edge, lane_index, arrived = self._write_pose(t, s_route)
         rec.pose(t, nx, ny, nh)
         rec.clock.lap("write_back")
         gap, ttc = self._gap, self._ttc
@@ -170,6 +189,7 @@ class PlanningDriver(Driver):
                 speed_mps=round(ego.speed_mps, 3), accel_mps2=round(ego.accel_mps2, 3), route_s_m=round(s_route, 2),
                 edge=edge, lane_index=lane_index, gap_m=round(gap, 2) if math.isfinite(gap) else None,
                 ttc_s=round(ttc, 2) if math.isfinite(ttc) else None, replanned=replanned)
+        return arrived
 
     def _left_early(self) -> bool:
         slack, ego = self.trip.missing_slack_m, self.tracker
@@ -177,12 +197,9 @@ class PlanningDriver(Driver):
                     self.ref.local_coordinates(*ego.pose()[:2])[0] > self.ref.length_m - slack)
 
     def hand_back(self) -> None:
-        """On arrival (its front within ``arrival_m`` of the route's end): this step's pose (which may lie
-        past the end) is written onto the route, and SUMO moves the vehicle out through the end at its speed."""
+        """On arrival (the front of this step's pose within ``arrival_m`` of the route's end, that pose not
+        written): SUMO moves the vehicle on from its last pose at its speed, out through the route's end."""
         super().hand_back()
-        nx, ny, nh = self.tracker.pose()
-        _, hint, _ = self.corridor.place(*self._front(nx, ny, nh), self.ref.length_m)
-        self.ego.write_pose(nx, ny, nh, *hint, self.session.time_s(), on_route=True)
         self.ego.coast_out(self.tracker.speed_mps)
 
     def release(self) -> None:
