@@ -135,14 +135,17 @@ def test_deliberate_overlap_is_reported_by_both_checks(tmp_path):
     assert seen["own_steps"] == 5
 
 
-def test_sumo_logs_no_emergency_braking_of_the_ego_at_its_takeover_or_its_arrival(tmp_path):
+@pytest.mark.parametrize("step_length_s", [0.1, 0.5])
+def test_sumo_logs_no_emergency_braking_of_the_ego_at_its_takeover_or_its_arrival(tmp_path, step_length_s):
     """SUMO infers the ego's speed from each moved pose. Before: the first pose written from the reference
     jumped 2.2 m (SUMO logged an implied 22 m/s and then an emergency braking of 58 m/s2), and handed back
     to SUMO's driver 0.3 m before a dead end at full speed the ego braked at 9 m/s2 to stop at the lane's
-    end. Now the first pose follows on from where SUMO has the ego, every pose carries the speed driven,
-    and on arrival SUMO moves the ego out through the end."""
-    res = subprocess.run([sys.executable, str(ROOT / "tests" / "scripts" / "emergency_probe.py"), str(tmp_path)],
-                         capture_output=True, text=True, timeout=600)
+    end. Then, at 0.5 s steps (A10KW's), the last pose lay up to a step's drive past the route's end: SUMO
+    put the front at the lane's end and derived a speed that much lower (18.4 m/s2 here, 13.5 m/s2 for
+    A10KW's veh185). Now the first pose follows on from where SUMO has the ego, every pose carries the
+    speed along its lane, and a pose that reaches the route's end is not written: SUMO moves the ego out."""
+    res = subprocess.run([sys.executable, str(ROOT / "tests" / "scripts" / "emergency_probe.py"), str(tmp_path),
+                          str(step_length_s)], capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, res.stderr[-2000:]
     seen = json.loads(res.stdout.strip().splitlines()[-1])
     assert seen["outcome"] == "arrived" and seen["sumo_arrived"] is True

@@ -1,5 +1,6 @@
 """A short trip on the arterial with SUMO's warnings on: prints SUMO's log lines that name an emergency
 braking or a teleport by TraCI (libsumo writes them to this process's stderr), one JSON list on stdout.
+Arguments: the output folder, then optionally the step length (s; default 0.1) and the planner.
 
 Run in its own process (libsumo: one simulation per process)."""
 
@@ -18,6 +19,7 @@ name = "emergency-probe"
 net = "arterial"
 duration_s = 90.0
 seed = 1
+step_length_s = {step_length_s}
 
 [ego]
 from = "J1_J2"
@@ -40,8 +42,8 @@ def main() -> None:
 
     session.SumoSession.__init__ = with_warnings
     path = out / "probe.toml"
-    path.write_text(SCENARIO)
-    summary = run_scenario(load_scenario(path), out / "run", planner=sys.argv[2] if len(sys.argv) > 2 else None)
+    path.write_text(SCENARIO.format(step_length_s=sys.argv[2] if len(sys.argv) > 2 else "0.1"))
+    summary = run_scenario(load_scenario(path), out / "run", planner=sys.argv[3] if len(sys.argv) > 3 else None)
     lines = (out / "sumo.log").read_text().splitlines()
     print(json.dumps({"outcome": summary.outcome, "sumo_arrived": summary.sumo_arrived,
                       "warnings": [ln for ln in lines if "emergency braking" in ln or "implied speed" in ln]}))
