@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 import shutil
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import sumolib
@@ -54,5 +55,11 @@ def test_replay_puts_the_ego_back_on_its_poses(tmp_path):
     common = set(ran) & set(again)
     assert len(common) >= 0.95 * len(ran) > 50
     assert max(math.dist(ran[t], again[t]) for t in common) <= 0.011  # FCD rounds to 1 cm
+    # the same demand is inserted, and the same trips are written (unfinished ones included, as the run's)
+    stats = [ET.parse(d / "statistics.xml").getroot().find("vehicles").attrib for d in (moved, moved / "replay")]
+    assert stats[0]["inserted"] == stats[1]["inserted"] and int(stats[0]["inserted"]) > 10
+    trips = [{t.get("id") for t in ET.parse(d / "tripinfo.xml").getroot().iter("tripinfo")}
+             for d in (moved, moved / "replay")]
+    assert trips[0] == trips[1]
     bad = adrrt("replay", str(tmp_path), "--headless")
     assert bad.returncode == 2 and "not a finished run folder" in bad.stderr

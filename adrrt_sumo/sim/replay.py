@@ -21,6 +21,18 @@ __all__ = ["replay_run", "REPLAY_META"]
 REPLAY_META = "replay.json"
 
 
+def _run_end_s(run_dir: Path, last_pose_s: float) -> float:
+    """When the run's SUMO stopped (its statistics' end), or the last pose's time without them: after an
+    arrival the run let SUMO move the ego out for a step or more."""
+    import xml.etree.ElementTree as ET
+
+    try:
+        performance = ET.parse(run_dir / "statistics.xml").getroot().find("performance")
+        return max(float(performance.get("end")), last_pose_s)
+    except (OSError, ET.ParseError, AttributeError, TypeError, ValueError):
+        return last_pose_s
+
+
 def _additional_into(run_dir: Path, out_dir: Path) -> list[str]:
     """The run's additional files with their outputs (detectors, a user's tlsstate or netstate dumps) sent
     to ``out_dir``: the run's copies name the run folder's files by absolute path, and a replay rewrote them."""
@@ -37,7 +49,9 @@ def _additional_into(run_dir: Path, out_dir: Path) -> list[str]:
 
 def replay_run(run_dir: Path, out_dir: Path, *, gui: bool = False) -> Path:
     """Replay ``run_dir`` with SUMO over TraCI (``gui``: sumo-gui, which starts playing and closes at the
-    end); its FCD (the ego and the vehicles around it) goes to ``out_dir / "fcd.xml"``, returned.
+    end); its FCD (the ego and the vehicles around it) goes to ``out_dir / "fcd.xml"``, returned, and
+    SUMO's tripinfo (unfinished trips included, as the run's) and statistics beside it, to compare with the
+    run's (A10KW's veh185: 1,602 vehicles inserted in both).
     Raises ``ScenarioError`` naming the file when the folder is not a finished run."""
     import os
 
@@ -59,7 +73,9 @@ def replay_run(run_dir: Path, out_dir: Path, *, gui: bool = False) -> Path:
 
     args = [str(sumo_binary("sumo-gui" if gui else "sumo")), "-c", str(run_dir / "run.sumocfg"),
             "--fcd-output", str(out_dir / "fcd.xml"), "--device.fcd.explicit", ego,
-            "--tripinfo-output", str(out_dir / "tripinfo.xml"), *_additional_into(run_dir, out_dir)]
+            "--tripinfo-output", str(out_dir / "tripinfo.xml"), "--tripinfo-output.write-unfinished", "true",
+            "--statistic-output", str(out_dir / "statistics.xml"),
+            *_additional_into(run_dir, out_dir)]
     if meta.get("fcd_radius_m"):
         args += ["--device.fcd.radius", f"{meta['fcd_radius_m']:g}"]
     if gui:
@@ -90,6 +106,9 @@ def replay_run(run_dir: Path, out_dir: Path, *, gui: bool = False) -> Path:
             fx, fy, angle = centre_to_sumo(*pose, length)
             if all(math.isfinite(v) for v in (fx, fy, angle)):
                 traci.vehicle.moveToXY(ego, "", -1, fx, fy, angle, 3)  # exact pose, mapped onto its route
+        while t < _run_end_s(run_dir, end) - 1e-9:  # as long as the run went on (after an arrival: the ego leaves)
+            traci.simulationStep()
+            t = traci.simulation.getTime()
     finally:
         traci.close()
     return out_dir / "fcd.xml"
