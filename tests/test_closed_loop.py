@@ -185,12 +185,16 @@ def test_sumo_logs_no_emergency_braking_of_an_ego_turning_through_a_junction(tmp
     corners, and was capped at other connections' limits when the pose was mapped onto their lanes.
     Before: 19 warnings of 10-89 m/s2 in junction 38 (and at 0.05 s steps 0.45 m/s less than the speed set
     is already an emergency). Now the pose is hinted onto the route's internal lane, SUMO is told the speed
-    along that lane, and the ego keeps to the internal lane's limit. SUMO's own driver logs none either."""
+    along that lane, and the ego keeps to the internal lane's limit. SUMO's own driver logs none either.
+    The replay (before: 10 warnings in the same junction) tells SUMO the same speeds."""
     res = adrrt("run", "--sumocfg", str(_fokr_ego_only(tmp_path)), "--ego-id", FOKR_EGO, "--planner", planner,
                 "--out", str(tmp_path / "run"))
     assert res.returncode == 0, res.stderr[-2000:]
     assert json.loads((tmp_path / "run" / "summary.json").read_text())["turns_made"] == 1
     assert [ln for ln in res.stderr.splitlines() if "emergency braking" in ln or "implied speed" in ln] == []
+    rep = adrrt("replay", str(tmp_path / "run"), "--headless")  # the replay writes the poses as the run did
+    assert rep.returncode == 0, rep.stderr[-2000:]
+    assert [ln for ln in rep.stderr.splitlines() if "emergency braking" in ln or "implied speed" in ln] == []
 
 
 def test_ego_moved_off_its_lanes_is_still_present(tmp_path):

@@ -88,6 +88,11 @@ class LaneSpeed:
         pos = max(0.0, min(length - SUMO_POSITION_EPS_M, offset * factor))
         return LanePlace(lane_id, lane_id.rsplit("_", 1)[0], pos)
 
+    def nearest_lane(self, edge_id: str, lane_count: int, x: float, y: float) -> str:
+        """The lane of ``edge_id`` (of ``lane_count`` lanes) whose centre line is nearest to (x, y)."""
+        lanes = [f"{edge_id}_{k}" for k in range(lane_count)]
+        return min(lanes, key=lambda lane: nearest_offset_m(self._lane(lane)[0], x, y)[1])
+
     def _along_m(self, a: LanePlace, b: LanePlace) -> float | None:
         """Distance along the route from ``a`` to ``b`` (SUMO counts by edge: another lane of the same edge
         is the position's difference); None when ``b`` does not follow ``a`` within two lanes."""
