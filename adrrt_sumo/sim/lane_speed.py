@@ -105,17 +105,25 @@ class LaneSpeed:
         return self._lane(a.lane_id)[1] - a.pos_m + between + b.pos_m
 
     def speed_mps(self, lane_id: str | None, x: float, y: float, speed_mps: float, dt_s: float,
-                  now: LanePlace | None) -> float:
+                  now: LanePlace | None, allowed_mps: float = math.inf) -> float:
         """The speed to tell SUMO for the front point (x, y) written onto ``lane_id`` (None: not known), at
         ``speed_mps`` driven, when SUMO has the vehicle at ``now`` (None: off its lanes): the lane
-        position's change over ``dt_s``, or ``speed_mps`` when SUMO's lane cannot be predicted."""
+        position's change over ``dt_s``, or ``speed_mps`` when SUMO's lane cannot be predicted; at most
+        ``allowed_mps`` (see ``allowed_mps``), at which SUMO caps the speed it derives."""
         here = self.place(lane_id, x, y) if lane_id is not None else None
         if here is None or now is None:
-            return speed_mps
+            return min(speed_mps, allowed_mps)
         along = self._along_m(now, here)
         if along is None or not math.isfinite(along) or along < 0.0:
-            return speed_mps
-        return along / dt_s
+            return min(speed_mps, allowed_mps)
+        return min(along / dt_s, allowed_mps)
+
+    def allowed_mps(self, lane_id: str, vehicle_api, vehicle_id: str) -> float:
+        """The speed SUMO allows the vehicle on ``lane_id``: the lane's limit times the vehicle's speed
+        factor, at most its top speed (a taken-over car of the demand may have a factor below 1: A10KW's
+        veh185 0.96; our own ego's type leaves SUMO's default spread)."""
+        return min(self._api.getMaxSpeed(lane_id) * vehicle_api.getSpeedFactor(vehicle_id),
+                   vehicle_api.getMaxSpeed(vehicle_id))
 
     def now(self, vehicle_api, vehicle_id: str) -> LanePlace | None:
         """Where SUMO has the vehicle now (None: off its lanes)."""

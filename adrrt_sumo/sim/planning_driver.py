@@ -170,9 +170,9 @@ class PlanningDriver(Driver):
             return nx, ny, nh, edge, lane_index, True
         # the speed along the lane SUMO will have the ego on: the speed SUMO derives from the move (module
         # sim.lane_speed); the tracker's own differs beside the lane's centre line and stands at its corners
-        ls = self._lane_speed
-        speed = ls.speed_mps(f"{hint[0]}_{hint[1]}", fx, fy, self.tracker.speed_mps, self.dt,
-                             ls.now(self.session.traci.vehicle, self.vehicle_id))
+        ls, v, lane = self._lane_speed, self.session.traci.vehicle, f"{hint[0]}_{hint[1]}"
+        speed = ls.speed_mps(lane, fx, fy, self.tracker.speed_mps, self.dt, ls.now(v, self.vehicle_id),
+                             ls.allowed_mps(lane, v, self.vehicle_id))
         self.ego.write_pose(nx, ny, nh, *hint, t, speed_mps=speed)
         self.ego.keep_route(self.route.edges, step)
         return nx, ny, nh, edge, lane_index, False

@@ -66,8 +66,9 @@ def _lane_and_speed(traci, lanes: LaneSpeed, place, ego: str, fx: float, fy: flo
         lane_id = lanes.nearest_lane(edge, traci.edge.getLaneNumber(edge), fx, fy)
     else:
         lane_id = f"{edge}_{int(lane_index)}"
-    now = lanes.now(traci.vehicle, ego)
-    return edge, int(lane_id.rsplit("_", 1)[1]), lanes.speed_mps(lane_id, fx, fy, speed, traci.simulation.getDeltaT(), now)
+    v = traci.vehicle
+    return edge, int(lane_id.rsplit("_", 1)[1]), lanes.speed_mps(
+        lane_id, fx, fy, speed, traci.simulation.getDeltaT(), lanes.now(v, ego), lanes.allowed_mps(lane_id, v, ego))
 
 
 def _sumo_args(run_dir: Path, out_dir: Path, meta: dict, gui: bool) -> list[str]:
