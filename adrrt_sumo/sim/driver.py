@@ -135,6 +135,10 @@ class Driver(ABC):
         from now on."""
         self.depart_s = t
         self.rec.departed(t)
+        v = self.session.traci.vehicle
+        if self.setup.s_start_m == 0.0 and v.getRoadID(self.vehicle_id) == self.route.edges[0]:
+            # where on its first edge SUMO inserted it (A10KW's demand departs at "last": 1136 m along veh103's)
+            self.s_route_m = max(0.0, v.getLanePosition(self.vehicle_id) - self.setup.ego.length_m / 2)
         traffic.watch(self.vehicle_id, self.setup.planner.perception_radius_m, self.tls_ids)
         self._take(t)
         self._stall.start(t, self.s_route_m)

@@ -33,11 +33,14 @@ from adrrt_sumo.planner.warmup import warm_up
 from adrrt_sumo.sim.driver import Driver, DriverSetup, Say, TripParams, log
 from adrrt_sumo.sim.lane_speed import LaneSpeed
 from adrrt_sumo.sim.session import SumoSession
+from adrrt_sumo.trajectory.stitch import held_offset
 from adrrt_sumo.trajectory.track import PathTracker, TrackerParams
 
 __all__ = ["PlanningDriver", "TIGHT_TURN_FACTOR", "REPLAN_SEED_STRIDE"]
 
 TIGHT_TURN_FACTOR = 1.05  # a route stretch is said to be too tight beyond this share of 1 / min_turn_radius_m
+TAKEOVER_OFF_LANE_M = 1.6  # at a takeover, a vehicle this far beside its route's lane is on another lane
+TAKEOVER_HOLD_M, TAKEOVER_RAMP_M = 100.0, 30.0  # it keeps to it this far (at most: to the first junction), then eases over
 REPLAN_SEED_STRIDE = 100003  # a replan's planner seed: the driver's seed x this + the replan's number
 
 
@@ -98,14 +101,21 @@ class PlanningDriver(Driver):
     def _take(self, t: float) -> None:
         """SUMO's control ends; the tracker starts on the reference at its heading there (SUMO inserts the
         vehicle along the lane's first segment, which the reference's rounded corners may leave at an
-        angle: 41 degrees on bs3d)."""
+        angle: 41 degrees on bs3d), or, when SUMO inserted it on another lane of its first edge than its
+        route's, on that lane (``held_offset``) until a plan takes it across: the first pose would otherwise
+        move it a lane sideways in one step, onto whoever departed beside it (bs3d, fkk_in)."""
         self.ego.take_control()
         e = self.setup.ego
         cx, cy, _ = self.ego.centre_pose()
-        s0, _ = self.ref.local_coordinates(cx, cy, s_hint=self.s_route_m, window_m=self.trip.route_search_m)
-        self.tracker = PathTracker(self.ref, self.ref.pose_at(s0), self.ego.speed_mps(), TrackerParams(
+        s0, d0 = self.ref.local_coordinates(cx, cy, s_hint=self.s_route_m, window_m=self.trip.route_search_m)
+        path, s_on = self.ref, s0
+        if abs(d0) > TAKEOVER_OFF_LANE_M:
+            ahead = [s for s in self.corridor.junction_entries_m if s > s0]
+            hold = max(0.0, min(TAKEOVER_HOLD_M, (ahead[0] - s0 - TAKEOVER_RAMP_M) if ahead else TAKEOVER_HOLD_M))
+            path, s_on = held_offset(self.ref, s0, d0, hold, TAKEOVER_RAMP_M), 0.0
+        self.tracker = PathTracker(path, path.pose_at(s_on), self.ego.speed_mps(), TrackerParams(
             min_turn_radius_m=e.min_turn_radius_m, max_lat_accel_mps2=e.max_lat_accel_mps2,
-            comfort_decel_mps2=e.comfort_decel_mps2), s_hint_m=s0)
+            comfort_decel_mps2=e.comfort_decel_mps2), s_hint_m=s_on)
         # unless a pose is written now, SUMO drives the vehicle itself through the next step and the next
         # write puts it back where SUMO already has it: an implied stop, which SUMO logged as emergency
         # braking at 81 m/s2; so the tracker's first step (at the departure speed) is written at once

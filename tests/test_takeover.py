@@ -1,0 +1,49 @@
+"""Taking over a vehicle of the user's own demand where SUMO put it (real SUMO, the wheel's game scenarios
+as shipped): the first pose we write continues from SUMO's, on the lane and at the place along its first
+edge where SUMO inserted it (found by analysis/bench_takeovers.py: A10KW's demand departs at "last", far
+along the first edge; bs3d's and fkk_in's flows insert side by side on lanes other than the route's)."""
+
+from __future__ import annotations
+
+import json
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from adrrt_sumo.sumo_home import sumo_home
+from tests.helpers import adrrt
+
+GAME = Path(sumo_home()) / "tools" / "game"
+
+
+def ego_fcd(run: Path, ego: str) -> list[tuple[float, float, float, str]]:
+    """(time, x, y, lane) of the ego's front in the run's FCD, SUMO's insertion first."""
+    out = []
+    for step in ET.parse(run / "fcd.xml").getroot().iter("timestep"):
+        for v in step.iter("vehicle"):
+            if v.get("id") == ego:
+                out.append((float(step.get("time")), float(v.get("x")), float(v.get("y")), v.get("lane")))
+    return out
+
+
+@pytest.mark.parametrize("config, ego, end_s", [
+    ("bs3d.sumocfg", "2_horizontal.2", 56.0),  # inserted on lane 1 of 61734682#3 beside 2_right.1; route: lane 0
+    ("A10KW.sumocfg", "veh103", 106.0),  # departPos="last": 1136 m along its first edge
+])
+def test_the_first_pose_continues_from_where_sumo_inserted_the_vehicle(tmp_path, config, ego, end_s):
+    out = tmp_path / "run"
+    res = adrrt("run", "--sumocfg", str(GAME / config), "--ego-id", ego, "--seed", "1",
+                "--set", "planner.time_budget_s=10.0", "--set", f"duration_s={end_s}", "--out", str(out))
+    assert res.returncode in (0, 1), res.stderr[-2000:]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0, summary["collision_events"]
+    track = ego_fcd(out, ego)
+    assert len(track) >= 4
+    dt = track[1][0] - track[0][0]
+    for (t0, x0, y0, lane0), (t1, x1, y1, lane1) in zip(track, track[1:4]):
+        # a step's drive at most (before the fix: 192-773 m back along A10KW's edge, a lane sideways on bs3d)
+        assert math.dist((x0, y0), (x1, y1)) <= 36.0 * dt + 0.5, (t0, t1)
+    first_lanes = {lane for _, _, _, lane in track[:4]}
+    assert len(first_lanes) == 1, track[:4]  # it stays on the lane SUMO inserted it on until a plan moves it
