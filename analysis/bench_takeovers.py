@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import os
 import random
 import subprocess
@@ -203,10 +204,14 @@ def main(argv: list[str] | None = None) -> int:
     command = "python analysis/bench_takeovers.py " + " ".join(sys.argv[1:] if argv is None else argv)
     meta = {"machine": describe("eclipse-sumo", "libsumo", "numba"), "commit": git_commit(),
             "command": command.strip(), "seeds": args.seeds, "per_seed": args.per_seed, "scenarios": args.scenarios}
+    meta_path = out / "takeovers.json"  # the command that ran the trips (a --report-only call keeps it)
     if args.report_only:
-        write_report(out, read_rows(csv_path), meta, planned=None)
+        saved = json.loads(meta_path.read_text()) if meta_path.is_file() else meta
+        write_report(out, read_rows(csv_path), saved, planned=saved.get("planned"))
         return 0
     trips = plan(args)
+    meta["planned"] = len(trips)
+    meta_path.write_text(json.dumps(meta, indent=1) + "\n")
     done = {(r["scenario"], int(r["seed"]), r["vehicle"]) for r in read_rows(csv_path)}
     print(f"{len(trips)} trips planned, {sum((s.name, k, v[0]) in done for s, k, v in trips)} already done", flush=True)
     foes: dict[str, JunctionFoes] = {}

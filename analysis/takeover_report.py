@@ -116,6 +116,26 @@ def failures(rows: list[dict]) -> list[str]:
     return out
 
 
+def targets(rows: list[dict]) -> list[str]:
+    """Issue 24's targets for this benchmark, each met or not on the rows so far."""
+    def total(tag, k):
+        return sum(r[f"{tag}_{k}"] or 0 for r in rows)
+
+    ratios = [x for r in rows if (x := ratio(r)) is not None]
+    med = statistics.median(ratios) if ratios else None
+    checks = [("0 collisions of ours by either check", total("ours", "collisions_sumo") + total("ours", "collisions_own")
+               == 0, f"SUMO's {total('ours', 'collisions_sumo')}, ours {total('ours', 'collisions_own')}"),
+              ("our SSM conflicts under 1.5 s no more than SUMO's driver's", total("ours", "ssm_under_1_5")
+               <= total("sumo", "ssm_under_1_5"), f"{total('ours', 'ssm_under_1_5')} against "
+               f"{total('sumo', 'ssm_under_1_5')}"),
+              ("emergency braking of SUMO's cars we cause no more than SUMO's driver does",
+               total("ours", "foe_ebrake_by_ego") <= total("sumo", "foe_ebrake_by_ego"),
+               f"{total('ours', 'foe_ebrake_by_ego')} against {total('sumo', 'foe_ebrake_by_ego')}"),
+              ("median travel time at most 1.10x SUMO's driver's", med is not None and med <= 1.10,
+               "-" if med is None else f"{med:.2f}x over {len(ratios)} comparable trips")]
+    return [f"- {'met' if ok else '**not met**'}: {what} ({detail})" for what, ok, detail in checks]
+
+
 def write_report(out: Path, raw_rows: list[dict], meta: dict, planned: int | None) -> None:
     rows = numeric(raw_rows)
     scenarios = list(dict.fromkeys(r["scenario"] for r in rows))
@@ -128,8 +148,12 @@ def write_report(out: Path, raw_rows: list[dict], meta: dict, planned: int | Non
              "driver (AD-RRT*) and by SUMO's (same vehicle, same seed); the rule that picks the vehicles and what "
              "each column measures are in the docstrings of analysis/bench_takeovers.py and "
              "analysis/takeover_measures.py. Travel times are compared where both arrived and SUMO never saw our "
-             "ego move farther in one step than it can drive (otherwise the two trips differ).", "",
-             "## In total", "", *totals(rows), ""]
+             "ego move farther in one step than it can drive (otherwise the two trips differ). SUMO's "
+             "emergency-braking warnings about our ego are computed on SUMO's view of the moved vehicle's speed "
+             "(from the lane positions its poses are mapped to); the braking the ego drove is the column beside "
+             "them (time braking harder than its vType's decel, from the written poses' speeds). Yields are "
+             "counted at junctions without a traffic light only.", "",
+             "## In total", "", *totals(rows), "", "Issue 24's targets:", "", *targets(rows), ""]
     for name in scenarios:
         lines += [f"### {name}", "", *totals([r for r in rows if r["scenario"] == name]), ""]
     lines += ["## Trips of ours that failed or were slow (over 1.5x SUMO's time)", ""]
