@@ -101,8 +101,12 @@ def failures(rows: list[dict]) -> list[str]:
         if r["ours_jumped"]:
             what.append(f"the ego moved {r['ours_ego_max_step_m']:g} m in one step in SUMO's view (its trip then "
                         f"differs from SUMO's driver's: {r['ours_distance_m']:g} m against {r['sumo_distance_m']:g} m)")
+        if r["ours_ssm_under_1_5"]:
+            what.append(f"{r['ours_ssm_under_1_5']} SSM conflict(s) under {1.5:g} s (lowest TTC {r['ours_min_ttc_s']:g} s; "
+                        f"SUMO's driver: {r['sumo_ssm_under_1_5']})")
         if r["ours_ego_ebrake"]:
-            what.append(f"{r['ours_ego_ebrake']} emergency braking(s) of the ego in SUMO's log")
+            what.append(f"SUMO logged {r['ours_ego_ebrake']} emergency braking(s) of the ego (it drove "
+                        f"{r['ours_ego_hard_brake_s']:g} s braking harder than its decel)")
         if r["ours_foe_ebrake_by_ego"] > r["sumo_foe_ebrake_by_ego"]:
             what.append(f"{r['ours_foe_ebrake_by_ego']} emergency braking(s) of SUMO cars in conflict with the ego "
                         f"(SUMO's driver: {r['sumo_foe_ebrake_by_ego']})")
