@@ -140,9 +140,10 @@ def run_one(sc: TakeoverScenario, vid: str, depart_s: float, seed: int, driver: 
     t0 = time.perf_counter()
     done = launch_run(argv, run_dir, timeout_s=RUN_TIMEOUT_S)
     wall = time.perf_counter() - t0
-    if not (run_dir / "summary.json").is_file():
-        raise RuntimeError(f"{sc.name} {vid} seed {seed} {driver}: no summary (exit {done.exit_code}: {done.last_line})")
-    return measure_run(run_dir, foes, comfort_decel_mps2=4.5, max_speed_mps=40.0, step_s=step, wall_s=wall)
+    died = None if (run_dir / "summary.json").is_file() else \
+        f"the run's process died (exit code {done.exit_code}; its last line: {done.last_line[:160]})"
+    return measure_run(run_dir, foes, comfort_decel_mps2=4.5, max_speed_mps=40.0, step_s=step, wall_s=wall,
+                       died=died, ego_id=vid)
 
 
 def trip_row(sc: TakeoverScenario, vid: str, depart_s: float, n_edges: int, seed: int, runs: Path,

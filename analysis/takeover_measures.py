@@ -198,12 +198,16 @@ def _hard_brake_s(traj: pd.DataFrame, comfort_decel_mps2: float) -> float:
 
 
 def measure_run(folder: Path, foes: JunctionFoes | None, comfort_decel_mps2: float, max_speed_mps: float,
-                step_s: float, wall_s: float = 0.0) -> RunMeasures:
-    """One run's measures (see the module's docstring)."""
-    s = json.loads((folder / "summary.json").read_text())
+                step_s: float, wall_s: float = 0.0, died: str | None = None, ego_id: str = "") -> RunMeasures:
+    """One run's measures (see the module's docstring). ``died``: why the run's process left no
+    summary (it crashed): the outcome is then ``crashed``, measured on what SUMO wrote before."""
+    s = {"outcome": "crashed", "reason": died, "ego_id": ego_id} if died is not None else \
+        json.loads((folder / "summary.json").read_text())
     ego = s.get("ego_id", "")
     traj = pd.read_csv(folder / "trajectory.csv") if (folder / "trajectory.csv").is_file() else pd.DataFrame()
-    depart = float(traj.time_s.iloc[0]) - step_s if len(traj) else math.inf
+    fcd = _read_fcd(folder / "fcd.xml")
+    track = fcd[fcd.id == ego]
+    depart = float(traj.time_s.iloc[0]) - step_s if len(traj) else float(track.time.min()) if len(track) else math.inf
     arrival = depart + s["travel_time_s"] if s.get("travel_time_s") is not None else math.inf
     hand_back_s = max(2 * step_s, 0.5) + 1e-6  # the last steps before the arrival: the hand-back to SUMO
     spans = _conflict_spans(folder / "ssm.xml")
@@ -211,8 +215,6 @@ def measure_run(folder: Path, foes: JunctionFoes | None, comfort_decel_mps2: flo
     mine = [w for w in warnings if w[0] == ego]
     others = [w for w in warnings if w[0] != ego]
     by_ego = [w for w in others if any(f == w[0] and b - 1e-6 <= w[3] <= e + 1e-6 for f, b, e, _ in spans)]
-    fcd = _read_fcd(folder / "fcd.xml")
-    track = fcd[fcd.id == ego]
     steps = (track.x.diff() ** 2 + track.y.diff() ** 2) ** 0.5
     max_step = round(float(steps.max()), 2) if len(track) > 1 else None
     yields, unprioritised = count_yields(fcd, ego, foes) if foes is not None and len(fcd) else (0, 0)
