@@ -55,7 +55,8 @@ def read_run(folder: str | os.PathLike[str]) -> RunResult:
         else pd.DataFrame()
     if "lane_index" in table:
         table["lane_index"] = table["lane_index"].astype("Int64")
-    return RunResult(summary, table, folder)
+    outcome = summary.outcome
+    return RunResult(summary, table, folder, 0 if outcome == "arrived" else 130 if outcome == "interrupted" else 1)
 
 
 def run(scenario: str | os.PathLike[str] | None = None, *, sumocfg: str | os.PathLike[str] | None = None,

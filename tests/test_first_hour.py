@@ -176,6 +176,10 @@ def test_small_things(user, tmp_path):
     (user / "runs" / "one" / "summary.json").write_text("{}")
     res = adrrt(user, "report", "runs", "--out", "report")
     assert res.returncode == 2 and "not a sweep" in res.stderr and len(res.stderr.splitlines()) == 1, res.stderr
+    # a late-begin configuration's duration_s is its end on SUMO's clock: a length is refused with the hint
+    res = adrrt(user, "run", "--sumocfg", "game/fokr_bs_demo.sumocfg", "--ego-id", "1695567604691660",
+                "--set", "duration_s=40", "--out", "late")
+    assert res.returncode == 2 and "duration_s=54060" in res.stderr and not (user / "late").exists(), res.stderr
 
 
 def test_gzipped_inputs_and_flows_read_as_sumo_reads_them(tmp_path):
@@ -308,3 +312,5 @@ def test_api_run_without_out_uses_the_command_lines_default_folder(user):
         os.chdir(cwd)
     assert result.folder == Path("results/arterial-overtake-sumo-seed3") == again.folder
     assert (user / result.folder / "summary.json").is_file() and result.summary.seed == 3
+    assert result.summary.outcome == "timeout" and result.code == 1  # 5 s: not arrived
+    assert api.read_run(user / result.folder).code == result.code  # read back, the same exit code

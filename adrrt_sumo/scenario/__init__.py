@@ -6,7 +6,9 @@ Format (every key but ``net``, ``ego.from`` and ``ego.to`` has a default)::
     description = "..."
     net = "arterial"                 # index name or .net.xml path (relative to the file)
     step_length_s = 0.1
-    duration_s = 150.0               # simulated time limit
+    duration_s = 150.0               # when the run ends, on SUMO's clock (s): a length for a scenario that
+                                     # begins at 0; a .sumocfg that begins later (fokr_bs_demo: 54000) ends at
+                                     # duration_s = 54060 for a minute
     seed = 1                         # SUMO's and the traffic generator's seed (``--seed`` overrides)
     lights = "auto"                  # "auto": fixed-time copies of programs that hold a phase > 300 s;
                                      # "fixed": of every light's; "as-is" (sim/lights.py; ``--lights``)

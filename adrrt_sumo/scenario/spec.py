@@ -244,6 +244,10 @@ class Scenario:
             if (self.ego is None) == (self.automated is None):
                 raise ScenarioError("a scenario has [ego] (one vehicle driven by our planner) or [automated] (a share "
                                     "of its demand), not " + ("both" if self.ego is not None else "neither"))
+            if self.duration_s <= self.begin_s:
+                raise ScenarioError(f"duration_s {self.duration_s:g} is when the run ends on SUMO's clock, and the "
+                                    f"simulation begins at {self.begin_s:g} s: give an end after it (e.g. "
+                                    f"duration_s={self.begin_s + 60:g} for a minute)")
             if self.ego is not None and self.ego.depart_s >= self.duration_s:
                 raise ScenarioError(f"ego.depart_s {self.ego.depart_s:g} is not before duration_s "
                                     f"{self.duration_s:g}")
