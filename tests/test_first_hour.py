@@ -8,6 +8,7 @@ Runs are short (a few tens of simulated seconds, egos that depart early); nothin
 from __future__ import annotations
 
 import json
+import xml.etree.ElementTree as ET
 import os
 import re
 import signal
@@ -314,3 +315,24 @@ def test_api_run_without_out_uses_the_command_lines_default_folder(user):
     assert (user / result.folder / "summary.json").is_file() and result.summary.seed == 3
     assert result.summary.outcome == "timeout" and result.code == 1  # 5 s: not arrived
     assert api.read_run(user / result.folder).code == result.code  # read back, the same exit code
+
+
+def test_fixed_time_lights_give_every_link_a_green_as_sumo_runs_them(tmp_path):
+    """bs3d's light has four programs switched by hand, each leaving one approach red for good: the
+    fixed-time copy of the running one joins the phases of the others that serve it (run by SUMO itself:
+    its switch states over two cycles)."""
+    import subprocess
+
+    from adrrt_sumo.sumo_home import sumo_binary
+
+    net = GAME / "bs3d" / "bs.net.xml"
+    lights = tmp_path / "fixed.add.xml"
+    assert write_fixed_time_lights(net, lights) == 1
+    states = tmp_path / "states.xml"
+    (tmp_path / "save.add.xml").write_text(f'<additional><timedEvent type="SaveTLSStates" dest="{states}"/>'
+                                           '</additional>')
+    done = subprocess.run([str(sumo_binary("sumo")), "-n", str(net), "-a", f"{lights},{tmp_path / 'save.add.xml'}",
+                           "--end", "200", "--no-step-log"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    seen = [s.get("state") for s in ET.parse(states).getroot().iter("tlsState")]
+    assert seen and all(any(st[i] in "Gg" for st in seen) for i in range(len(seen[0]))), set(seen)

@@ -17,9 +17,11 @@ __all__ = ["LightPrograms", "light_programs", "write_fixed_time_lights"]
 @dataclass(frozen=True)
 class LightPrograms:
     """The traffic-light programs a simulation runs (the one loaded last per light: the network's, or
-    an additional file's): ``programs`` light id -> (its offset, its phases as (duration s, state))."""
+    an additional file's): ``programs`` light id -> (its offset, its phases as (duration s, state));
+    ``others``: light id -> the phases of its other programs (a game's programs, switched by hand)."""
 
     programs: dict[str, tuple[str, tuple[tuple[float, str], ...]]]
+    others: dict[str, tuple[tuple[tuple[float, str], ...], ...]] = None  # type: ignore[assignment]
 
     def long_phases(self, longer_than_s: float) -> dict[str, float]:
         """The lights that hold a phase longer than ``longer_than_s``, with their longest phase (s)."""
@@ -36,6 +38,7 @@ def light_programs(net_path: Path, additional_files=()) -> LightPrograms:
     order (a light's later program replaces its earlier one, as in SUMO; gzipped files too). Raises
     ``ScenarioError`` naming a file that is not XML."""
     programs: dict[str, tuple[str, tuple[tuple[float, str], ...]]] = {}
+    others: dict[str, list[tuple[tuple[float, str], ...]]] = {}
     for path in (net_path, *additional_files):
         seen: set[str] = set()
         try:
@@ -46,9 +49,6 @@ def light_programs(net_path: Path, additional_files=()) -> LightPrograms:
                             el.clear()
                         continue
                     tls = el.get("id", "")
-                    if path == net_path and tls in seen:  # a light with several programs: its first one
-                        continue
-                    seen.add(tls)
                     phases = []
                     for phase in el.iter("phase"):
                         try:
@@ -56,12 +56,46 @@ def light_programs(net_path: Path, additional_files=()) -> LightPrograms:
                         except ValueError:
                             raise ScenarioError(f"{path}: traffic light {tls!r} has a phase duration "
                                                 f"{phase.get('duration')!r}, not a number") from None
-                    if phases:
+                    if path == net_path and tls in seen:  # a light with several programs: its first one runs
+                        others.setdefault(tls, []).append(tuple(phases))
+                    elif phases:
+                        seen.add(tls)
                         programs[tls] = (el.get("offset", "0"), tuple(phases))
                     el.clear()
         except (ET.ParseError, EOFError, gzip.BadGzipFile) as exc:
             raise ScenarioError(f"{path} is not valid XML: {exc}") from None
-    return LightPrograms(programs)
+    return LightPrograms(programs, {k: tuple(v) for k, v in others.items()})
+
+
+AMBER_S = 3.0  # the amber put between two joined programs' phases where a link goes from green to red
+
+
+def _every_link_green(phases, others, max_phase_s: float) -> list[tuple[float, str]]:
+    """``phases`` (each at most ``max_phase_s``), followed by the phases of ``others`` (the light's other
+    programs) that give a green to a link ``phases`` never do, with an amber where a link goes from green
+    straight to red: a fixed-time copy of a game's program must serve every link (bs3d's four programs
+    each leave one link red for good, so the copy of one kept that link's vehicles waiting forever)."""
+    out = [(min(d, max_phase_s), st) for d, st in phases]
+    n = len(out[0][1]) if out else 0
+    missing = {i for i in range(n) if all(st[i] not in "Gg" for _, st in out)}
+    extra = []
+    for program in others:
+        gives = [(d, st) for d, st in program if len(st) == n and any(st[i] in "Gg" for i in missing)]
+        for d, st in gives:
+            extra.append((min(d, max_phase_s), st))
+            missing -= {i for i in missing if st[i] in "Gg"}
+        if not missing:
+            break
+    if not extra:
+        return out
+    joined, k0 = [], len(out)
+    seq = out + extra
+    for k, (d, st) in enumerate(seq):
+        joined.append((d, st))
+        nxt = seq[(k + 1) % len(seq)][1]
+        if (k >= k0 - 1) and any(a in "Gg" and b in "rs" for a, b in zip(st, nxt)):  # at and after the join
+            joined.append((AMBER_S, "".join("y" if a in "Gg" and b in "rs" else a for a, b in zip(st, nxt))))
+    return joined
 
 
 def write_fixed_time_lights(net_path: Path, out_path: Path, max_phase_s: float = 30.0, *,
@@ -69,17 +103,19 @@ def write_fixed_time_lights(net_path: Path, out_path: Path, max_phase_s: float =
     """An additional file that gives every traffic light of the network (or the lights in ``only``) a
     fixed-time copy of the program it runs (``light_programs``: the network's, or the additional files'
     that replace it), each phase at most ``max_phase_s`` long (the SUMO wheel's game scenarios hold one
-    phase for 1,000-10,000 s). SUMO runs the program loaded last, so loading it after the others replaces
+    phase for 1,000-10,000 s), with the phases of its other programs that give a green to a link it never
+    does (``_every_link_green``). SUMO runs the program loaded last, so loading it after the others replaces
     theirs. Gzipped inputs are read too. Returns the number of lights written."""
-    programs = light_programs(Path(net_path), additional_files).programs
+    light = light_programs(Path(net_path), additional_files)
+    programs = light.programs
     root = ET.Element("additional")
     n = 0
     for tls, (offset, phases) in programs.items():
         if only is not None and tls not in only:
             continue
         logic = ET.SubElement(root, "tlLogic", id=tls, type="static", programID="adrrt_fixed", offset=offset)
-        for dur, state in phases:
-            ET.SubElement(logic, "phase", duration=f"{min(dur, max_phase_s):g}", state=state)
+        for dur, state in _every_link_green(phases, (light.others or {}).get(tls, ()), max_phase_s):
+            ET.SubElement(logic, "phase", duration=f"{dur:g}", state=state)
         n += 1
     ET.indent(root, space="    ")
     ET.ElementTree(root).write(out_path, encoding="UTF-8", xml_declaration=True)
