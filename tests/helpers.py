@@ -47,3 +47,19 @@ def adrrt(*args: str, timeout: float = 900, env: dict[str, str] | None = None):
 
     return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
                           timeout=timeout, env={**os.environ, **(env or {})})
+
+
+def four_arm_nodes(centre_type: str) -> str:
+    """A netconvert node file: a junction C of ``centre_type`` ("priority", "traffic_light") with four arms
+    of 200 m (W, E major; S, N minor in ``FOUR_ARM_EDGES``)."""
+    return f"""<nodes>
+  <node id="C" x="0" y="0" type="{centre_type}"/>
+  <node id="W" x="-200" y="0" type="priority"/> <node id="E" x="200" y="0" type="priority"/>
+  <node id="S" x="0" y="-200" type="priority"/> <node id="N" x="0" y="200" type="priority"/>
+</nodes>"""
+
+
+FOUR_ARM_EDGES = "<edges>" + "".join(  # one lane each way at 13.9 m/s; W-E has priority 3, S-N 1
+    f'<edge id="{a}_{b}" from="{a}" to="{b}" priority="{p}" numLanes="1" speed="13.9"/>'
+    for a, b, p in [("W", "C", 3), ("C", "E", 3), ("E", "C", 3), ("C", "W", 3),
+                    ("S", "C", 1), ("C", "N", 1), ("N", "C", 1), ("C", "S", 1)]) + "</edges>"

@@ -10,19 +10,12 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from helpers import adrrt
+from helpers import FOUR_ARM_EDGES, adrrt, four_arm_nodes
 
 from adrrt_sumo.sumo_home import run_sumo_tool
 
-NODES = """<nodes>
-  <node id="C" x="0" y="0" type="priority"/>
-  <node id="W" x="-200" y="0" type="priority"/> <node id="E" x="200" y="0" type="priority"/>
-  <node id="S" x="0" y="-200" type="priority"/> <node id="N" x="0" y="200" type="priority"/>
-</nodes>"""
-EDGES = "<edges>" + "".join(
-    f'<edge id="{a}_{b}" from="{a}" to="{b}" priority="{p}" numLanes="1" speed="13.9"/>'
-    for a, b, p in [("W", "C", 3), ("C", "E", 3), ("E", "C", 3), ("C", "W", 3),
-                    ("S", "C", 1), ("C", "N", 1), ("N", "C", 1), ("C", "S", 1)]) + "</edges>"
+NODES = four_arm_nodes("priority")
+EDGES = FOUR_ARM_EDGES
 ROUTES = {"major": ("W_C", "C_E"), "minor": ("S_C", "C_N")}
 
 

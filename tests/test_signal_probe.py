@@ -11,19 +11,12 @@ from pathlib import Path
 from types import SimpleNamespace
 
 import numpy as np
-from helpers import adrrt
+from helpers import FOUR_ARM_EDGES, adrrt, four_arm_nodes
 
 from adrrt_sumo.sumo_home import run_sumo_tool
 
-NODES = """<nodes>
-  <node id="C" x="0" y="0" type="traffic_light"/>
-  <node id="W" x="-200" y="0" type="priority"/> <node id="E" x="200" y="0" type="priority"/>
-  <node id="S" x="0" y="-200" type="priority"/> <node id="N" x="0" y="200" type="priority"/>
-</nodes>"""
-EDGES = "<edges>" + "".join(
-    f'<edge id="{a}_{b}" from="{a}" to="{b}" priority="{p}" numLanes="1" speed="13.9"/>'
-    for a, b, p in [("W", "C", 3), ("C", "E", 3), ("E", "C", 3), ("C", "W", 3),
-                    ("S", "C", 1), ("C", "N", 1), ("N", "C", 1), ("C", "S", 1)]) + "</edges>"
+NODES = four_arm_nodes("traffic_light")
+EDGES = FOUR_ARM_EDGES
 # link indices: N_C 0-2, E_C 3-5, S_C 6-8, W_C 9-11 (right, straight, left)
 LIGHTS = """<additional><tlLogic id="C" type="static" programID="probe" offset="0">
   <phase duration="20" state="GGgrrrGGgrrr"/> <phase duration="3" state="yyyrrryyyrrr"/>
