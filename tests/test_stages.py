@@ -458,3 +458,24 @@ def test_a_stop_keeps_the_jerk_bound_on_the_poses(speed, command):
     assert np.abs(np.diff(accel)).max() / 0.1 <= 20.0 + 1e-6
     x, y, _ = np.array(poses).T
     assert driven_metrics(np.arange(len(x)) * 0.1, x, y).max_abs_jerk_mps3 <= 20.0 + 1e-6
+
+
+def test_an_emergency_brake_comes_off_as_fast_as_it_went_on():
+    """Braking at 8 m/s2 from 14 m/s, then asked to speed up again at 3.5 m/s: the brake is released at
+    the emergency jerk bound (20 m/s3), so the ego keeps moving. Released at the comfort bound (4 m/s3:
+    2 s from -8 to 0) it stopped dead where the command had long asked for +2.5 m/s2 (fkk_in's 4_right.5,
+    a lane jog in its first junction)."""
+    from adrrt_sumo.lane_path import LanePath
+
+    f = PathTracker(LanePath.from_points([[0.0, 0.0], [300.0, 0.0]]), (0.0, 0.0, 0.0), 14.0)
+    while f.speed_mps > 4.0:  # to 3.6 m/s
+        f.advance(-8.0, 0.2, 20.0)
+    assert f.accel_mps2 == pytest.approx(-8.0)
+    speeds, accel = [], [f.accel_mps2]
+    for _ in range(15):
+        f.advance(2.5, 0.2, 20.0)
+        speeds.append(f.speed_mps)
+        accel.append(f.accel_mps2)
+    assert min(speeds) > 2.5 and speeds[-1] > speeds[0]  # at the comfort bound: 0 within 0.6 s
+    assert np.abs(np.diff(accel)).max() / 0.2 <= 20.0 + 1e-6  # within the emergency bound
+    assert np.diff(accel)[-5:].max() / 0.2 <= 4.0 + 1e-6  # speeding up again: the comfort bound

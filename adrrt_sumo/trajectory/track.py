@@ -67,7 +67,7 @@ class TrackerParams:
     lower at speed so that the lateral acceleration changes by at most ``max_lat_jerk_mps3``;
     ``lookahead_min_m`` / ``lookahead_time_s`` set the distance over which errors close (critically
     damped); ``max_jerk_mps3`` bounds how fast the acceleration changes, ``emergency_jerk_mps3`` when the
-    command is to brake harder than ``comfort_decel_mps2``.
+    command is to brake harder than ``comfort_decel_mps2`` and when such braking is released.
     """
 
     min_turn_radius_m: float = 5.0
@@ -112,7 +112,11 @@ class PathTracker:
     def advance(self, accel_mps2: float, dt_s: float, max_speed_mps: float) -> None:
         """One step: the acceleration asked for (jerk-bounded), then one arc at the commanded curvature."""
         p = self.p
-        jerk = p.emergency_jerk_mps3 if accel_mps2 < -p.comfort_decel_mps2 else p.max_jerk_mps3
+        # an emergency brake comes off as fast as it went on: eased off at the comfort jerk, 8 m/s2 takes 2 s
+        # to release, in which the ego stopped dead where the command had long asked to speed up again
+        # (fkk_in's 4_right.5, braking for a lane jog at 14 m/s, stood still in its junction)
+        hard = min(accel_mps2, self.accel_mps2) < -p.comfort_decel_mps2
+        jerk = p.emergency_jerk_mps3 if hard else p.max_jerk_mps3
         a = min(max(accel_mps2, self.accel_mps2 - jerk * dt_s), self.accel_mps2 + jerk * dt_s)
         v0 = self.speed_mps
         a = max(a, stop_ramp_floor(v0, p.emergency_jerk_mps3, dt_s))  # a stop eases off the brake in time
