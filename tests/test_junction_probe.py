@@ -15,19 +15,22 @@ from helpers import FOUR_ARM_EDGES, adrrt, four_arm_nodes
 from adrrt_sumo.sumo_home import run_sumo_tool
 
 NODES = four_arm_nodes("priority")
+RIGHT, LEFT = ("E_C", "C_W"), ("W_C", "C_E")  # for the ego on S -> N: a car from its right, from its left
 EDGES = FOUR_ARM_EDGES
 ROUTES = {"major": ("W_C", "C_E"), "minor": ("S_C", "C_N")}
 
 
-def probe(tmp_path: Path, ego_road: str, foe_depart_s: float) -> tuple[dict, pd.DataFrame, dict[str, list]]:
-    """Run the ego along ``ego_road`` with SUMO's car on the other road departing at ``foe_depart_s``:
-    (summary, the ego's trajectory, the foe's (time, speed, lane) from SUMO's FCD)."""
-    (tmp_path / "x.nod.xml").write_text(NODES)
+def probe(tmp_path: Path, ego_road: str, foe_depart_s: float, *, centre: str = "priority",
+          foe_route: tuple[str, str] | None = None) -> tuple[dict, pd.DataFrame, dict[str, list]]:
+    """Run the ego along ``ego_road`` with SUMO's car on the other road (or on ``foe_route``) departing at
+    ``foe_depart_s``, the junction of type ``centre``: (summary, the ego's trajectory, the foe's (time,
+    speed, lane) from SUMO's FCD)."""
+    (tmp_path / "x.nod.xml").write_text(four_arm_nodes(centre))
     (tmp_path / "x.edg.xml").write_text(EDGES)
     run_sumo_tool("netconvert", "--node-files", str(tmp_path / "x.nod.xml"), "--edge-files",
                   str(tmp_path / "x.edg.xml"), "--no-turnarounds", "-o", str(tmp_path / "cross.net.xml"))
     foe = "minor" if ego_road == "major" else "major"
-    (origin, dest), (f_from, f_to) = ROUTES[ego_road], ROUTES[foe]
+    (origin, dest), (f_from, f_to) = ROUTES[ego_road], foe_route or ROUTES[foe]
     scenario = tmp_path / "probe.toml"
     scenario.write_text(f"""name = "probe-{ego_road}"
 net = "cross.net.xml"
@@ -100,3 +103,32 @@ def test_the_junction_records_read_sumo_s_request_matrix(tmp_path):
     (minor,) = junction_links(net, [turn("S_C", "C_N")], [192.8], [207.2])
     assert minor.state == "m" and {f.approach_lane for f in minor.foes} == {"W_C_0", "E_C_0"}
     assert all(0.0 <= f.ego_in_m < f.ego_out_m <= 14.4 + 1e-6 for f in minor.foes)
+
+
+@pytest.mark.parametrize("foe_depart_s", [1.40, 2.40, 3.40])
+def test_right_before_left_the_ego_waits_for_a_car_from_its_right(tmp_path, foe_depart_s):
+    """A right-before-left junction (SUMO's link state ``=``; A10KW has 92 of them, bs3d 40, DRT 108): on
+    S -> N the ego yields to SUMO's car from its right (E -> W), as on a minor link: it slows at its line,
+    and enters only with a gap, so that the car from the right never brakes for it and the PET stays at
+    1.5 s or more. Before the rule, the ego braked at up to 6.3 m/s2 for it and did not slow at its line."""
+    summary, traj, foe = probe(tmp_path, "minor", foe_depart_s, centre="right_before_left", foe_route=RIGHT)
+    assert summary["collisions"] == 0 and summary["arrived"]
+    pet = summary["ssm_min_pet_s"]
+    assert pet is None or pet >= 1.5
+    assert traj[traj["edge"] == "S_C"]["speed_mps"].min() < 7.0  # slows at its link, as SUMO's drivers do
+    assert summary["max_decel_mps2"] <= 3.0
+    first = next(i for i, (_, v, _) in enumerate(foe) if v >= 13.0)
+    on_approach = [v for _, v, lane in foe[first:] if lane == "E_C_0"]
+    # the car with the right of way slows no more than for its own link (no link has priority here: SUMO's
+    # drivers slow for it: 6.14 m/s, the same with SUMO's driver as the ego)
+    assert min(on_approach) > 6.0
+
+
+@pytest.mark.parametrize("foe_depart_s", [1.40, 2.40])
+def test_right_before_left_a_car_from_the_left_yields_to_the_ego(tmp_path, foe_depart_s):
+    """The same junction, SUMO's car from the ego's left (W -> E): it yields to the ego, which slows at its
+    line (it cannot see far into the junction) but never stops and never brakes hard for it."""
+    summary, traj, foe = probe(tmp_path, "minor", foe_depart_s, centre="right_before_left", foe_route=LEFT)
+    assert summary["collisions"] == 0 and summary["arrived"]
+    assert traj["speed_mps"].iloc[10:].min() > 1.0 and summary["max_decel_mps2"] <= 3.0
+    assert min(v for _, v, _ in foe) < 7.0  # SUMO's car from the left did yield to it

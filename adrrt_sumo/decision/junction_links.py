@@ -1,5 +1,5 @@
 """SUMO's junction model for one route, as plain records: for each junction the route passes, the state of
-its link (``M`` major, ``m`` minor, ``s`` stop, ...), the approach lanes whose vehicles must yield to it,
+its link (``M`` major, ``m`` minor, ``s`` stop, ``=`` right before left, ...), the approach lanes whose vehicles must yield to it,
 and the links it must yield to with where the two paths meet.
 
 Read once per route from sumolib's network (a connection's ``getState``, the junction's request matrix:
@@ -20,7 +20,10 @@ import shapely
 
 __all__ = ["FoeLink", "JunctionLink", "junction_links", "RULED_STATES"]
 
-RULED_STATES = frozenset("Mms")  # the link states the junction rules handle (others: the geometric rule)
+# the link states the junction rules handle (others: the geometric rule); "=": right before left, where the
+# request matrix has each link yield to the links from its right, and no link has priority (SUMO's drivers
+# approach it as a minor link)
+RULED_STATES = frozenset("Mms=")
 
 
 @dataclass(frozen=True)
@@ -64,8 +67,8 @@ class JunctionLink:
 
     @property
     def minor(self) -> bool:
-        """Whether the ego must yield here (a minor or stop link)."""
-        return self.state in "ms"
+        """Whether the ego must yield here (a minor or stop link, or right before left: to its ``foes``)."""
+        return self.state in "ms="
 
 
 def _path_line(net, lanes: Sequence[str]) -> shapely.LineString:
