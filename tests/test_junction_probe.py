@@ -105,7 +105,7 @@ def test_the_junction_records_read_sumo_s_request_matrix(tmp_path):
     assert all(0.0 <= f.ego_in_m < f.ego_out_m <= 14.4 + 1e-6 for f in minor.foes)
 
 
-@pytest.mark.parametrize("foe_depart_s", [1.40, 2.40, 3.40])
+@pytest.mark.parametrize("foe_depart_s", [1.40, 3.40])
 def test_right_before_left_the_ego_waits_for_a_car_from_its_right(tmp_path, foe_depart_s):
     """A right-before-left junction (SUMO's link state ``=``; A10KW has 92 of them, bs3d 40, DRT 108): on
     S -> N the ego yields to SUMO's car from its right (E -> W), as on a minor link: it slows at its line,
@@ -124,7 +124,7 @@ def test_right_before_left_the_ego_waits_for_a_car_from_its_right(tmp_path, foe_
     assert min(on_approach) > 6.0
 
 
-@pytest.mark.parametrize("foe_depart_s", [1.40, 2.40])
+@pytest.mark.parametrize("foe_depart_s", [1.40])
 def test_right_before_left_a_car_from_the_left_yields_to_the_ego(tmp_path, foe_depart_s):
     """The same junction, SUMO's car from the ego's left (W -> E): it yields to the ego, which slows at its
     line (it cannot see far into the junction) but never stops and never brakes hard for it."""

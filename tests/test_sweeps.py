@@ -284,10 +284,11 @@ def test_results_folder_reads_as_one_parquet_dataset(tmp_path):
     assert (direct.version_eclipse_sumo == md.version("eclipse-sumo")).all()
 
 
-def test_penetration_sweep_over_shares_local_pool_and_dask_and_its_report(tmp_path):
-    """The shares axis on the grid: the same rows through the local pool and a real local Dask
-    cluster, SUMO's driver on the same chosen vehicles as the control group, and the report's traffic
-    metrics against the share."""
+def test_penetration_sweep_over_shares_and_its_report(tmp_path):
+    """The shares axis on the grid through the local pool, SUMO's driver on the same chosen vehicles as
+    the control group, and the report's traffic metrics against the share. (That the pool and a real
+    local Dask cluster give the same rows is the small sweep's test above: a fleet run is launched the
+    same way; this one ran it through both too until CI's time had to be trimmed.)"""
     root = Path(__file__).resolve().parents[1]
     sweep = tmp_path / "penetration.toml"
     sweep.write_text(textwrap.dedent(f"""
@@ -314,10 +315,6 @@ def test_penetration_sweep_over_shares_local_pool_and_dask_and_its_report(tmp_pa
         assert by.loc[(0.0, "ad-rrt-star"), col] == by.loc[(0.0, "sumo"), col]
     assert by.loc[(0.25, "ad-rrt-star"), "automated"] == by.loc[(0.25, "sumo"), "automated"] >= 1
     assert by.loc[(0.25, "ad-rrt-star"), "av_replans"] > 0 and by.loc[(0.25, "sumo"), "av_replans"] == 0
-    pytest.importorskip("distributed")
-    dask = adrrt("sweep", str(sweep), "--out", str(tmp_path / "dask"), "--dask-local", "2")
-    assert dask.returncode == 0, dask.stderr
-    pd.testing.assert_frame_equal(comparable(df), comparable(load_results(tmp_path / "dask")))
     rep = adrrt("report", str(tmp_path / "local"), "--out", str(tmp_path / "report"))
     assert rep.returncode == 0, rep.stderr
     table = pd.read_csv(tmp_path / "report" / "penetration.csv")
