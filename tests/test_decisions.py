@@ -54,6 +54,26 @@ def test_a_car_behind_the_ego_must_yield_to_it():
     assert RULE.decide(ego_on(EAST), [car("b", -10.0, 0.0, 0.0, 15.0)], set()) == Yield()
 
 
+# the path moves from y = 0 into the lane at y = 3.2 between x = 10 and x = 30
+INTO_LEFT_LANE = LanePath.from_points(np.array([(-50.0, 0.0), (10.0, 0.0), (30.0, 3.2), (100.0, 3.2)]))
+
+
+def test_a_car_closing_in_from_behind_in_the_lane_the_path_moves_into_is_waited_for():
+    """A lane change with a faster car 6 m behind in the target lane: it cannot follow the ego (its safe
+    gap at 16 against 11 m/s is 31 m), so the ego yields to it (A10KW's veh_mw361 cut in ahead of such a
+    car and was hit). With the gap it needs, or no faster than the ego far enough back, or behind the ego
+    in its own lane, it lets the ego in."""
+    ego = ego_on(INTO_LEFT_LANE, speed_mps=11.0)
+    fast = car("f", -8.75, 3.2, 0.0, 16.0)  # its front 6 m behind the ego's rear
+    y = RULE.decide(ego, [fast], set())
+    assert y.to == {"f"} and y.gap_m is not None and y.gap_m < 25.0
+    room = car("r", -35.0, 3.2, 0.0, 16.0)  # 32.25 m behind: room to follow
+    slow = car("s", -18.0, 3.2, 0.0, 9.0)  # slower, 15 m behind
+    follower = car("b", -8.75, 0.0, 0.0, 16.0)  # in the ego's own lane
+    assert RULE.decide(ego, [room, slow, follower], set()) == Yield()
+    assert RULE.decide(ego_on(EAST, speed_mps=11.0), [fast], set()) == Yield()  # a path staying in its lane
+
+
 def test_a_car_beside_in_its_own_lane_or_far_away_is_no_conflict():
     beside = car("n", 10.0, 3.5, 0.0, 10.0)
     far = car("f", 90.0, -10.0, math.pi / 2, 8.0)  # crosses, but beyond the ego's reach

@@ -6,7 +6,9 @@ so not conflicts) and the states of the lights on its route (id -> SUMO's state 
 its path another vehicle may occupy, and the ids it yields to.
 
 - ``GeometricRightOfWay`` (the first policy): every vehicle whose predicted region over a short horizon
-  touches the path ahead is a conflict, except those behind the ego's centre (they must yield to it).
+  touches the path ahead is a conflict, except those behind the ego: in its own lane they follow it, and
+  in a lane the path moves into they let it in if they can follow it there (SUMO's drivers' safe gap:
+  ``follower_gap_m``); one closing in too fast for that is waited for, as a lane-changing driver does.
 - ``FleetRightOfWay`` wraps a policy for a fleet of automated vehicles: an automated vehicle that yielded to
   this one at the last step, and departed later, is no conflict (two of them yielding to each other would
   wait forever). The ``YieldLedger`` it reads is committed once per step, after every vehicle decided, so no
@@ -27,8 +29,8 @@ from adrrt_sumo.geometry import segments_distance
 from adrrt_sumo.lane_path import LanePath
 from adrrt_sumo.obstacles.obstacle_set import LaneLines, VehicleState
 
-__all__ = ["EgoOnPath", "Yield", "RightOfWay", "ConflictParams", "GeometricRightOfWay", "YieldLedger",
-           "FleetRightOfWay"]
+__all__ = ["EgoOnPath", "Yield", "RightOfWay", "ConflictParams", "follower_gap_m", "GeometricRightOfWay",
+           "YieldLedger", "FleetRightOfWay"]
 
 
 @dataclass(frozen=True)
@@ -70,12 +72,28 @@ class RightOfWay(Protocol):
 class ConflictParams:
     """The path within the ego's reach (``horizon_s`` at its speed, its braking distance and ``extra_m``)
     against each other vehicle's predicted region over ``horizon_s`` (at up to ``accel_mps2``), for the
-    vehicles within that reach plus ``search_m`` of the ego (m, s, m/s^2)."""
+    vehicles within that reach plus ``search_m`` of the ego; a vehicle behind the ego in another lane lets
+    it in with ``follower_gap_m`` at ``follower_headway_s`` and ``follower_decel_mps2`` (m, s, m/s^2)."""
 
     horizon_s: float = 1.5
     extra_m: float = 8.0
     search_m: float = 15.0
     accel_mps2: float = 1.5
+    follower_headway_s: float = 1.0
+    follower_decel_mps2: float = 4.5
+
+
+def follower_gap_m(follower_speed_mps: float, ego_speed_mps: float, headway_s: float = 1.0,
+                   decel_mps2: float = 4.5) -> float:
+    """The gap (m, its front to the ego's rear) a vehicle behind needs to follow the ego, should the ego
+    cut in ahead of it: its headway at its speed plus the braking it needs to come down to the ego's
+    speed (SUMO's secure gap, at SUMO's default deceleration).
+
+    >>> follower_gap_m(16.0, 11.0), follower_gap_m(10.0, 12.0)
+    (31.0, 10.0)
+    """
+    closing = max(0.0, follower_speed_mps ** 2 - ego_speed_mps ** 2) / (2.0 * decel_mps2)
+    return follower_speed_mps * headway_s + closing
 
 
 class GeometricRightOfWay:
@@ -104,13 +122,25 @@ class GeometricRightOfWay:
         centres_to_path = segments_distance(ahead, np.array([(v.x_m, v.y_m) for v in near]))
         for v, to_path in zip(near, centres_to_path):
             rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
-            if rel < -ego.length_m / 2:
-                continue  # behind the ego: it must yield to us
+            if rel < -ego.length_m / 2 and self._lets_in(v, rel, cx, cy, ch, ego):
+                continue
             first = self._first_contact(line, v, to_path, ego.width_m)
             if first is not None:
                 best = first if best is None else min(best, first)
                 hits.append(v.id)
         return Yield(best, frozenset(hits))
+
+    def _lets_in(self, v: VehicleState, rel_m: float, cx: float, cy: float, ch: float, ego: EgoOnPath) -> bool:
+        """Whether ``v``, behind the ego (``rel_m`` along its heading from its centre), need not be yielded
+        to: in the ego's lane it follows; beside it, it can follow the ego should the path move into its
+        lane (if the path does not, its region never meets the path anyway). A vehicle beside the ego
+        whose front is level with the ego's rear or ahead of it is at a gap below 0: never let in."""
+        lateral = abs(-(v.x_m - cx) * math.sin(ch) + (v.y_m - cy) * math.cos(ch))
+        if lateral < (ego.width_m + v.width_m) / 2:
+            return True  # a follower in its lane
+        gap = -rel_m - ego.length_m / 2 - v.length_m / 2
+        return gap >= follower_gap_m(v.speed_mps, ego.speed_mps, self.p.follower_headway_s,
+                                     self.p.follower_decel_mps2)
 
     def _first_contact(self, line: shapely.LineString, v: VehicleState, to_path_m: float,
                        width_m: float) -> float | None:
