@@ -8,6 +8,7 @@ import json
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import pandas as pd
 import pytest
 import sumolib
 
@@ -280,8 +281,17 @@ vtype = "veh_passenger"
         if e.get("check") != "own":
             pair = {e["collider"], e["victim"]}
             assert any(set(o["vehicles"]) == pair and abs(o["time_s"] - e["time_s"]) <= 1.0 for o in own), e
-    validate(out / "tripinfo.xml", "tripinfo_file.xsd")  # SUMO's own outputs, read with its own parser
+    # each pose written is one step from the last, from the departure on: SUMO warns of a move faster than
+    # the vehicle's top speed (they depart at "max", ~31 m/s: a taken-over car stepped twice in its
+    # departure step was moved 31 m in 0.5 s)
+    jumps = [line for line in (out / "sumo.log").read_text().splitlines()
+             if "moved by TraCI" in line and any(f"'{vid}'" in line for vid in av)]
+    assert jumps == []
     trips = {t.id: t for t in sumolib.xml.parse(str(out / "tripinfo.xml"), "tripinfo")}
+    first_rows = pd.read_csv(out / "trajectories.csv").groupby("vehicle").time_s.min()
+    for vid in av:  # its first step is one after its departure's (where its first pose was written)
+        assert first_rows[vid] > float(trips[vid].depart) + 1e-6, (vid, first_rows[vid], trips[vid].depart)
+    validate(out / "tripinfo.xml", "tripinfo_file.xsd")  # SUMO's own outputs, read with its own parser
     assert sum(1 for t in trips if t in demand) >= 50 and set(av) <= set(trips)
     assert ET.parse(out / "collisions.xml").getroot().tag == "collisions"
     assert int(list(sumolib.xml.parse(str(out / "statistics.xml"), "vehicles"))[0].inserted) >= 50

@@ -20,7 +20,7 @@ import logging
 import time
 from pathlib import Path
 
-from adrrt_sumo.decision.right_of_way import FleetRightOfWay, GeometricRightOfWay, YieldLedger
+from adrrt_sumo.decision.right_of_way import YieldLedger
 from adrrt_sumo.errors import AdrrtError, RouteError, ScenarioError, errors_into
 from adrrt_sumo.metrics.fleet import FleetSummary, PairCollisions, fleet_metrics
 from adrrt_sumo.metrics.summary import RunSummary
@@ -169,10 +169,14 @@ class FleetLoop:
                 departed = traci.simulation.getDepartedIDList()
                 t1 = time.perf_counter()
                 wall["sumo"] += t1 - t0
+                # the drivers on the road step first; a vehicle that departed in this step is taken over
+                # after them (its first pose written now, its first step after SUMO's next): stepped in
+                # this step too, it was moved twice, two steps ahead (A10KW: 31 m in 0.5 s, logged by SUMO
+                # as an implied 62 m/s)
+                s.automated_steps += len(self.active)
+                self._step_drivers(t, collisions, count)
                 for vid in departed:
                     self._consider(vid, t)
-                self._step_drivers(t, collisions, count)
-                s.automated_steps += len(self.active)
                 wall["automated"] += time.perf_counter() - t1
                 steps += 1
                 s.max_automated_at_once = max(s.max_automated_at_once, len(self.active))
@@ -286,7 +290,7 @@ class FleetLoop:
                             self.sc.duration_s, s_start_m=v.getLanePosition(vid))  # where on its first edge it entered
         say = lambda level, msg, *args: log.debug(f"{vid}: {msg}", *args)  # noqa: E731 - the summary counts them
         kwargs = {} if self.driver == SUMO_DRIVER else \
-            {"right_of_way": FleetRightOfWay(GeometricRightOfWay(self.prepared.lane_graph), self.ledger)}
+            {"ledger": self.ledger}  # SUMO's right of way at its junctions, as a single ego has
         driver = make_driver(self.session, self.prepared, setup, summary, say=say, **kwargs)
         if self.driver != SUMO_DRIVER:
             self.ledger.rank[vid] = rank

@@ -16,7 +16,7 @@ import math
 from adrrt_sumo.decision.replan import ClockOrBlocked, OnChange, ReplanTrigger
 from adrrt_sumo.decision.junction_links import junction_links
 from adrrt_sumo.decision.junction_row import JunctionRightOfWay
-from adrrt_sumo.decision.right_of_way import EgoOnPath, GeometricRightOfWay, RightOfWay
+from adrrt_sumo.decision.right_of_way import EgoOnPath, FleetRightOfWay, GeometricRightOfWay, RightOfWay, YieldLedger
 from adrrt_sumo.geometry import box
 from adrrt_sumo.maneuver.local_problem import LocalProblemParams
 from adrrt_sumo.trajectory.replanner import ReplanParams, Replanner, VehicleLimits
@@ -48,15 +48,18 @@ class PlanningDriver(Driver):
     """A vehicle driven by our planner (``setup.driver``: rrt-star, ad-rrt-star, ad-rrt-star:paper).
     ``right_of_way`` and ``trigger`` are the decision seams (default: SUMO's junction rules at the
     route's junctions, signalised ones by their lights' states, around the geometric rule; and the clock
-    or a blocked path)."""
+    or a blocked path). In a fleet, ``ledger`` settles who goes first among the automated vehicles
+    (``FleetRightOfWay`` around that policy)."""
 
     def __init__(self, session: SumoSession, lane_graph: LaneGraph, setup: DriverSetup, summary: RunSummary, *,
                  right_of_way: RightOfWay | None = None, trigger: ReplanTrigger | None = None,
-                 trip: TripParams = TripParams(), say: Say = log.log) -> None:
+                 ledger: YieldLedger | None = None, trip: TripParams = TripParams(), say: Say = log.log) -> None:
         super().__init__(session, lane_graph, setup, summary, trip=trip, say=say)
         e, ps = setup.ego, setup.planner
         self._drivable = DrivableArea(lane_graph, self.route.edges, self.corridor.junction_entries_m)
         self.right_of_way = right_of_way or self._junction_rules(lane_graph)
+        if ledger is not None:
+            self.right_of_way = FleetRightOfWay(self.right_of_way, ledger)
         self.trigger = trigger or (OnChange(ps.lookahead_m, self.dt, e.width_m) if ps.replan == "on-change"
                                    else ClockOrBlocked(ps.replan_hz, self.dt, e.width_m))
         warm_up()  # compile or load the planner core now, not inside the first plan
