@@ -58,13 +58,11 @@ def check_sumo_outputs(out: Path, ego_id: str = "ego") -> dict:
 
 def test_a10kw_with_its_own_demand_and_fixed_time_lights(tmp_path, game_snapshot):
     """A trip through A10KW among its calibrated passenger demand (osm.passenger.rou.xml), its lights
-    given fixed-time programs (the game's hold a phase for 10,000 s): the ego arrives, every collision
-    SUMO reports is one our own overlap check saw too, the demand's cars have their tripinfo beside it,
-    nothing is written into the wheel.
+    given fixed-time programs (the game's hold a phase for 10,000 s): the ego arrives with no collision
+    by either check, the demand's cars have their tripinfo beside it, nothing is written into the wheel.
 
-    Not asserted: no collision. Among this demand (urban streets driven at up to 16.7 m/s) the ego is hit
-    from the side in 2-3 of seeds 1-6, before and after the AD-RRT* changes of 2026-12-15 (measured side
-    by side; the session's closing note has the figures): a known weakness of the loop at those speeds."""
+    Seed 1 here; seeds 1-6 in ``analysis/a10kw_own_demand.py`` (its report of 2026-12-17: 0 collisions in
+    each; on 2026-12-15, before the junction rules, the ego was hit from the side in 2-3 of them)."""
     lights = tmp_path / "fixed.add.xml"
     assert write_fixed_time_lights(GAME / "A10KW" / "osm.net.xml", lights, max_phase_s=30.0) > 0
     scenario = tmp_path / "a10kw_demand.toml"
@@ -83,13 +81,8 @@ depart_s = 60.0
     res = adrrt("run", str(scenario), "--out", str(out), *SAMPLES_ONLY)
     assert res.returncode in (0, 1), res.stdout + res.stderr
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["arrived"] and summary["outcome"] in ("arrived", "collision"), summary["reason"]
-    assert (res.returncode == 0) == (summary["outcome"] == "arrived")
-    events = summary["collision_events"]
-    own = [e for e in events if e.get("check") == "own"]
-    for e in events:
-        if e.get("check") != "own":  # SUMO's: our check saw the same vehicle within a second
-            assert any(o["other"] == e["other"] and abs(o["time_s"] - e["time_s"]) <= 1.0 for o in own), e
+    assert summary["outcome"] == "arrived" and res.returncode == 0, (summary["reason"], summary["collision_events"])
+    assert summary["collisions_sumo"] == summary["collisions_own"] == 0
     trips = check_sumo_outputs(out)
     demand = read_demand([GAME / "A10KW" / "osm.passenger.rou.xml"]).vehicles
     assert sum(1 for t in trips if t in demand) >= 50  # the user's cars drove beside the ego
