@@ -88,9 +88,20 @@ def per_trip(rows: list[dict]) -> list[str]:
     return lines
 
 
-def failures(rows: list[dict]) -> list[str]:
+def explanations(out: Path) -> dict[str, dict]:
+    """What a row cannot say: trips analysed by hand, from ``explained.toml`` beside the report (keys
+    ``"scenario vehicle seed"``; ``why``: the cause found, ``at``: the commit it was analysed at)."""
+    import tomllib
+
+    path = out / "explained.toml"
+    return tomllib.loads(path.read_text()) if path.exists() else {}
+
+
+def failures(rows: list[dict], explained: dict[str, dict] | None = None) -> list[str]:
     """Every trip where ours collided, did not arrive, was put elsewhere, braked in an emergency or made a
-    SUMO car do so, or took over 1.5x SUMO's time: what the row says."""
+    SUMO car do so, or took over 1.5x SUMO's time: what the row says, and the cause where one was
+    analysed (``explained``)."""
+    explained = explained or {}
     out = []
     for r in rows:
         what = []
@@ -117,6 +128,9 @@ def failures(rows: list[dict]) -> list[str]:
         if what:
             out.append(f"- {r['scenario']} {r['vehicle']} seed {r['seed']} (departs {r['depart_s']:g} s): "
                        + "; ".join(what))
+            known = explained.get(f"{r['scenario']} {r['vehicle']} {r['seed']}")
+            if known:
+                out.append(f"  - analysed at {known.get('at', '?')}: {known['why']}")
     return out
 
 
@@ -161,6 +175,6 @@ def write_report(out: Path, raw_rows: list[dict], meta: dict, planned: int | Non
     for name in scenarios:
         lines += [f"### {name}", "", *totals([r for r in rows if r["scenario"] == name]), ""]
     lines += ["## Trips of ours that failed or were slow (over 1.5x SUMO's time)", ""]
-    lines += failures(rows) or ["none"]
+    lines += failures(rows, explanations(out)) or ["none"]
     lines += ["", "## Per trip", "", *per_trip(rows), ""]
     (out / "takeovers.md").write_text("\n".join(lines) + "\n")

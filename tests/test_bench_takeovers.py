@@ -110,3 +110,20 @@ def test_sumo_warnings_are_read_with_their_times(tmp_path):
                    "wished=4.50, severity=1.27, time=157.50.\nWarning: Vehicle 'a.1' performs emergency braking on "
                    "lane '2si_0' with decel=9.00, wished=4.50, severity=1.00, time=104.20.\nsomething else\n")
     assert read_warnings(log) == [("veh103", ":34160979_0_0", 10.21, 157.5), ("a.1", "2si_0", 9.0, 104.2)]
+
+
+def test_the_report_quotes_the_causes_analysed_by_hand_under_their_trips():
+    """``analysis/takeovers/explained.toml`` holds what a trip's row cannot say; the report quotes each
+    under its own trip (the shipped results: every explained trip is in them), and nowhere else."""
+    from analysis.bench_takeovers import read_rows
+    from analysis.takeover_report import explanations, failures, numeric
+
+    out = ROOT / "analysis" / "takeovers"
+    known = explanations(out)
+    lines = failures(numeric(read_rows(out / "takeovers.csv")), known)
+    assert known and sum(1 for line in lines if line.startswith("  - analysed at ")) == len(known)
+    for key, entry in known.items():
+        scenario, vehicle, seed = key.split()
+        i = next(i for i, line in enumerate(lines) if line.startswith(f"- {scenario} {vehicle} seed {seed} "))
+        assert lines[i + 1] == f"  - analysed at {entry['at']}: {entry['why']}"
+    assert not any("analysed at" in line for line in failures(numeric(read_rows(out / "takeovers.csv"))))
