@@ -11,8 +11,18 @@ import math
 import numpy as np
 import shapely
 
-__all__ = ["box_corners", "box", "cumulative_length", "points_at", "polyline_length", "menger_curvature",
-           "segments_distance"]
+__all__ = ["box_corners", "box", "in_frame", "cumulative_length", "points_at", "polyline_length",
+           "menger_curvature", "segments_distance"]
+
+
+def in_frame(x: float, y: float, ox: float, oy: float, heading_rad: float) -> tuple[float, float]:
+    """(along, left) of point (``x``, ``y``) in the frame at (``ox``, ``oy``) heading ``heading_rad``.
+
+    >>> [round(v, 9) for v in in_frame(1.0, 2.0, 1.0, 0.0, math.pi / 2)]
+    [2.0, 0.0]
+    """
+    dx, dy = x - ox, y - oy
+    return dx * math.cos(heading_rad) + dy * math.sin(heading_rad), -dx * math.sin(heading_rad) + dy * math.cos(heading_rad)
 
 
 def box_corners(cx: float, cy: float, length_m: float, width_m: float,

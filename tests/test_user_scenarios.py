@@ -15,6 +15,7 @@ import sumolib
 from adrrt_sumo.sumo_config import read_demand, read_sumocfg, write_fixed_time_lights
 from adrrt_sumo.sumo_home import sumo_home
 from adrrt_sumo.sweep.runner import load_results
+from analysis.a10kw_own_demand import SCENARIO as A10KW_DEMAND_TRIP
 from tests.helpers import adrrt
 
 GAME = Path(sumo_home()) / "tools" / "game"
@@ -65,18 +66,8 @@ def test_a10kw_with_its_own_demand_and_fixed_time_lights(tmp_path, game_snapshot
     each; on 2026-12-15, before the junction rules, the ego was hit from the side in 2-3 of them)."""
     lights = tmp_path / "fixed.add.xml"
     assert write_fixed_time_lights(GAME / "A10KW" / "osm.net.xml", lights, max_phase_s=30.0) > 0
-    scenario = tmp_path / "a10kw_demand.toml"
-    scenario.write_text(f"""
-name = "a10kw-demand"
-net = "a10kw"
-route_files = ["{GAME / 'A10KW' / 'osm.passenger.rou.xml'}"]
-additional_files = ["fixed.add.xml"]
-duration_s = 400.0
-[ego]
-from = "256366921#0"
-to = "256366928#0"
-depart_s = 60.0
-""")
+    scenario = tmp_path / "a10kw_demand.toml"  # the trip analysis/a10kw_own_demand.py runs over seeds 1-6
+    scenario.write_text(A10KW_DEMAND_TRIP.format(routes=(GAME / "A10KW" / "osm.passenger.rou.xml").as_posix()))
     out = tmp_path / "run"
     res = adrrt("run", str(scenario), "--out", str(out), *SAMPLES_ONLY)
     assert res.returncode in (0, 1), res.stdout + res.stderr

@@ -25,7 +25,7 @@ from typing import Protocol
 import numpy as np
 import shapely
 
-from adrrt_sumo.geometry import segments_distance
+from adrrt_sumo.geometry import in_frame, segments_distance
 from adrrt_sumo.lane_path import LanePath
 from adrrt_sumo.obstacles.obstacle_set import LaneLines, VehicleState
 
@@ -121,8 +121,8 @@ class GeometricRightOfWay:
         best, hits = None, []
         centres_to_path = segments_distance(ahead, np.array([(v.x_m, v.y_m) for v in near]))
         for v, to_path in zip(near, centres_to_path):
-            rel = (v.x_m - cx) * math.cos(ch) + (v.y_m - cy) * math.sin(ch)
-            if rel < -ego.length_m / 2 and self._lets_in(v, rel, cx, cy, ch, ego):
+            rel, left = in_frame(v.x_m, v.y_m, cx, cy, ch)
+            if rel < -ego.length_m / 2 and self._lets_in(v, rel, abs(left), ego):
                 continue
             first = self._first_contact(line, v, to_path, ego.width_m)
             if first is not None:
@@ -130,13 +130,13 @@ class GeometricRightOfWay:
                 hits.append(v.id)
         return Yield(best, frozenset(hits))
 
-    def _lets_in(self, v: VehicleState, rel_m: float, cx: float, cy: float, ch: float, ego: EgoOnPath) -> bool:
-        """Whether ``v``, behind the ego (``rel_m`` along its heading from its centre), need not be yielded
-        to: in the ego's lane it follows; beside it, it can follow the ego should the path move into its
-        lane (if the path does not, its region never meets the path anyway). A vehicle beside the ego
-        whose front is level with the ego's rear or ahead of it is at a gap below 0: never let in."""
-        lateral = abs(-(v.x_m - cx) * math.sin(ch) + (v.y_m - cy) * math.cos(ch))
-        if lateral < (ego.width_m + v.width_m) / 2:
+    def _lets_in(self, v: VehicleState, rel_m: float, lateral_m: float, ego: EgoOnPath) -> bool:
+        """Whether ``v``, behind the ego (``rel_m`` along its heading from its centre, ``lateral_m`` beside
+        it), need not be yielded to: in the ego's lane it follows; beside it, it can follow the ego should
+        the path move into its lane (if the path does not, its region never meets the path anyway). A
+        vehicle beside the ego whose front is level with the ego's rear or ahead of it is at a gap below
+        0: never let in."""
+        if lateral_m < (ego.width_m + v.width_m) / 2:
             return True  # a follower in its lane
         gap = -rel_m - ego.length_m / 2 - v.length_m / 2
         return gap >= follower_gap_m(v.speed_mps, ego.speed_mps, self.p.follower_headway_s,

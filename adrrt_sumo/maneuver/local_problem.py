@@ -10,6 +10,7 @@ import numpy as np
 import shapely
 
 from adrrt_sumo.errors import AdrrtError, InvalidProblem
+from adrrt_sumo.geometry import in_frame
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
 from adrrt_sumo.planning_problem import PlanningProblem
@@ -76,9 +77,8 @@ def build_local_problem(start_pose: tuple[float, float, float], guide: np.ndarra
     for v in obstacles.vehicles:
         if not (xmin - vm <= v.x_m <= xmax + vm and ymin - vm <= v.y_m <= ymax + vm):
             continue
-        rel = (v.x_m - sx) * math.cos(sh) + (v.y_m - sy) * math.sin(sh)
-        lat = abs(-(v.x_m - sx) * math.sin(sh) + (v.y_m - sy) * math.cos(sh))
-        if rel < -ego_length_m and lat < params.follower_lateral_m:
+        rel, left = in_frame(v.x_m, v.y_m, sx, sy, sh)
+        if rel < -ego_length_m and abs(left) < params.follower_lateral_m:
             continue
         # grown by the radius with mitred corners (at most twice the radius), a vehicle that stays this
         # far from the drivable outline never touches the space the ego may use: it changes no answer
