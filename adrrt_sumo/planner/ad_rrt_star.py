@@ -56,6 +56,7 @@ from adrrt_sumo.planner.kernels import tree as kt
 from adrrt_sumo.planner.kernels.calls import BoundKernel
 from adrrt_sumo.planner.base import Run, SamplingPlanner
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
+from adrrt_sumo.planner.fused import FusedLoop, region_pull, region_setup
 from adrrt_sumo.planner.guide import grid_guide, reused_grid_guide
 from adrrt_sumo.planner.params import ADDITIONS, VARIANTS, ADRRTStarParams, CoreParams, variant_params
 from adrrt_sumo.planner.region import GlobalPath, SectorRegion, project_on_polyline
@@ -74,6 +75,7 @@ class _RunKernels:
         self.advance_scan, self.polyline_cum = BoundKernel(kg.advance_scan), BoundKernel(kg.polyline_cum)
         self.ellipse_points, self.sector_contains = BoundKernel(kg.ellipse_points), BoundKernel(kg.sector_contains)
         self.prune_tree, self.rebuild_grid = BoundKernel(kt.prune_tree), BoundKernel(kt.rebuild_grid)
+        self.sector_around = BoundKernel(kg.sector_around)
 
 
 @dataclass(eq=False)
@@ -124,8 +126,8 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
     name = "ad-rrt-star"
 
     def __init__(self, core: CoreParams | None = None, params: ADRRTStarParams | None = None,
-                 record_samples: bool = False, reuse_guide: bool = True) -> None:
-        super().__init__(core)
+                 record_samples: bool = False, reuse_guide: bool = True, fused: bool = True) -> None:
+        super().__init__(core, fused)
         self.params = params or ADRRTStarParams()
         self.record_samples = record_samples
         self.reuse_guide = reuse_guide
@@ -174,26 +176,24 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
             dx, dy = run.problem.goal[0] - apex[0], run.problem.goal[1] - apex[1]
         axis = math.atan2(dy, dx) if math.hypot(dx, dy) > 1e-12 else 0.0
         s0, s1 = st.s_apex, min(st.s_apex + st.length_m, guide.length_m)
-        inner = guide.vertices_between(s0, s1)
-        # the guide piece is part of the region only while guide-point samples are drawn on it
-        piece = (guide.point_at(s0), *inner, guide.point_at(s1)) if self.params.guide_bias > 0 else ()
-        region = SectorRegion(apex, axis, st.length_m, st.angle_rad, st.band_m, piece)
+        region = SectorRegion(apex, axis, st.length_m, st.angle_rad, st.band_m, self._piece(guide, s0, s1))
         st.history.append((st.samples_seen, region))
         return region
+
+    def _piece(self, guide: GlobalPath, s0: float, s1: float) -> tuple:
+        """The guide from arc length ``s0`` to ``s1``: part of the region only while guide-point samples
+        are drawn on it."""
+        if self.params.guide_bias <= 0:
+            return ()
+        return (guide.point_at(s0), *guide.vertices_between(s0, s1), guide.point_at(s1))
 
     def _region_between_ends(self, run: Run, st: RegionSearch) -> SectorRegion:
         """[16]: the smallest sector at the start, on the start-goal axis, that holds the best path (and
         is at least as wide as the current angle)."""
-        start = np.asarray(run.problem.start, dtype=float)
-        gx, gy = run.problem.goal
-        axis = math.atan2(gy - start[1], gx - start[0])
-        rel = st.best_path - start
-        r = np.hypot(rel[:, 0], rel[:, 1])
-        far = r > 1e-9
-        dev = np.abs((np.arctan2(rel[far, 1], rel[far, 0]) - axis + math.pi) % (2 * math.pi) - math.pi)
-        half = min(math.pi, max(st.angle_rad, float(dev.max()) if far.any() else 0.0))
-        region = SectorRegion((float(start[0]), float(start[1])), axis, float(r.max()) * (1 + 1e-9), half,
-                              st.band_m)
+        (sx, sy), (gx, gy) = run.problem.start, run.problem.goal
+        axis, length, half = st.kernels.sector_around(st.best_path, float(sx), float(sy), float(gx), float(gy),
+                                                      st.angle_rad)
+        region = SectorRegion((float(sx), float(sy)), axis, length, half, st.band_m)
         st.history.append((st.samples_seen, region))
         return region
 
@@ -274,6 +274,16 @@ class ADRRTStar(SamplingPlanner[RegionSearch]):
         lo = min(max(st.s_front, st.s_apex), end)
         s = lo + run.rng.random(k) * (min(lo + 2 * run.step_m, end) - lo)
         st.kernels.polyline_points(out, 0, st.guide.points, st.guide.cum, s)
+
+    # the compiled loop (``fused.FusedLoop``): the same draws and region updates, batch for batch --------
+    def _fused(self, st: RegionSearch) -> bool:
+        return self.fused and st.recorded is None
+
+    def _fused_setup(self, loop: FusedLoop, run: Run, st: RegionSearch) -> None:
+        region_setup(loop, run, st, self.params)
+
+    def _fused_pull(self, loop: FusedLoop, run: Run, st: RegionSearch) -> None:
+        region_pull(loop, st, self._piece)
 
     # between batches -------------------------------------------------------------------------------------
     def _after_batch(self, run: Run, st: RegionSearch, samples, accepted, improved) -> None:

@@ -18,8 +18,10 @@ from typing import Generic, TypeVar
 import numpy as np
 
 from adrrt_sumo.planner.collision import CollisionChecker
+from adrrt_sumo.planner.fused import FusedLoop
 from adrrt_sumo.planner.kernels.calls import BoundKernel
 from adrrt_sumo.planner.kernels.guide import place_points
+from adrrt_sumo.planner.kernels.loop_layout import IMPROVED, LIMIT
 from adrrt_sumo.planner.params import CoreParams
 from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.result import ADRRTStarReport, PlanResult, PlanStatus, StopReason, Termination
@@ -93,8 +95,9 @@ class SamplingPlanner(ABC, Generic[StateT]):
 
     name = "sampling"
 
-    def __init__(self, core: CoreParams | None = None) -> None:
+    def __init__(self, core: CoreParams | None = None, fused: bool = True) -> None:
         self.core = core or CoreParams()
+        self.fused = fused
 
     # hooks ------------------------------------------------------------------------------------------------
     @abstractmethod
@@ -129,6 +132,18 @@ class SamplingPlanner(ABC, Generic[StateT]):
     def _report(self, run: Run, state: StateT) -> ADRRTStarReport | None:
         """The planner's own part of the result."""
         return None
+
+    def _fused(self, state: StateT) -> bool:
+        """Whether this run's batches go through the compiled loop, which knows RRT*'s and AD-RRT*'s
+        hooks (those planners say yes while ``fused``); the default keeps them in Python."""
+        return False
+
+    def _fused_setup(self, loop: FusedLoop, run: Run, state: StateT) -> None:
+        """Before the first compiled call: the planner's constants and state into ``loop`` (RRT*: none,
+        its box is the default)."""
+
+    def _fused_pull(self, loop: FusedLoop, run: Run, state: StateT) -> None:
+        """After the last compiled call: the planner's state back from ``loop``."""
 
     # the loop -------------------------------------------------------------------------------------------
     def solve(self, problem: PlanningProblem, checker: CollisionChecker,
@@ -167,6 +182,8 @@ class SamplingPlanner(ABC, Generic[StateT]):
 
     def _grow(self, run: Run, state: StateT, term: Termination, gamma: float, cap_density: float) -> StopReason:
         """Batches until a limit of ``term`` is reached; returns which."""
+        if self._fused(state):
+            return self._grow_fused(run, state, term, gamma, cap_density)
         cd = run.checker.kernel_data()
         batch = 32
         accepted = np.zeros(1024, dtype=np.int64)
@@ -187,6 +204,26 @@ class SamplingPlanner(ABC, Generic[StateT]):
             cap = self._batch_cap(state)
             if cap is not None:
                 batch = min(batch, cap)
+
+    def _grow_fused(self, run: Run, state: StateT, term: Termination, gamma: float, cap_density: float) -> StopReason:
+        """``_grow`` with the batches in compiled calls (``fused.FusedLoop``); the clock is read between
+        calls (at most ``2 CALL_SAMPLES`` samples apart), an improvement is timed and handled here."""
+        loop = FusedLoop(run, term, gamma, cap_density, self.core)
+        self._fused_setup(loop, run, state)
+        try:
+            while True:
+                if time.perf_counter() - run.t0 >= term.time_budget_s:
+                    return StopReason.TIME
+                code = loop.call(run)
+                if code == IMPROVED or (code == LIMIT and loop.stop_reason() is StopReason.FIRST):
+                    t = time.perf_counter() - run.t0
+                    run.trace.append((t, run.best_cost))
+                    if run.time_first_s is None:
+                        run.time_first_s = t
+                if code == LIMIT:
+                    return loop.stop_reason()
+        finally:
+            self._fused_pull(loop, run, state)
 
     def _batch(self, run: Run, state: StateT, k: int) -> np.ndarray:
         """k samples as the core takes them: drawn, goal bias placed, headed by the steering."""

@@ -20,3 +20,6 @@ class RRTStar(SamplingPlanner[None]):
 
     def _draw(self, run: Run, state: None, k: int) -> np.ndarray:
         return sample_box(run.rng, k, run.problem.bounds)
+
+    def _fused(self, state: None) -> bool:
+        return self.fused

@@ -114,6 +114,12 @@ def _project_point(poly, cum, px, py):
 
 
 @njit(cache=True)
+def project_point(poly, cum, px, py):
+    """(arc length along ``poly``, squared distance) of its closest point to (px, py)."""
+    return _project_point(poly, cum, px, py)
+
+
+@njit(cache=True)
 def project_polyline(poly, cum, pts):
     """Arc length along ``poly`` (cumulative lengths ``cum``) of each point's closest point on it, and
     the distance to it (the first segment wins a tie)."""
@@ -239,6 +245,26 @@ def polyline_points(out, row0, poly, cum, s):
         t = (v - cum[i]) / span if span > 0 else 0.0
         out[row0 + k, 0] = poly[i, 0] + t * (poly[i + 1, 0] - poly[i, 0])
         out[row0 + k, 1] = poly[i, 1] + t * (poly[i + 1, 1] - poly[i, 1])
+
+
+@njit(cache=True)
+def sector_around(path, sx, sy, gx, gy, min_half_rad):
+    """(axis, length, half-angle) of the smallest sector with its apex at (sx, sy), on the axis towards
+    (gx, gy), that holds every point of ``path`` and is at least ``min_half_rad`` wide (radians, metres).
+    Angles by ``math.atan2`` point by point (numpy's vectorised arctan2 may differ from it in the last
+    bit, and from one CPU to another)."""
+    axis = math.atan2(gy - sy, gx - sx)
+    r_max = 0.0
+    dev_max = -1.0
+    for i in range(path.shape[0]):
+        rx = path[i, 0] - sx
+        ry = path[i, 1] - sy
+        r = np.hypot(rx, ry)
+        r_max = max(r_max, r)
+        if r > 1e-9:
+            dev_max = max(dev_max, abs((math.atan2(ry, rx) - axis + math.pi) % (2 * math.pi) - math.pi))
+    half = min(math.pi, max(min_half_rad, dev_max if dev_max >= 0 else 0.0))
+    return axis, r_max * (1 + 1e-9), half
 
 
 @njit(cache=True)
