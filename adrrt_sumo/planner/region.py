@@ -6,6 +6,7 @@ from __future__ import annotations
 import bisect
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -62,17 +63,23 @@ class GlobalPath:
     points: np.ndarray
     cum: np.ndarray
     source: str
-    _cum_list: list[float]
-    _point_list: list[tuple[float, float]]
 
     @classmethod
     def through(cls, points: np.ndarray, goal, source: str) -> GlobalPath:
         """``points``, with ``goal`` appended unless they end there."""
-        if np.linalg.norm(points[-1] - np.asarray(goal)) > 1e-9:
-            points = np.vstack([points, goal])
-        cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
-        return cls(np.ascontiguousarray(points, dtype=np.float64), cum, source, cum.tolist(),
-                   [tuple(p) for p in points.tolist()])
+        gx, gy = float(goal[0]), float(goal[1])
+        if math.hypot(float(points[-1][0]) - gx, float(points[-1][1]) - gy) > 1e-9:
+            points = np.vstack([points, (gx, gy)])
+        points = np.ascontiguousarray(points, dtype=np.float64)
+        return cls(points, kg.polyline_cum(points), source)
+
+    @cached_property
+    def _cum_list(self) -> list[float]:
+        return self.cum.tolist()
+
+    @cached_property
+    def _point_list(self) -> list[tuple[float, float]]:
+        return [tuple(p) for p in self.points.tolist()]
 
     @property
     def length_m(self) -> float:

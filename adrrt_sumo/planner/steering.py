@@ -100,12 +100,12 @@ class DubinsSteering(Steering):
         self.goal_radius_m = max(problem.goal_tolerance_m, core.goal_radius_turns * rho)
         self.step_m = max(step_m, core.step_turns * rho)
         self.goal_heading_rad = float(problem.goal_heading_rad)
-        g = np.asarray(problem.guide if problem.guide is not None else (problem.start, problem.goal), dtype=float)
-        keep = np.concatenate([[True], np.hypot(*np.diff(g, axis=0).T) > 1e-9])
-        g = g[keep] if keep.sum() >= 2 else np.array([problem.start, problem.goal], dtype=float)
-        self.hguide = np.ascontiguousarray(g)
-        self.hcum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(g, axis=0).T))])
-        self.hheading = np.arctan2(*np.diff(g, axis=0)[:, ::-1].T)
+        g = np.ascontiguousarray(problem.guide if problem.guide is not None else (problem.start, problem.goal),
+                                 dtype=float)
+        (sx, sy), (gx, gy) = problem.start, problem.goal
+        self.hguide, self.hcum = kg.distinct_polyline(g, float(sx), float(sy), float(gx), float(gy))
+        d = np.diff(self.hguide, axis=0)
+        self.hheading = np.arctan2(d[:, 1], d[:, 0])
         self._extend, self._best = BoundKernel(kd.extend_tree_dubins), BoundKernel(kd.best_goal_dubins)
         self._project = BoundKernel(kg.project_polyline)
 

@@ -2,15 +2,21 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from adrrt_sumo.planner.kernels.calls import BoundKernel
 from adrrt_sumo.planner.kernels.tree import TreeArrays, path_indices
+from adrrt_sumo.planner.kernels.tree_arrays import alive_snapshot, grid_arrays, node_arrays
 from adrrt_sumo.planner.result import TreeSnapshot
 
 __all__ = ["Tree"]
 
 NEAR_BUFFER = 4096
+_EMPTY = (np.zeros((0, 2)), np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0, dtype=np.uint8),
+          np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64),
+          np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0))
 
 
 class Tree:
@@ -19,15 +25,13 @@ class Tree:
 
     def __init__(self, root, bounds, cell_m: float, capacity: int = 4096) -> None:
         xmin, ymin, xmax, ymax = bounds
-        ncx = max(1, int(np.ceil((xmax - xmin) / cell_m)))
-        ncy = max(1, int(np.ceil((ymax - ymin) / cell_m)))
+        ncx = max(1, int(math.ceil((xmax - xmin) / cell_m)))
+        ncy = max(1, int(math.ceil((ymax - ymin) / cell_m)))
         self._tg = np.array([xmin, ymin, cell_m, ncx, ncy], dtype=np.float64)
-        self._cell_head = np.full(ncx * ncy, -1, dtype=np.int64)
-        self._meta = np.zeros(4, dtype=np.int64)
-        self._buffers = (np.zeros(NEAR_BUFFER, dtype=np.int64), np.zeros(NEAR_BUFFER), np.zeros(NEAR_BUFFER),
-                         np.zeros(NEAR_BUFFER, dtype=np.int64))
+        self._cell_head, self._meta, *buffers = grid_arrays(ncx * ncy, NEAR_BUFFER)
+        self._buffers = tuple(buffers)
         self._path_indices = BoundKernel(path_indices)
-        self._alloc(capacity)
+        self._set(node_arrays(capacity, *_EMPTY))
         self.X[0] = root
         self.cost[0] = 0.0
         self.alive[0] = 1
@@ -37,23 +41,16 @@ class Tree:
         self._meta[1] = 1
 
     def _cell(self, p):
-        tg = self._tg
-        i = int(np.clip((p[0] - tg[0]) // tg[2], 0, tg[3] - 1))
-        j = int(np.clip((p[1] - tg[1]) // tg[2], 0, tg[4] - 1))
+        x0, y0, h, ncx, ncy = self._tg.tolist()
+        i = min(max(int((p[0] - x0) // h), 0), int(ncx) - 1)
+        j = min(max(int((p[1] - y0) // h), 0), int(ncy) - 1)
         return i, j
 
-    def _alloc(self, capacity: int) -> None:
-        self.X = np.zeros((capacity, 2))
-        self.parent = np.full(capacity, -1, dtype=np.int64)
-        self.cost = np.full(capacity, np.inf)
-        self.alive = np.zeros(capacity, dtype=np.uint8)
-        self.first_child = np.full(capacity, -1, dtype=np.int64)
-        self.next_sibling = np.full(capacity, -1, dtype=np.int64)
-        self.cell_next = np.full(capacity, -1, dtype=np.int64)
-        self.goal_ids = np.zeros(capacity, dtype=np.int64)
-        self.stack = np.zeros(capacity, dtype=np.int64)
-        self.TH = np.zeros(capacity)  # headings (rad), used by curvature-bounded steering only
-        self.goal_len = np.full(capacity, np.inf)  # each goal-list node's curve to the goal pose (m)
+    def _set(self, arrays) -> None:
+        (self.X, self.parent, self.cost, self.alive, self.first_child, self.next_sibling, self.cell_next,
+         self.goal_ids, self.stack, self.TH, self.goal_len) = arrays
+        # TH: headings (rad), used by curvature-bounded steering only; goal_len: each goal-list node's
+        # curve to the goal pose (m)
         self._arrays = TreeArrays(self.X, self.parent, self.cost, self.alive, self.first_child, self.next_sibling,
                                   self._cell_head, self.cell_next, self._tg, self._meta, self.goal_ids, *self._buffers,
                                   self.stack)
@@ -63,13 +60,8 @@ class Tree:
         cap = len(self.X)
         if n + extra <= cap:
             return
-        new_cap = max(2 * cap, n + extra)
-        names = ("X", "parent", "cost", "alive", "first_child", "next_sibling", "cell_next", "goal_ids", "TH",
-                 "goal_len")
-        old = [getattr(self, n) for n in names]
-        self._alloc(new_cap)
-        for dst, src in zip((getattr(self, n) for n in names), old):
-            dst[: len(src)] = src
+        self._set(node_arrays(max(2 * cap, n + extra), self.X, self.parent, self.cost, self.alive, self.first_child,
+                              self.next_sibling, self.cell_next, self.goal_ids, self.TH, self.goal_len))
 
     @property
     def arrays(self) -> TreeArrays:
@@ -90,10 +82,4 @@ class Tree:
         return np.column_stack([self.X[idx], self.TH[idx]]) if with_heading else self.X[idx]
 
     def snapshot(self) -> TreeSnapshot:
-        n = self.n_total
-        alive = np.flatnonzero(self.alive[:n])
-        remap = np.full(n, -1, dtype=np.int64)
-        remap[alive] = np.arange(len(alive))
-        par = self.parent[alive]
-        par = np.where(par >= 0, remap[np.maximum(par, 0)], -1)
-        return TreeSnapshot(self.X[alive].copy(), par)
+        return TreeSnapshot(*alive_snapshot(self.X, self.alive, self.parent, self.n_total))

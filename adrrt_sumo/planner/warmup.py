@@ -12,6 +12,7 @@ from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels import tree as kt
+from adrrt_sumo.planner.kernels.search import grow_batches
 from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.result import Termination
 from adrrt_sumo.planner.rrt_star import RRTStar
@@ -26,7 +27,7 @@ def _compiled_before() -> bool:
     """Whether numba's on-disk cache holds the kernels (wherever numba keeps it: beside the package, or
     in its user cache folder when the package's is read-only)."""
     try:
-        return all(Path(f._cache._cache_file._index_path).is_file() for f in (kt.extend_tree, kg.grid_astar))
+        return all(Path(f._cache._cache_file._index_path).is_file() for f in (kt.extend_tree, kg.grid_astar, grow_batches))
     except AttributeError:  # another numba's internals: look beside the package
         return any((Path(kg.__file__).parent / "__pycache__").glob("*.nbi"))
 

@@ -248,6 +248,30 @@ def polyline_points(out, row0, poly, cum, s):
 
 
 @njit(cache=True)
+def distinct_polyline(poly, start_x, start_y, goal_x, goal_y):
+    """(points, cumulative lengths) of ``poly`` without the points that repeat the one before (closer than
+    1e-9 m); the straight line from start to goal when fewer than two are left."""
+    n = poly.shape[0]
+    keep = np.zeros(n, dtype=np.bool_)
+    m = 0
+    for i in range(n):
+        keep[i] = i == 0 or math.hypot(poly[i, 0] - poly[i - 1, 0], poly[i, 1] - poly[i - 1, 1]) > 1e-9
+        m += keep[i]
+    if m < 2:
+        out = np.empty((2, 2))
+        out[0, 0], out[0, 1], out[1, 0], out[1, 1] = start_x, start_y, goal_x, goal_y
+    else:
+        out = np.empty((m, 2))
+        j = 0
+        for i in range(n):
+            if keep[i]:
+                out[j, 0] = poly[i, 0]
+                out[j, 1] = poly[i, 1]
+                j += 1
+    return out, polyline_cum(out)
+
+
+@njit(cache=True)
 def sector_around(path, sx, sy, gx, gy, min_half_rad):
     """(axis, length, half-angle) of the smallest sector with its apex at (sx, sy), on the axis towards
     (gx, gy), that holds every point of ``path`` and is at least ``min_half_rad`` wide (radians, metres).
