@@ -26,7 +26,8 @@ from numba import njit  # noqa: E402
 from adrrt_sumo.obstacles.synthetic import corridor_world  # noqa: E402
 from adrrt_sumo.planner.kernels import collision as _k  # noqa: E402
 from adrrt_sumo.planner.kernels.calls import BoundKernel  # noqa: E402
-from adrrt_sumo.planner.kernels.tree import best_goal, extend_tree  # noqa: E402
+from adrrt_sumo.planner.kernels.tree import extend_tree  # noqa: E402
+from adrrt_sumo.planner.kernels.tree_arrays import best_goal  # noqa: E402
 from adrrt_sumo.planner.tree import Tree  # noqa: E402
 from adrrt_sumo.planner.collision import PolygonCollisionChecker  # noqa: E402
 from analysis.machine import describe  # noqa: E402

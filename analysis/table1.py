@@ -210,13 +210,13 @@ def speedups(summary: pd.DataFrame) -> list[str]:
 
 
 def where_time_goes(runs: int, after_first: int, max_time: float, reuse_guide: bool = True) -> list[str]:
-    """Per sample: time in the compiled RRT* core (one call per batch) and everywhere else (drawing samples,
-    the region's bookkeeping, pruning, path extraction, the guide), by timing the core's calls in the same
-    runs; the guide's time per run apart."""
+    """Per sample: time in the compiled batch loop (drawing, the RRT* core, the region's updates, the
+    improvements' work: ``planner.fused.FusedLoop.call``) and in Python around it (a run's set-up and
+    read-out), by timing the loop's calls in the same runs; the guide's time per run apart."""
     import time
 
     import adrrt_sumo.planner.guide as ad  # the grid search behind the guide, reused or not
-    from adrrt_sumo.planner.steering import StraightSteering as base  # the compiled core's caller
+    from adrrt_sumo.planner.fused import FusedLoop as base  # the compiled loop's caller
 
     spent = {"core": 0.0, "guide": 0.0}
 
@@ -229,8 +229,8 @@ def where_time_goes(runs: int, after_first: int, max_time: float, reuse_guide: b
                 spent[key] += time.perf_counter() - t
         return wrapper
 
-    core, guide = base.extend, ad.grid_guide
-    base.extend, ad.grid_guide = timed(core, "core"), timed(guide, "guide")
+    core, guide = base.call, ad.grid_guide
+    base.call, ad.grid_guide = timed(core, "core"), timed(guide, "guide")
     try:
         term = Termination(time_budget_s=max_time, samples_after_first=after_first)
         planners = make_planners(reuse_guide)
@@ -248,13 +248,16 @@ def where_time_goes(runs: int, after_first: int, max_time: float, reuse_guide: b
                     a[3] += r.samples
             rows.append((name, acc))
     finally:
-        base.extend, ad.grid_guide = core, guide
+        base.call, ad.grid_guide = core, guide
     out = ["## Where the time goes", "",
-           f"Microseconds per sample in the compiled core and elsewhere (sampling, the region, pruning, paths), and "
-           f"the grid guide's milliseconds per run ({GUIDE_NOTE[reuse_guide]}), over seeds 0..{runs - 1} under the rule above (the core's calls "
-           f"timed inside the same runs). The core costs more per sample in AD-RRT*'s trees because its samples "
-           f"land where its nodes are dense (the neighbourhoods it rewires hold more nodes).", "",
-           "| scenario | " + " | ".join(f"{p} core / rest / guide" for p in PLANNERS) + " |",
+           f"Microseconds per sample in the compiled batch loop (drawing, the RRT* core, the region's updates, "
+           f"pruning and the best path) and in Python around it (a run's set-up and read-out), and the grid "
+           f"guide's milliseconds per run ({GUIDE_NOTE[reuse_guide]}), over seeds 0..{runs - 1} under the rule "
+           f"above (the loop's calls timed inside the same runs). The loop costs more per sample in AD-RRT*'s "
+           f"trees because its samples land where its nodes are dense and its path runs close to the "
+           f"obstacles (larger neighbourhoods to rewire, more nodes to scan for the nearest, dearer collision "
+           f"checks).", "",
+           "| scenario | " + " | ".join(f"{p} loop / Python / guide" for p in PLANNERS) + " |",
            "|---|" + "---|" * len(PLANNERS)]
     for name, acc in rows:
         cells = [f"{1e6 * a[0] / a[3]:.2f} / {1e6 * a[1] / a[3]:.2f} / {1e3 * a[2] / runs:.2f}" for a in acc.values()]

@@ -11,6 +11,7 @@ import pytest
 from adrrt_sumo.obstacles.synthetic import corridor_world, paper_scenario
 from adrrt_sumo.planner.ad_rrt_star import ADRRTStar, variant_params
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
+from adrrt_sumo.planner.kernels.freshness import STAMP, clear_stale_caches, sources_digest
 from adrrt_sumo.planner.params import CoreParams
 from adrrt_sumo.planner.rrt_star import RRTStar
 from adrrt_sumo.planning_problem import PlanningProblem
@@ -99,6 +100,21 @@ def test_the_time_budget_stops_the_compiled_loop():
     r = planner.solve(problem, checker, Termination(time_budget_s=0.02), seed=1)
     assert r.stopped_by is StopReason.TIME and r.samples > 0 and r.elapsed_s >= 0.02
     assert r.nodes == len(r.tree.xy)
+
+
+def test_a_changed_kernel_source_clears_the_kernels_cache(tmp_path):
+    """numba would serve a caller's machine code with an old callee inlined after the callee's file
+    changed: the kernels' cache goes when any kernel source differs from the digest beside it."""
+    kernel_files = [tmp_path / name for name in ("search.grow_batches-345.py311.nbi", "tree.extend_tree-261.py311.nbc")]
+    other = tmp_path / "lane_path._nearest_on_segments-272.py311.nbi"  # not a kernel of this folder
+    for p in (*kernel_files, other):
+        p.write_bytes(b"cached")
+    (tmp_path / STAMP).write_text("an older digest\n")
+    assert clear_stale_caches(tmp_path)
+    assert not any(p.exists() for p in kernel_files) and other.exists()
+    assert (tmp_path / STAMP).read_text().strip() == sources_digest()
+    kernel_files[0].write_bytes(b"compiled from these sources")
+    assert not clear_stale_caches(tmp_path) and kernel_files[0].exists()
 
 
 def test_the_planner_records_its_batches_in_python():

@@ -174,7 +174,9 @@ class SamplingPlanner(ABC, Generic[StateT]):
         xmin, ymin, xmax, ymax = problem.bounds
         step = self.core.step_m or max(xmax - xmin, ymax - ymin) / 40.0
         steering = steering_for(problem, self.core, step)
-        run = Run(problem, checker, rng, step, steering, steering.new_tree(), t0)
+        # a run capped by samples never holds more nodes than samples (+ the root): no larger arrays to fill
+        capacity = 4096 if term.max_samples is None else min(4096, term.max_samples + 1)
+        run = Run(problem, checker, rng, step, steering, steering.new_tree(capacity), t0)
         state = self._begin(run)
         stopped_by = self._grow(run, state, term, gamma, cap_density)
         self._before_return(run, state)

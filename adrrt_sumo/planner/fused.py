@@ -73,7 +73,7 @@ class FusedLoop:
         """One kernel call on ``run``'s tree; returns why it stopped (``kernels.search``'s codes), with the
         run's samples, best node and cost, and first-path count read back."""
         i, f = self.i, self.f
-        run.tree.ensure_capacity(2 * kl.CALL_SAMPLES + 1)
+        run.tree.ensure_capacity(self._most_nodes(run))
         tree = run.tree
         code, self.bpath, self.bcum = self._grow(tree.arrays, self.cd, run.rng, self.p, self.q, f, i, self.guide[0],
                           self.guide[1], self.bpath, self.bcum, self.log, self.pts, self.accepted, tree.TH,
@@ -85,6 +85,17 @@ class FusedLoop:
         if code == kl.LOG_FULL:
             self.log = np.vstack([self.log, np.zeros_like(self.log)])
         return code
+
+    def _most_nodes(self, run) -> int:
+        """The most nodes a call can add: the samples it may draw (fewer than ``2 CALL_SAMPLES``, and no
+        more than the sample limits leave), plus one."""
+        q, Q = self.q, kl.Q
+        most = 2 * kl.CALL_SAMPLES
+        if q[Q["max_samples"]] >= 0:
+            most = min(most, int(q[Q["max_samples"]]) - run.samples_done)
+        if run.samples_at_first is not None and q[Q["after_first"]] >= 0:
+            most = min(most, int(q[Q["after_first"]]) - (run.samples_done - run.samples_at_first))
+        return max(most, 1) + 1
 
     def stop_reason(self) -> StopReason:
         return _STOPS[int(self.i[kl.I["stop"]])]

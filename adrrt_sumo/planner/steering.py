@@ -12,7 +12,8 @@ import numpy as np
 from adrrt_sumo.planner.kernels import dubins as kd
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels.calls import BoundKernel
-from adrrt_sumo.planner.kernels.tree import best_goal, extend_tree
+from adrrt_sumo.planner.kernels.tree import extend_tree
+from adrrt_sumo.planner.kernels.tree_arrays import best_goal
 from adrrt_sumo.planner.params import CoreParams
 from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.result import DubinsReport
@@ -28,10 +29,10 @@ class Steering(ABC):
         self.problem = problem
         self.cell_m = cell_m  # the tree's grid buckets
 
-    def new_tree(self) -> Tree:
-        """The tree with its root at the start."""
+    def new_tree(self, capacity: int = 4096) -> Tree:
+        """The tree with its root at the start, room for ``capacity`` nodes (it grows when it needs to)."""
         return Tree(np.asarray(self.problem.start, dtype=float), self.problem.bounds, cell_m=self.cell_m,
-                    capacity=4096)
+                    capacity=capacity)
 
     @abstractmethod
     def headed(self, rng: np.random.Generator, pts: np.ndarray, goal_mask: np.ndarray) -> np.ndarray:
@@ -109,8 +110,8 @@ class DubinsSteering(Steering):
         self._extend, self._best = BoundKernel(kd.extend_tree_dubins), BoundKernel(kd.best_goal_dubins)
         self._project = BoundKernel(kg.project_polyline)
 
-    def new_tree(self) -> Tree:
-        tree = super().new_tree()
+    def new_tree(self, capacity: int = 4096) -> Tree:
+        tree = super().new_tree(capacity)
         tree.TH[0] = self.problem.start_heading_rad
         return tree
 

@@ -7,8 +7,8 @@ import math
 import numpy as np
 
 from adrrt_sumo.planner.kernels.calls import BoundKernel
-from adrrt_sumo.planner.kernels.tree import TreeArrays, path_indices
-from adrrt_sumo.planner.kernels.tree_arrays import alive_snapshot, grid_arrays, node_arrays
+from adrrt_sumo.planner.kernels.tree import TreeArrays
+from adrrt_sumo.planner.kernels.tree_arrays import alive_snapshot, grid_arrays, node_arrays, path_indices
 from adrrt_sumo.planner.result import TreeSnapshot
 
 __all__ = ["Tree"]

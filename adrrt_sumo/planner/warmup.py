@@ -12,6 +12,7 @@ from adrrt_sumo.planner.ad_rrt_star import ADRRTStar
 from adrrt_sumo.planner.collision import PolygonCollisionChecker
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels import tree as kt
+from adrrt_sumo.planner.kernels import tree_arrays as ka
 from adrrt_sumo.planner.kernels.search import grow_batches
 from adrrt_sumo.planning_problem import PlanningProblem
 from adrrt_sumo.planner.result import Termination
@@ -51,10 +52,10 @@ def warm_up() -> None:
     tree = Tree(np.array([1.0, 1.0]), (0, 0, 10, 10), cell_m=1.0, capacity=64)
     samples = np.array([[2.0, 2.0], [9.0, 9.0], [3.0, 8.0], [8.0, 2.0]])
     kt.extend_tree(tree.arrays, cd, samples, 1.0, 5.0, 9.0, 9.0, 1.0, 0.0, np.zeros(4, dtype=np.int64))
-    kt.best_goal(tree.arrays, 9.0, 9.0)
+    ka.best_goal(tree.arrays, 9.0, 9.0)
     kt.prune_tree(tree.arrays, 9.0, 9.0, 1e9)
     kt.rebuild_grid(tree.arrays)
-    kt.path_indices(tree.parent, 1, tree.stack)
+    ka.path_indices(tree.parent, 1, tree.stack)
     kg.grid_astar(cd, 0.0, 0.0, 1.0, 10, 10, 1, 1, 8, 8, 1.0)
     kg.project_polyline(samples, np.arange(4.0), samples)
     kg.advance_scan(samples, np.arange(4.0), tree.X, np.array([0, -1], dtype=np.int64), 0.5)

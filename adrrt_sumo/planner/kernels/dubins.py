@@ -207,6 +207,10 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
      near_buf, near_d, near_c, near_ok, stack) = tree
     added = 0
     cap = X.shape[0]
+    words = np.empty(near_buf.shape[0], dtype=np.int64)  # each near node's curve to the new pose
+    ts = np.empty(near_buf.shape[0])
+    ps = np.empty(near_buf.shape[0])
+    qs = np.empty(near_buf.shape[0])
     for s in range(samples.shape[0]):
         accepted[s] = -1
         n_total = meta[0]
@@ -233,7 +237,7 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
         k_max = max(1, int(math.ceil(k_near * math.log(n_alive + 1.0))))
         for q in range(k):
             m = near_buf[q]
-            L, _, _, _, _ = shortest(X[m, 0], X[m, 1], TH[m], nx_, ny_, nh_, rho)
+            L, words[q], ts[q], ps[q], qs[q] = shortest(X[m, 0], X[m, 1], TH[m], nx_, ny_, nh_, rho)
             near_d[q] = L
             chord = math.sqrt((X[m, 0] - nx_) ** 2 + (X[m, 1] - ny_) ** 2)
             near_c[q] = cost[m] + L if L <= chord + max_detour else np.inf
@@ -245,8 +249,7 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
             if near_c[q] == np.inf:
                 break
             m = near_buf[q]
-            L, w, t, p, qq = shortest(X[m, 0], X[m, 1], TH[m], nx_, ny_, nh_, rho)
-            ok = curve_free(cd, X[m, 0], X[m, 1], TH[m], rho, w, t, p, qq, step)
+            ok = curve_free(cd, X[m, 0], X[m, 1], TH[m], rho, words[q], ts[q], ps[q], qs[q], step)
             near_ok[q] = 1 if ok else 0
             if ok:
                 best = q
@@ -264,9 +267,11 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
             m = near_buf[q]
             if q == best or m == parent[node]:
                 continue
+            chord = math.sqrt((X[m, 0] - nx_) ** 2 + (X[m, 1] - ny_) ** 2)
+            if cn + chord * (1.0 - 1e-9) >= cost[m]:
+                continue  # no curve is shorter than its chord: this one cannot make m cheaper
             L, w, t, p, qq = shortest(nx_, ny_, nh_, X[m, 0], X[m, 1], TH[m], rho)
             newc = cn + L
-            chord = math.sqrt((X[m, 0] - nx_) ** 2 + (X[m, 1] - ny_) ** 2)
             if newc < cost[m] - 1e-12 and L <= chord + max_detour and curve_free(cd, nx_, ny_, nh_, rho, w, t, p, qq, step):
                 reparent(parent, cost, first_child, next_sibling, stack, m, node, newc)
         # goal: a curve to the goal pose that is not a loop around it

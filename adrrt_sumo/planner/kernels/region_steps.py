@@ -13,6 +13,7 @@ from numba import njit
 from adrrt_sumo.planner.kernels import dubins as kd
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels import tree as kt
+from adrrt_sumo.planner.kernels import tree_arrays as ka
 from adrrt_sumo.planner.kernels.loop_layout import *  # noqa: F403 (the fields' constants)
 
 __all__ = ["point_at", "make_region", "goal_in_region", "on_stall", "advance", "goal_path", "on_improvement"]
@@ -136,7 +137,7 @@ def advance(p, f, iv, gpts, gcum, log, X, accepted):
 @njit(cache=True)
 def goal_path(tree, th, p, q, node):
     """The steering's ``goal_path``: the path (n, 2) from the root through ``node`` to the exact goal."""
-    idx = kt.path_indices(tree.parent, node, tree.stack)
+    idx = ka.path_indices(tree.parent, node, tree.stack)
     X = tree.X
     n = idx.shape[0]
     if q[Q_KIN]:

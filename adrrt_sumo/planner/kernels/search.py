@@ -24,6 +24,7 @@ from adrrt_sumo.planner.kernels import dubins as kd
 from adrrt_sumo.planner.kernels import guide as kg
 from adrrt_sumo.planner.kernels import region_steps as rs
 from adrrt_sumo.planner.kernels import tree as kt
+from adrrt_sumo.planner.kernels import tree_arrays as ka
 from adrrt_sumo.planner.kernels.loop_layout import *  # noqa: F403 (the fields' constants)
 
 __all__ = ["grow_batches"]
@@ -172,7 +173,7 @@ def grow_batches(tree, cd, rng, p, q, f, iv, gpts, gcum, bpath, bcum, log, pts, 
         else:
             kt.extend_tree(tree, cd, pts[:k], p[P_ETA], p[P_GAMMA], p[P_GX], p[P_GY], p[P_GTOL], p[P_CAPD],
                            accepted[:k])
-            node, cost = kt.best_goal(tree, p[P_GX], p[P_GY])
+            node, cost = ka.best_goal(tree, p[P_GX], p[P_GY])
         iv[I_DONE] += k
         drawn += k
         if node >= 0 and cost < f[F_BEST] - 1e-12:

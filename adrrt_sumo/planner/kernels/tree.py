@@ -18,7 +18,7 @@ from numba import njit
 
 from adrrt_sumo.planner.kernels.collision import leaf, point_free, segment_free
 
-__all__ = ["TreeArrays", "extend_tree", "best_goal", "prune_tree", "rebuild_grid", "path_indices", "nearest_node", "gather_near",
+__all__ = ["TreeArrays", "extend_tree", "prune_tree", "rebuild_grid", "nearest_node", "gather_near",
            "keep_nearest", "near_cap", "insert_node", "reparent", "steer"]
 
 TreeArrays = namedtuple("TreeArrays", [
@@ -35,39 +35,59 @@ def _tcell(tg, x, y):
     return i, j
 
 
+@njit(cache=True, inline="always")
+def _scan_cell(X, alive, cell_head, cell_next, c, x, y, best, bd2):
+    """The nearest of cell ``c``'s alive nodes to (x, y) if nearer than ``best`` (squared distance ``bd2``)."""
+    n = cell_head[c]
+    while n >= 0:
+        if alive[n]:
+            dx = X[n, 0] - x
+            dy = X[n, 1] - y
+            d2 = dx * dx + dy * dy
+            if d2 < bd2:
+                bd2 = d2
+                best = n
+        n = cell_next[n]
+    return best, bd2
+
+
+@njit(cache=True, inline="always")
+def _side_far(best, bd2, gap):
+    """Whether a side of a ring, at least ``gap`` m away, cannot hold a node nearer than the best."""
+    return best >= 0 and gap > 0.0 and gap * gap > bd2
+
+
 @leaf
 def nearest_node(X, alive, cell_head, cell_next, tg, x, y):
+    """Nearest: the alive node nearest to (x, y) (-1 when none), searched ring by ring of buckets around
+    the point's; a ring's side is skipped once it lies farther than the best node found."""
     ncx = int(tg[3])
     ncy = int(tg[4])
     h = tg[2]
     ci, cj = _tcell(tg, x, y)
-    best = -1
-    bd2 = np.inf
-    rmax = max(ncx, ncy)
-    for ring in range(rmax + 1):
-        if best >= 0 and ring > 0 and ((ring - 1) * h) ** 2 > bd2:
+    lx = x - (tg[0] + ci * h)  # the point's offset in its bucket (outside it when the point is off the grid)
+    ly = y - (tg[1] + cj * h)
+    best, bd2 = _scan_cell(X, alive, cell_head, cell_next, ci * ncy + cj, x, y, -1, np.inf)
+    for ring in range(1, max(ncx, ncy) + 1):
+        base = (ring - 1) * h
+        if best >= 0 and base * base > bd2:
             break
-        for i in range(ci - ring, ci + ring + 1):
-            if i < 0 or i >= ncx:
-                continue
-            edge_row = i == ci - ring or i == ci + ring
-            step = 1 if edge_row else 2 * ring
-            j = cj - ring
-            while j <= cj + ring:
-                if 0 <= j < ncy:
-                    n = cell_head[i * ncy + j]
-                    while n >= 0:
-                        if alive[n]:
-                            dx = X[n, 0] - x
-                            dy = X[n, 1] - y
-                            d2 = dx * dx + dy * dy
-                            if d2 < bd2:
-                                bd2 = d2
-                                best = n
-                        n = cell_next[n]
-                if step == 0:
-                    break
-                j += step
+        lo_j = max(cj - ring, 0)
+        hi_j = min(cj + ring, ncy - 1)
+        if ci - ring >= 0 and not _side_far(best, bd2, lx + base):
+            for j in range(lo_j, hi_j + 1):
+                best, bd2 = _scan_cell(X, alive, cell_head, cell_next, (ci - ring) * ncy + j, x, y, best, bd2)
+        if ci + ring < ncx and not _side_far(best, bd2, h - lx + base):
+            for j in range(lo_j, hi_j + 1):
+                best, bd2 = _scan_cell(X, alive, cell_head, cell_next, (ci + ring) * ncy + j, x, y, best, bd2)
+        lo_i = max(ci - ring + 1, 0)
+        hi_i = min(ci + ring - 1, ncx - 1)
+        if cj - ring >= 0 and not _side_far(best, bd2, ly + base):
+            for i in range(lo_i, hi_i + 1):
+                best, bd2 = _scan_cell(X, alive, cell_head, cell_next, i * ncy + cj - ring, x, y, best, bd2)
+        if cj + ring < ncy and not _side_far(best, bd2, h - ly + base):
+            for i in range(lo_i, hi_i + 1):
+                best, bd2 = _scan_cell(X, alive, cell_head, cell_next, i * ncy + cj + ring, x, y, best, bd2)
     return best
 
 
@@ -314,22 +334,6 @@ def extend_tree(tree, cd, samples, eta, gamma, gx, gy, goal_tol, cap_density, ac
 
 
 @njit(cache=True)
-def best_goal(tree, gx, gy):
-    """(node, cost to the exact goal point) of the cheapest alive goal-region node, or (-1, inf)."""
-    X, cost, alive, meta, goal_ids = tree.X, tree.cost, tree.alive, tree.meta, tree.goal_ids
-    best = -1
-    bc = np.inf
-    for k in range(meta[2]):
-        n = goal_ids[k]
-        if alive[n]:
-            c = cost[n] + math.sqrt((X[n, 0] - gx) ** 2 + (X[n, 1] - gy) ** 2)
-            if c < bc:
-                bc = c
-                best = n
-    return best, bc
-
-
-@njit(cache=True)
 def prune_tree(tree, gx, gy, c_best):
     """Prune Path: drop nodes that cannot lie on a path cheaper than ``c_best`` (cost-to-come plus the
     straight line to the goal exceeds it). Such a node's descendants satisfy the same inequality
@@ -360,17 +364,6 @@ def prune_tree(tree, gx, gy, c_best):
             parent[n] = -1
     meta[1] -= removed
     return removed
-
-
-@njit(cache=True)
-def path_indices(parent, node, stack):
-    """The nodes from the root to ``node`` (``stack``: scratch of the tree's capacity)."""
-    k = 0
-    while node >= 0:
-        stack[k] = node
-        k += 1
-        node = parent[node]
-    return stack[:k][::-1].copy()
 
 
 @njit(cache=True)

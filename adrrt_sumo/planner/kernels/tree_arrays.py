@@ -1,12 +1,15 @@
 """The tree's arrays made and read in one compiled call each (a dozen numpy calls otherwise): a new or
-grown tree's per-node arrays, its buckets and scratch, and the alive nodes as a snapshot."""
+grown tree's per-node arrays, its buckets and scratch, the alive nodes as a snapshot, the cheapest goal
+node and a node's path from the root."""
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 from numba import njit
 
-__all__ = ["node_arrays", "grid_arrays", "alive_snapshot"]
+__all__ = ["node_arrays", "grid_arrays", "alive_snapshot", "best_goal", "path_indices"]
 
 
 @njit(cache=True)
@@ -41,9 +44,10 @@ def node_arrays(capacity, old_x, old_parent, old_cost, old_alive, old_first, old
 
 @njit(cache=True)
 def grid_arrays(n_cells, near_buffer):
-    """A new tree's buckets (``cell_head``, all empty), ``meta`` and the Near scratch buffers."""
-    return (np.full(n_cells, -1, dtype=np.int64), np.zeros(4, dtype=np.int64), np.zeros(near_buffer, dtype=np.int64),
-            np.zeros(near_buffer), np.zeros(near_buffer), np.zeros(near_buffer, dtype=np.int64))
+    """A new tree's buckets (``cell_head``, all empty), ``meta`` and the Near scratch buffers (left
+    unfilled: Near writes each entry before it reads it)."""
+    return (np.full(n_cells, -1, dtype=np.int64), np.zeros(4, dtype=np.int64), np.empty(near_buffer, dtype=np.int64),
+            np.empty(near_buffer), np.empty(near_buffer), np.empty(near_buffer, dtype=np.int64))
 
 
 @njit(cache=True)
@@ -64,3 +68,30 @@ def alive_snapshot(X, alive, parent, n):
             xy[j, 1] = X[i, 1]
             par[j] = remap[parent[i]] if parent[i] >= 0 else -1
     return xy, par
+
+
+@njit(cache=True)
+def best_goal(tree, gx, gy):
+    """(node, cost to the exact goal point) of the cheapest alive goal-region node, or (-1, inf)."""
+    X, cost, alive, meta, goal_ids = tree.X, tree.cost, tree.alive, tree.meta, tree.goal_ids
+    best = -1
+    bc = np.inf
+    for k in range(meta[2]):
+        n = goal_ids[k]
+        if alive[n]:
+            c = cost[n] + math.sqrt((X[n, 0] - gx) ** 2 + (X[n, 1] - gy) ** 2)
+            if c < bc:
+                bc = c
+                best = n
+    return best, bc
+
+
+@njit(cache=True)
+def path_indices(parent, node, stack):
+    """The nodes from the root to ``node`` (``stack``: scratch of the tree's capacity)."""
+    k = 0
+    while node >= 0:
+        stack[k] = node
+        k += 1
+        node = parent[node]
+    return stack[:k][::-1].copy()
