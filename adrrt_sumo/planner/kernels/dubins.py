@@ -211,6 +211,8 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
     ts = np.empty(near_buf.shape[0])
     ps = np.empty(near_buf.shape[0])
     qs = np.empty(near_buf.shape[0])
+    bound = np.empty(near_buf.shape[0])  # a lower bound of each candidate's cost through its curve
+    pend = np.empty(near_buf.shape[0], dtype=np.int64)  # candidates whose curve is computed, not yet tried
     for s in range(samples.shape[0]):
         accepted[s] = -1
         n_total = meta[0]
@@ -235,23 +237,43 @@ def extend_tree_dubins(tree, TH, goal_len, cd, samples, eta, gamma, rho, step, g
         # ChooseParent checks at most k_near log(n) candidates (the steps are long: the radius alone takes in
         # most of the tree, and a sample no candidate reaches would have them all checked)
         k_max = max(1, int(math.ceil(k_near * math.log(n_alive + 1.0))))
+        # the candidates in order of their cost through the curve, the cheapest first; a curve is computed
+        # only while its chord (no curve is shorter) could still beat the cheapest one computed
         for q in range(k):
             m = near_buf[q]
-            L, words[q], ts[q], ps[q], qs[q] = shortest(X[m, 0], X[m, 1], TH[m], nx_, ny_, nh_, rho)
-            near_d[q] = L
-            chord = math.sqrt((X[m, 0] - nx_) ** 2 + (X[m, 1] - ny_) ** 2)
-            near_c[q] = cost[m] + L if L <= chord + max_detour else np.inf
-            near_ok[q] = -1
-        order = np.argsort(near_c[:k])
+            near_d[q] = math.sqrt((X[m, 0] - nx_) ** 2 + (X[m, 1] - ny_) ** 2)
+            bound[q] = cost[m] + near_d[q] * (1.0 - 1e-9)
+        order = np.argsort(bound[:k])
         best = -1
-        for oi in range(min(k, k_max)):
-            q = order[oi]
-            if near_c[q] == np.inf:
+        n_pend = 0
+        nxt = 0
+        for _ in range(min(k, k_max)):
+            qb = -1
+            cb = np.inf
+            for i in range(n_pend):
+                if near_c[pend[i]] < cb:
+                    cb = near_c[pend[i]]
+                    qb = i
+            while nxt < k and (qb < 0 or bound[order[nxt]] < cb):
+                q = order[nxt]
+                nxt += 1
+                m = near_buf[q]
+                L, words[q], ts[q], ps[q], qs[q] = shortest(X[m, 0], X[m, 1], TH[m], nx_, ny_, nh_, rho)
+                if L > near_d[q] + max_detour:  # a loop
+                    continue
+                near_c[q] = cost[m] + L
+                pend[n_pend] = q
+                n_pend += 1
+                if near_c[q] < cb:
+                    cb = near_c[q]
+                    qb = n_pend - 1
+            if qb < 0:
                 break
+            q = pend[qb]
+            n_pend -= 1
+            pend[qb] = pend[n_pend]
             m = near_buf[q]
-            ok = curve_free(cd, X[m, 0], X[m, 1], TH[m], rho, words[q], ts[q], ps[q], qs[q], step)
-            near_ok[q] = 1 if ok else 0
-            if ok:
+            if curve_free(cd, X[m, 0], X[m, 1], TH[m], rho, words[q], ts[q], ps[q], qs[q], step):
                 best = q
                 break
         if best < 0:
