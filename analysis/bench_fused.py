@@ -86,7 +86,7 @@ def main() -> None:
     make_planner("rrt-star")  # compiles (or loads) every kernel before anything is timed
     t0 = time.perf_counter()
     out = measure(args.repeats)
-    lines = ["# The compiled batch loop against the Python loop (analysis/bench_fused.py)", "", describe() + "  ",
+    lines = ["# The compiled batch loop against the Python loop (analysis/bench_fused.py)", "", describe("numpy", "numba") + "  ",
              f"python analysis/bench_fused.py --repeats {args.repeats}  ", "",
              "Medians over the runs of each group (each run the best of its repeats; a run's first path as that "
              "run measured it). The same results in both loops (checked run by run).", ""]
