@@ -39,14 +39,15 @@ def od_pairs(graph, count: int, seed: int) -> list[tuple[str, str]]:
     return list(pairs)
 
 
-def adrrt(*args: str, timeout: float = 900, env: dict[str, str] | None = None):
-    """Run the ``adrrt`` command line as a user would, in its own process (``env``: variables to add)."""
+def adrrt(*args: str, timeout: float = 900, env: dict[str, str] | None = None, cwd=None):
+    """Run the ``adrrt`` command line as a user would, in its own process (``env``: variables to add;
+    ``cwd``: the folder it runs in)."""
     import os
     import subprocess
     import sys
 
     return subprocess.run([sys.executable, "-m", "adrrt_sumo.cli", *args], capture_output=True, text=True,
-                          timeout=timeout, env={**os.environ, **(env or {})})
+                          timeout=timeout, env={**os.environ, **(env or {})}, cwd=cwd)
 
 
 def four_arm_nodes(centre_type: str) -> str:

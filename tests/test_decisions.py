@@ -2,11 +2,13 @@
 beside it, the fleet's tie-break and its independence of the vehicles' order), the replan trigger, and the
 step snapshot as a plain, small message."""
 
+import dataclasses
 import math
 import pickle
 
 import numpy as np
 import pytest
+import shapely
 
 from adrrt_sumo.decision.replan import ClockOrBlocked, OnChange, ReplanReason
 from adrrt_sumo.decision.right_of_way import EgoOnPath, FleetRightOfWay, GeometricRightOfWay, Yield, YieldLedger
@@ -42,6 +44,40 @@ def test_a_car_crossing_the_path_ahead_is_yielded_to_short_of_where_it_crosses()
 def test_a_car_merging_into_the_path_ahead_is_yielded_to():
     y = RULE.decide(ego_on(EAST), [car("m", 15.0, 3.5, -0.3, 10.0)], set())
     assert y.to == {"m"} and y.gap_m is not None
+
+
+def walker(vid, x, y, heading_rad, speed_mps=1.3) -> VehicleState:
+    return VehicleState(vid, x, y, heading_rad, 0.215, 0.478, speed_mps, kind="pedestrian")
+
+
+def test_a_pedestrian_stepping_towards_the_path_is_yielded_to_one_walking_beside_it_or_standing_is_not():
+    # 4 m beside the path, walking towards it at 1.3 m/s: it is on the path within 3 s (a car's 1.5 s
+    # horizon would not show it coming)
+    towards = RULE.decide(ego_on(EAST), [walker("person:a", 25.0, 4.0, -math.pi / 2)], set())
+    assert towards.to == {"person:a"} and 25.0 - 2.25 - 1.5 < towards.gap_m < 25.0 - 2.25
+    along = RULE.decide(ego_on(EAST), [walker("person:b", 25.0, 2.5, 0.0), walker("person:c", 25.0, 2.0, -math.pi / 2, 0.0)], set())
+    assert along.to == frozenset()
+    # it walks straight on, whatever lane SUMO names (a walking area's outline is no path to follow)
+    class Lanes:  # a walking area's "centre line" that turns away: a car on it would follow it
+        @staticmethod
+        def line_of(lane_id):
+            return shapely.LineString([(-1.0, 0.0), (1.0, 0.0), (1.0, 5.0)])
+
+    w = dataclasses.replace(walker("person:d", 0.0, 0.0, 0.0), lane_id=":C_w0_0")
+    assert w.predicted(3.0, Lanes()).equals(w.predicted(3.0, None))
+    assert not dataclasses.replace(w, kind="vehicle").predicted(3.0, Lanes()).equals(w.predicted(3.0, None))
+
+
+def test_a_pedestrian_on_the_reference_ahead_is_waited_for_never_passed():
+    from adrrt_sumo.maneuver.target import slow_leader
+
+    class Straight:  # the corridor's reference and speed limit, all slow_leader reads
+        reference = EAST
+        speed_limit_at = staticmethod(lambda s: 13.9)
+
+    start = 50.0  # the ego at x = 0
+    assert slow_leader(Straight(), [car("c", 30.0, 0.0, 0.0, 0.0)], start)[1].id == "c"
+    assert slow_leader(Straight(), [walker("person:a", 30.0, 0.0, math.pi / 2, 0.0)], start) is None
 
 
 def test_a_leader_is_followed_not_yielded_to_but_the_same_car_unfollowed_is_a_conflict():

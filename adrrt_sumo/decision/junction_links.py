@@ -31,7 +31,9 @@ class FoeLink:
     """A link of the junction whose path meets the ego's. ``approach_lane``: the lane it leaves, of
     ``approach_m`` (its stop line at the lane's end); ``via``: its internal lanes, each with the distance
     (m) from the stop line to the lane's start; its path overlaps the ego's between ``foe_in_m`` and
-    ``foe_out_m`` past its line, and the ego's between ``ego_in_m`` and ``ego_out_m`` past the ego's line."""
+    ``foe_out_m`` past its line, and the ego's between ``ego_in_m`` and ``ego_out_m`` past the ego's line.
+    A pedestrian crossing's link leaves a walking area for the crossing (SUMO's request matrix has them
+    as links too)."""
 
     approach_lane: str
     approach_m: float
@@ -43,6 +45,13 @@ class FoeLink:
     tl_link: int = -1  # signalised: its index in the light's state
     ego_yields: bool = False  # signalised: SUMO's response has the ego's link yield to it
     yields: bool = False  # signalised: SUMO's response has it yield to the ego's link
+    # a pedestrian crossing (``via`` is its lane): the crossing edge, its centre line's ends (start: where
+    # the link from ``approach_lane`` enters it) and the walking area at its far end; pedestrians walk it
+    # both ways
+    crossing: str = ""
+    crossing_start: tuple[float, float] = (0.0, 0.0)
+    crossing_end: tuple[float, float] = (0.0, 0.0)
+    far_lane: str = ""
 
 
 @dataclass(frozen=True)
@@ -97,6 +106,8 @@ def _connection(net, from_lane: str, to_lane: str):
 def _foe_link(net, conn, ego_line: shapely.LineString, half_width_m: float, **signal) -> FoeLink:
     via, lanes, offset = [], [], 0.0
     lane_id = conn.getViaLaneID()
+    if not lane_id and conn.getToLane().getEdge().getFunction() == "crossing":
+        lane_id = conn.getToLane().getID()  # a walking area's link onto a crossing: the crossing is its path
     while lane_id:  # an internal lane with an internal junction continues into the next one
         via.append((lane_id, offset))
         lanes.append(lane_id)
@@ -110,6 +121,12 @@ def _foe_link(net, conn, ego_line: shapely.LineString, half_width_m: float, **si
     f_in, f_out = _overlap(foe_line, ego_line, half_width_m)
     e_in, e_out = _overlap(ego_line, foe_line, half_width_m)
     approach = conn.getFromLane()
+    first = net.getLane(via[0][0]) if via else None
+    if first is not None and first.getEdge().getFunction() == "crossing":
+        shape = first.getShape()
+        far = first.getOutgoing()
+        signal.update(crossing=first.getEdge().getID(), crossing_start=tuple(shape[0][:2]),
+                      crossing_end=tuple(shape[-1][:2]), far_lane=far[0].getToLane().getID() if far else "")
     return FoeLink(approach.getID(), approach.getLength(), tuple(via), f_in, f_out, e_in, e_out, **signal)
 
 

@@ -36,7 +36,7 @@ from adrrt_sumo.decision.junction_links import FoeLink, JunctionLink
 from adrrt_sumo.decision.right_of_way import EgoOnPath
 from adrrt_sumo.obstacles.obstacle_set import VehicleState
 
-__all__ = ["JunctionParams", "yields_to_ego", "ego_clears_first", "foe_distance_m", "ego_times", "gap_is_free",
+__all__ = ["JunctionParams", "yields_to_ego", "ego_clears_first", "foe_distance_m", "pedestrian_distance_m", "ego_times", "gap_is_free",
            "leaves_before", "foe_gaps", "minor_command", "exit_blocked", "LineCommand"]
 
 
@@ -76,11 +76,14 @@ class JunctionParams:
 def yields_to_ego(v: VehicleState, link: JunctionLink, p: JunctionParams = JunctionParams()) -> bool:
     """Whether ``v`` is on a link that must yield to ``link`` (approaching it, or inside the junction
     short of the conflict) and will: it stands, or can still stop short of its line (once braking, or
-    inside the junction: short of the conflict) at the deceleration the module docstring says."""
+    inside the junction: short of the conflict) at the deceleration the module docstring says. A
+    pedestrian yields only while it is short of its crossing: on it, it walks on (SUMO's do)."""
     for f in link.yielding:
         to_conflict = foe_distance_m(v, f)
         if to_conflict is None:
             continue
+        if v.pedestrian and v.lane_id not in (f.approach_lane, f.far_lane):
+            return False
         if v.accel_mps2 >= p.slowing_mps2:
             return False  # pulling out or speeding up: not yielding
         if v.speed_mps < p.stopped_mps:
@@ -112,13 +115,51 @@ def ego_clears_first(to_line_m: float, ego: EgoOnPath, v: VehicleState, link: Ju
 
 def foe_distance_m(v: VehicleState, foe: FoeLink) -> float | None:
     """How far ``v``'s front is from where ``foe``'s path enters the conflict (negative: inside it); None
-    when ``v`` is not on that link or its rear has left the conflict."""
+    when ``v`` is not on that link or its rear has left the conflict. A pedestrian on a crossing: as
+    ``pedestrian_distance_m`` says."""
+    if foe.crossing and v.pedestrian:
+        return pedestrian_distance_m(v, foe)
     if v.lane_id == foe.approach_lane:
         return foe.approach_m - v.lane_pos_m + foe.foe_in_m
     for lane, offset in foe.via:
         if v.lane_id == lane:
             along = offset + v.lane_pos_m
             return None if along - v.length_m > foe.foe_out_m else foe.foe_in_m - along
+    return None
+
+
+def pedestrian_distance_m(v: VehicleState, foe: FoeLink) -> float | None:
+    """How far pedestrian ``v`` is from the conflict on ``foe``'s crossing, walking it either way: from a
+    walking area at either end whose next edge is the crossing (straight to the crossing's end, then
+    along it), or on the crossing towards the conflict (its heading along the crossing's says which way;
+    negative inside); None otherwise, and once it has left the conflict.
+
+    >>> f = FoeLink(":C_w2_0", 3.5, ((":C_c0_0", 0.0),), 0.0, 3.6, 12.0, 14.0, crossing=":C_c0",
+    ...             crossing_start=(0.0, 0.0), crossing_end=(0.0, 6.4), far_lane=":C_w1_0")
+    >>> walker = lambda y, h, lane=":C_c0_0", nxt="": VehicleState("person:p", 0.0, y, h, 0.2, 0.5, 1.3,
+    ...                                                           lane, y, kind="pedestrian", next_edge=nxt)
+    >>> pedestrian_distance_m(walker(5.0, -math.pi / 2), f), pedestrian_distance_m(walker(5.0, math.pi / 2), f)
+    (1.4, None)
+    >>> round(pedestrian_distance_m(walker(8.0, -math.pi / 2, ":C_w1_0", ":C_c0"), f), 6)
+    4.4
+    >>> pedestrian_distance_m(walker(8.0, -math.pi / 2, ":C_w1_0", "C_E"), f) is None  # not using it
+    True
+    """
+    if v.lane_id in (foe.approach_lane, foe.far_lane):
+        if v.next_edge != foe.crossing:
+            return None
+        if v.lane_id == foe.approach_lane:
+            return math.dist((v.x_m, v.y_m), foe.crossing_start) + foe.foe_in_m
+        return math.dist((v.x_m, v.y_m), foe.crossing_end) + math.dist(foe.crossing_start, foe.crossing_end) - foe.foe_out_m
+    for lane, offset in foe.via:
+        if v.lane_id != lane:
+            continue
+        along = offset + v.lane_pos_m
+        (sx, sy), (ex, ey) = foe.crossing_start, foe.crossing_end
+        forward = (ex - sx) * math.cos(v.heading_rad) + (ey - sy) * math.sin(v.heading_rad) >= 0.0
+        if forward:
+            return None if along - v.length_m > foe.foe_out_m else foe.foe_in_m - along
+        return None if along + v.length_m < foe.foe_in_m else along - foe.foe_out_m
     return None
 
 

@@ -71,11 +71,14 @@ class RightOfWay(Protocol):
 @dataclass(frozen=True)
 class ConflictParams:
     """The path within the ego's reach (``horizon_s`` at its speed, its braking distance and ``extra_m``)
-    against each other vehicle's predicted region over ``horizon_s`` (at up to ``accel_mps2``), for the
+    against each other vehicle's predicted region over ``horizon_s`` (at up to ``accel_mps2``; a
+    pedestrian's over ``pedestrian_horizon_s`` at its speed: it steps off a kerb within a stride, so the
+    ego must see it coming from farther than a car's short horizon shows), for the
     vehicles within that reach plus ``search_m`` of the ego; a vehicle behind the ego in another lane lets
     it in with ``follower_gap_m`` at ``follower_headway_s`` and ``follower_decel_mps2`` (m, s, m/s^2)."""
 
     horizon_s: float = 1.5
+    pedestrian_horizon_s: float = 3.0
     extra_m: float = 8.0
     search_m: float = 15.0
     accel_mps2: float = 1.5
@@ -146,7 +149,7 @@ class GeometricRightOfWay:
                        width_m: float) -> float | None:
         """Arc length along ``line`` of the first point that ``v``'s predicted region, widened by half the
         ego's width, covers (None: it covers none)."""
-        horizon, accel = self.p.horizon_s, self.p.accel_mps2
+        horizon, accel = (self.p.pedestrian_horizon_s, 0.0) if v.pedestrian else (self.p.horizon_s, self.p.accel_mps2)
         # the region lies within its reach of its centre: a vehicle farther from the path cannot touch it
         bound = v.predicted_reach_m(horizon, self.lanes, accel_mps2=accel) + width_m / 2
         if to_path_m > bound + 1e-6:

@@ -56,15 +56,15 @@ class Target:
 
 def slow_leader(corridor: RouteCorridor, vehicles, s_start: float,
                 params: TargetParams = TargetParams()) -> tuple[float, VehicleState] | None:
-    """(arc length on the reference, vehicle) of the nearest slow or stopped vehicle on the reference
-    within ``leader_range_m`` ahead of ``s_start``, or None."""
+    """(arc length on the reference, vehicle) of the nearest slow or stopped vehicle (not a pedestrian) on
+    the reference within ``leader_range_m`` ahead of ``s_start``, or None."""
     ref = corridor.reference
     best = None
     mx, my = ref.position_at(s_start + params.leader_range_m / 2)
     # a leader's centre lies within leader_lateral_m of the reference at most half the range from its middle
     near_m = params.leader_range_m / 2 + params.leader_lateral_m + 1e-6
     for v in vehicles:
-        if math.hypot(v.x_m - mx, v.y_m - my) > near_m:
+        if v.pedestrian or math.hypot(v.x_m - mx, v.y_m - my) > near_m:  # a pedestrian is waited for, never passed
             continue
         s, d = ref.local_coordinates(v.x_m, v.y_m, s_hint=s_start + params.leader_range_m / 2,
                                      window_m=params.leader_range_m / 2 + 20.0)

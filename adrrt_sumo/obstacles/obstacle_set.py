@@ -30,9 +30,13 @@ class LaneLines(Protocol):
 
 @dataclass(frozen=True)
 class VehicleState:
-    """One other vehicle, at its centre, heading in radians CCW from east; ``lane_id`` empty when
+    """One other road user, at its centre, heading in radians CCW from east; ``lane_id`` empty when
     unknown; ``lane_pos_m``: its front's position on that lane (SUMO's); ``accel_mps2``: its
-    acceleration in the last step (0 when unknown)."""
+    acceleration in the last step (0 when unknown); ``kind``: ``"vehicle"`` (bicycles too) or
+    ``"pedestrian"`` (a walking person of SUMO's, whose id is ``person:`` and SUMO's; its lane is a
+    sidewalk, a crossing or a walking area, and its prediction goes straight on, never along a lane);
+    ``next_edge``: a pedestrian's next edge on a walking area (SUMO's ``person.getNextEdge``: the
+    crossing it is about to use, if any), else empty."""
 
     id: str
     x_m: float
@@ -44,6 +48,12 @@ class VehicleState:
     lane_id: str = ""
     lane_pos_m: float = 0.0
     accel_mps2: float = 0.0
+    kind: str = "vehicle"
+    next_edge: str = ""
+
+    @property
+    def pedestrian(self) -> bool:
+        return self.kind == "pedestrian"
 
     def footprint(self, grow_length_m: float = 0.0, grow_width_m: float = 0.0) -> shapely.Polygon:
         return box(self.x_m, self.y_m, self.heading_rad, self.length_m + grow_length_m, self.width_m + grow_width_m)
@@ -92,7 +102,7 @@ class VehicleState:
         return {k: v for k, v in self.__dict__.items() if k != "_lane_cache"}
 
     def _project_on_lane(self, lanes: LaneLines | None) -> tuple[shapely.LineString | None, float, float]:
-        if lanes is None or not self.lane_id:
+        if lanes is None or not self.lane_id or self.kind == "pedestrian":
             return None, 0.0, 0.0
         try:
             line = lanes.line_of(self.lane_id)
