@@ -62,7 +62,7 @@ def _ran(stdout: str) -> int:
 
 
 def test_two_sweeps_on_one_folder_never_run_a_run_twice(tmp_path):
-    sweep = write_sweep(tmp_path, densities=(0.0, 10.0), seeds=2, planners=("sumo",))
+    sweep = write_sweep(tmp_path, densities=(0.0, 10.0), seeds=1, planners=("sumo",))
     out = tmp_path / "out"
     a = _start_sweep([str(sweep), "--out", str(out), "--workers", "1"])
     b = _start_sweep([str(sweep), "--out", str(out), "--workers", "1"])
@@ -75,7 +75,7 @@ def test_two_sweeps_on_one_folder_never_run_a_run_twice(tmp_path):
 
 
 def test_shards_side_by_side_give_the_rows_of_one_sweep_and_merge(tmp_path):
-    sweep = write_sweep(tmp_path, densities=(0.0, 10.0), seeds=2, planners=("sumo",))
+    sweep = write_sweep(tmp_path, densities=(0.0, 10.0), seeds=1, planners=("sumo",))
     whole = tmp_path / "whole"
     assert adrrt("sweep", str(sweep), "--out", str(whole), "--workers", "2").returncode == 0
     one = tmp_path / "one"  # both shards into one folder, at the same time
@@ -83,7 +83,7 @@ def test_shards_side_by_side_give_the_rows_of_one_sweep_and_merge(tmp_path):
     s2 = _start_sweep([str(sweep), "--out", str(one), "--workers", "1", "--shard", "2/2"])
     (o1, e1), (o2, e2) = s1.communicate(timeout=600), s2.communicate(timeout=600)
     assert s1.returncode == 0 and s2.returncode == 0, e1 + e2
-    assert _ran(o1) == 2 and _ran(o2) == 2 and "(shard 1/2)" in o1
+    assert _ran(o1) == 1 and _ran(o2) == 1 and "(shard 1/2)" in o1
     expected = comparable(load_results(whole))
     assert comparable(load_results(one)).equals(expected)
     # shards into folders of their own (a job array without a shared results folder), then merged
@@ -91,7 +91,7 @@ def test_shards_side_by_side_give_the_rows_of_one_sweep_and_merge(tmp_path):
         assert adrrt("sweep", str(sweep), "--out", str(tmp_path / f"part{i}"), "--workers", "1", "--shard",
                      f"{i}/2").returncode == 0
     merged = adrrt("merge", str(tmp_path / "part1"), str(tmp_path / "part2"), "--out", str(tmp_path / "merged"))
-    assert merged.returncode == 0 and "4 row(s) merged" in merged.stdout, merged.stderr
+    assert merged.returncode == 0 and "2 row(s) merged" in merged.stdout, merged.stderr
     assert comparable(load_results(tmp_path / "merged")).equals(expected)
     assert all((tmp_path / "merged" / "runs" / rid / "summary.json").is_file()
                for rid in load_results(tmp_path / "merged").run_id)

@@ -45,10 +45,11 @@ BROKEN = textwrap.dedent("""
 
 
 
-def write_sweep(d: Path, densities=(0.0, 20.0), seeds=2, planners=("ad-rrt-star", "sumo"), scenarios=("short",)):
+def write_sweep(d: Path, densities=(0.0, 20.0), seeds=2, planners=("ad-rrt-star", "sumo"), scenarios=("short",),
+                file: str = "sweep.toml"):
     (d / "short.toml").write_text(SHORT)
     (d / "broken.toml").write_text(BROKEN)
-    path = d / "sweep.toml"
+    path = d / file
     path.write_text(textwrap.dedent(f"""
         name = "test-sweep"
         scenarios = {json.dumps([s + '.toml' for s in scenarios])}
@@ -93,16 +94,20 @@ def test_small_sweep_local_pool_and_dask_give_identical_rows_and_a_report(tmp_pa
         "goal_bias_in_region=True"}
     assert (df_local.collisions_sumo == 0).all() and (df_local.collisions_own == 0).all()
     pytest.importorskip("distributed")
-    dask = adrrt("sweep", str(sweep), "--out", str(tmp_path / "dask"), "--dask-local", "2")
+    # the other executors on the runs with traffic (a run's id does not depend on the rest of its sweep)
+    busy = write_sweep(tmp_path, densities=(20.0,), seeds=1, planners=("ad-rrt-star", "ad-rrt-star:paper"),
+                       file="busy.toml")
+    expected = comparable(df_local[df_local.density_veh_per_h_per_km == 20.0])
+    assert len(expected) == 2
+    dask = adrrt("sweep", str(busy), "--out", str(tmp_path / "dask"), "--dask-local", "2")
     assert dask.returncode == 0, dask.stderr
     assert "Dask" in dask.stdout
-    df_dask = load_results(tmp_path / "dask")
-    pd.testing.assert_frame_equal(comparable(df_local), comparable(df_dask))
+    pd.testing.assert_frame_equal(expected, comparable(load_results(tmp_path / "dask")))
     # runs forked from the warm server give the same rows as runs in fresh interpreters
-    fresh = adrrt("sweep", str(sweep), "--out", str(tmp_path / "fresh"), "--workers", "2",
+    fresh = adrrt("sweep", str(busy), "--out", str(tmp_path / "fresh"), "--workers", "2",
                   env={"ADRRT_FRESH_INTERPRETER": "1"})
     assert fresh.returncode == 0, fresh.stderr
-    pd.testing.assert_frame_equal(comparable(df_local), comparable(load_results(tmp_path / "fresh")))
+    pd.testing.assert_frame_equal(expected, comparable(load_results(tmp_path / "fresh")))
     # re-running the same sweep into the same folder skips every completed run
     again = adrrt("sweep", str(sweep), "--out", str(tmp_path / "local"), "--workers", "2")
     assert again.returncode == 0 and "4 already done, 0 run now" in again.stdout

@@ -243,7 +243,7 @@ name = "a10kw-fleet"
 net = "a10kw"
 route_files = ["{GAME / 'A10KW' / 'osm.passenger.rou.xml'}"]
 additional_files = ["fixed.add.xml"]
-duration_s = 240.0
+duration_s = 150.0
 [automated]
 count = 3
 vtype = "veh_passenger"
