@@ -132,3 +132,22 @@ def test_right_before_left_a_car_from_the_left_yields_to_the_ego(tmp_path, foe_d
     assert summary["collisions"] == 0 and summary["arrived"]
     assert traj["speed_mps"].iloc[10:].min() > 1.0 and summary["max_decel_mps2"] <= 3.0
     assert min(v for _, v, _ in foe) < 7.0  # SUMO's car from the left did yield to it
+
+
+@pytest.mark.parametrize("foe_depart_s", [1.40, 9.40])
+def test_at_an_all_way_stop_the_ego_stops_and_takes_its_turn(tmp_path, foe_depart_s):
+    """An all-way stop (SUMO's link state ``w``): every car stops at its line, then the first to have stood
+    goes. The ego on S -> N stops at its line, also with nobody about (before, it drove through at
+    13.9 m/s: nothing but the geometric rule looked at a ``w`` link); with SUMO's car from W at its line
+    first (9.40), it waits for it, and goes after 2 s if the car is waiting for it in turn (SUMO's does).
+    SUMO's driver as the ego: 39.4 s, PET 1.46 s (9.40); ours: 42.4 / 45.2 s (it starts braking for a stop
+    from 150 m out, as for a red light), PET 1.39 s (SUMO's car following it through)."""
+    summary, traj, foe = probe(tmp_path, "minor", foe_depart_s, centre="allway_stop", foe_route=("W_C", "C_E"))
+    assert summary["collisions"] == 0 and summary["collisions_sumo"] == 0 and summary["arrived"]
+    assert traj[traj["edge"] == "S_C"]["speed_mps"].min() < 0.1  # it stood at its line
+    inside = traj[traj["edge"].astype(str).str.startswith(":")]
+    assert inside["speed_mps"].min() > 0.5  # and never stood inside the junction
+    assert summary["max_decel_mps2"] <= 3.0
+    pet = summary["ssm_min_pet_s"]
+    assert pet is None or pet >= 1.0
+    assert summary["travel_time_s"] <= 1.2 * 39.4  # SUMO's driver's (measured in both cases)

@@ -22,8 +22,9 @@ __all__ = ["FoeLink", "JunctionLink", "junction_links", "RULED_STATES"]
 
 # the link states the junction rules handle (others: the geometric rule); "=": right before left, where the
 # request matrix has each link yield to the links from its right, and no link has priority (SUMO's drivers
-# approach it as a minor link)
-RULED_STATES = frozenset("Mms=")
+# approach it as a minor link); "w": all-way stop, where every link stops and then the first to have
+# stood goes (its matrix has every link yield to every foe)
+RULED_STATES = frozenset("Mms=w")
 
 
 @dataclass(frozen=True)
@@ -76,8 +77,9 @@ class JunctionLink:
 
     @property
     def minor(self) -> bool:
-        """Whether the ego must yield here (a minor or stop link, or right before left: to its ``foes``)."""
-        return self.state in "ms="
+        """Whether the ego must yield here (a minor or stop link, right before left, all-way stop: to its
+        ``foes``)."""
+        return self.state in "ms=w"
 
 
 def _path_line(net, lanes: Sequence[str]) -> shapely.LineString:

@@ -15,8 +15,9 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 from adrrt_sumo.decision.junction_links import JunctionLink
-from adrrt_sumo.decision.junction_rules import (JunctionParams, LineCommand, ego_clears_first, exit_blocked,
-                                                foe_gaps, minor_command, yields_to_ego)
+from adrrt_sumo.decision.junction_rules import (JunctionParams, LineCommand, allway_command, ego_clears_first,
+                                                exit_blocked, foe_gaps, minor_command, stands_at_foe_line,
+                                                yields_to_ego)
 from adrrt_sumo.decision.right_of_way import EgoOnPath, RightOfWay, Yield
 from adrrt_sumo.decision.signal_rules import driving, live_link, runners, signal_command
 from adrrt_sumo.obstacles.obstacle_set import VehicleState
@@ -28,16 +29,25 @@ __all__ = ["JunctionRightOfWay"]
 class JunctionRightOfWay:
     """``base`` (the geometric rule) among the vehicles that are no junction conflict, with the ego's line
     at the first link ahead; ``links``: the route's ``JunctionLink`` records; ``v_max_mps``: the ego's
-    top speed. Remembers at which stop lines the ego has stood."""
+    top speed; ``step_s``: the time between two decisions. Remembers at which stop lines the ego has
+    stood, and at an all-way stop since when it and each foe at its line have stood there (the first to
+    stand goes first; one that still stands ``allway_patience_s`` after the ego stood is taken to have let
+    it go, as SUMO's cars do when they see it waiting longer)."""
 
     base: RightOfWay
     links: tuple[JunctionLink, ...]
     v_max_mps: float = 13.89
     params: JunctionParams = JunctionParams()
+    step_s: float = 0.1
+    allway_patience_s: float = 2.0
     _stood: set[str] = field(default_factory=set)
+    _tick: int = 0
+    _ego_stood: dict[str, int] = field(default_factory=dict)  # all-way stop junction -> the tick the ego stood from
+    _foe_stood: dict[tuple[str, str], int] = field(default_factory=dict)  # (junction, foe id) -> the same
 
     def decide(self, ego: EgoOnPath, vehicles: Sequence[VehicleState], leader_ids: set[str],
                signals: Mapping[str, str] | None = None) -> Yield:
+        self._tick += 1
         if ego.s_route_m is None:
             return self.base.decide(ego, vehicles, leader_ids, signals)
         front = ego.s_route_m + ego.length_m / 2
@@ -48,7 +58,12 @@ class JunctionRightOfWay:
         near = [k for k, _ in pairs]
         if not near:
             return self.base.decide(ego, vehicles, leader_ids, signals)
-        exempt = {v.id for v in vehicles for k in near if yields_to_ego(v, k, self.params) or
+        for k in near:
+            if k.state == "w":
+                self._note_standing(k, vehicles)
+        # at an all-way stop every foe stops at its line: one that still can is no conflict, as on a minor link
+        stops = [replace(k, yielding=k.yielding + k.foes) if k.state == "w" else k for k in near]
+        exempt = {v.id for v in vehicles for k in stops if yields_to_ego(v, k, self.params) or
                   ego_clears_first(k.entry_m - front, ego, v, k, self.params)}
         exempt |= {vid for k, live in pairs for vid in self._gone(k, live, k.entry_m - front, ego, vehicles)}
         y = self.base.decide(ego, [v for v in vehicles if v.id not in exempt], leader_ids, signals)
@@ -58,6 +73,7 @@ class JunctionRightOfWay:
         to_line = ahead.entry_m - front
         if ego.speed_mps < 0.1 and to_line < 3.0:
             self._stood.add(ahead.junction)
+            self._ego_stood.setdefault(ahead.junction, self._tick)
         command, waits = self._line(ahead, live, to_line, ego, vehicles)
         blocker = exit_blocked(ahead, vehicles, ego.length_m, self.params)
         v = ego.speed_mps
@@ -81,7 +97,25 @@ class JunctionRightOfWay:
         """The command at ``link``'s line (``live``: its light's record, None when unsignalised)."""
         if live is not None and link.state != "s":
             return signal_command(live, to_line_m, ego, self.v_max_mps, vehicles, self.params)
+        if link.state == "w" and link.junction in self._ego_stood:
+            return allway_command(link, to_line_m, vehicles, self._first_at(link), self.params)
         if link.minor:
             return minor_command(link, to_line_m, ego, self.v_max_mps, vehicles, link.junction in self._stood,
                                  self.params)
         return None, frozenset()
+
+    def _note_standing(self, link: JunctionLink, vehicles: Sequence[VehicleState]) -> None:
+        """Since when each foe of all-way stop ``link`` stands at its line (forgotten once it moves off)."""
+        standing = {v.id for v in vehicles if stands_at_foe_line(v, link, p=self.params)}
+        for key in [key for key in self._foe_stood if key[0] == link.junction and key[1] not in standing]:
+            del self._foe_stood[key]
+        for vid in standing:
+            self._foe_stood.setdefault((link.junction, vid), self._tick)
+
+    def _first_at(self, link: JunctionLink) -> frozenset[str]:
+        """The foes standing at their lines of all-way stop ``link`` since before the ego stood at its own
+        (while the ego has stood there for less than ``allway_patience_s``)."""
+        ego_from = self._ego_stood[link.junction]
+        if (self._tick - ego_from) * self.step_s >= self.allway_patience_s:
+            return frozenset()
+        return frozenset(vid for (j, vid), since in self._foe_stood.items() if j == link.junction and since < ego_from)

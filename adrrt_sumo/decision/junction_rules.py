@@ -37,7 +37,7 @@ from adrrt_sumo.decision.right_of_way import EgoOnPath
 from adrrt_sumo.obstacles.obstacle_set import VehicleState
 
 __all__ = ["JunctionParams", "yields_to_ego", "ego_clears_first", "foe_distance_m", "pedestrian_distance_m", "ego_times", "gap_is_free",
-           "leaves_before", "foe_gaps", "minor_command", "exit_blocked", "LineCommand"]
+           "leaves_before", "foe_gaps", "minor_command", "allway_command", "stands_at_foe_line", "exit_blocked", "LineCommand"]
 
 
 @dataclass(frozen=True)
@@ -261,7 +261,7 @@ def minor_command(link: JunctionLink, to_line_m: float, ego: EgoOnPath, v_max_mp
     if to_line_m < -0.5 or (v * v / (2.0 * max(to_line_m, 0.1)) > p.ego_stop_decel_mps2 and v > p.approach_speed_mps):
         return None, frozenset()
     at_line = LineCommand(max(to_line_m, 0.0), 0.0)
-    if link.state == "s" and not stopped:
+    if link.state in "sw" and not stopped:
         return at_line, frozenset()
     waits, _ = foe_gaps(link.foes, vehicles, to_line_m, ego, v_max_mps, p)
     if waits:
@@ -269,6 +269,48 @@ def minor_command(link: JunctionLink, to_line_m: float, ego: EgoOnPath, v_max_mp
     if to_line_m > p.visibility_m:
         return LineCommand(to_line_m - p.visibility_m, p.approach_speed_mps), frozenset()
     return None, frozenset()
+
+
+def allway_command(link: JunctionLink, to_line_m: float, vehicles: Sequence[VehicleState],
+                   stood_first: frozenset[str], p: JunctionParams = JunctionParams()) -> tuple[LineCommand | None,
+                                                                                         frozenset[str]]:
+    """At an all-way stop ``link``, once the ego has stood at its line ``to_line_m`` ahead: it waits for
+    every foe inside the junction short of leaving the conflict, for those of ``stood_first`` (standing
+    at their line since before the ego stood there: first come, first served, as SUMO's drivers take
+    turns) and for one that can no longer stop for its line at ``foe_comfort_decel_mps2``; else it goes.
+
+    >>> from adrrt_sumo.decision.junction_links import FoeLink
+    >>> west = FoeLink("W_C_0", 192.8, ((":C_10_0", 0.0),), 5.0, 9.0, 6.0, 10.0)
+    >>> link = JunctionLink("C", "w", 192.8, 207.2, (), (west,))
+    >>> at = lambda vid, pos, v, lane="W_C_0": VehicleState(vid, 0.0, 0.0, 0.0, 4.5, 1.8, v, lane, pos)
+    >>> allway_command(link, 1.0, [at("first", 191.8, 0.0)], frozenset({"first"}))[1]
+    frozenset({'first'})
+    >>> allway_command(link, 1.0, [at("later", 191.8, 0.0), at("slowing", 160.0, 8.0)], frozenset())
+    (None, frozenset())
+    >>> allway_command(link, 1.0, [at("late", 185.0, 12.0), at("inside", 3.0, 4.0, ":C_10_0")], frozenset())[1]
+    frozenset({'inside', 'late'})
+    """
+    waits = set()
+    for f in link.foes:
+        for v in vehicles:
+            d = foe_distance_m(v, f)
+            if d is None:
+                continue
+            to_line = d - f.foe_in_m
+            if v.lane_id != f.approach_lane or v.id in stood_first:
+                waits.add(v.id)
+            elif v.speed_mps > p.stopped_mps and v.speed_mps ** 2 / (2.0 * max(to_line, 0.1)) > p.foe_comfort_decel_mps2:
+                waits.add(v.id)
+    if not waits:
+        return None, frozenset()
+    return LineCommand(max(to_line_m, 0.0), 0.0), frozenset(waits)
+
+
+def stands_at_foe_line(v: VehicleState, link: JunctionLink, near_m: float = 5.0,
+                       p: JunctionParams = JunctionParams()) -> bool:
+    """Whether ``v`` stands within ``near_m`` of its line on the approach of one of ``link``'s foes."""
+    return v.speed_mps < p.stopped_mps and any(
+        v.lane_id == f.approach_lane and f.approach_m - v.lane_pos_m <= near_m for f in link.foes)
 
 
 def exit_blocked(link: JunctionLink, vehicles: Sequence[VehicleState], ego_length_m: float,

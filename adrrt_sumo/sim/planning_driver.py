@@ -83,7 +83,8 @@ class PlanningDriver(Driver):
         c = self.corridor
         exits = [ends[-1][0] if ends else s for s, ends in zip(c.junction_entries_m, c.junction_lanes)]
         links = junction_links(lane_graph.net, self.route.turns, c.junction_entries_m, exits)
-        return JunctionRightOfWay(GeometricRightOfWay(lane_graph), links, self.setup.ego.max_speed_mps)
+        return JunctionRightOfWay(GeometricRightOfWay(lane_graph), links, self.setup.ego.max_speed_mps,
+                                  step_s=self.dt)
 
     def _route_lanes(self) -> list[str]:
         """One lane of each of the route's edges in driving order, each junction's internal lanes between."""
