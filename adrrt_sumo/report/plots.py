@@ -149,6 +149,7 @@ def plot_plan(problem, result, out_path, title: str | None = None) -> None:
 
 
 VIEW_PAD_M = 40.0  # path.png shows the driven path and this much around it
+LANE_MARGIN_M = 60.0  # lanes this far beyond the view are left out of the picture (they would not show)
 STRIP_RATIO = 4.0  # a driven path this many times longer one way than the other gets zoomed panels
 ZOOM_CLUSTER_M = 100.0  # events closer than this along x (or y) share a zoomed panel
 MAX_ZOOMS = 3
@@ -199,7 +200,15 @@ class _RunPicture:
                  and y0 - VIEW_PAD_M <= p[1] <= y1 + VIEW_PAD_M]
         self.turns, self.turn_xy = [t for t, _ in turns], [p for _, p in turns]
         self.centre = np.array([0.5 * (self.bounds[0] + self.bounds[1]), 0.5 * (self.bounds[2] + self.bounds[3])])
-        self.lines = [lane_graph.shape_of(lane) for lane in lane_graph.graph.nodes]
+        # only the lanes that can show (every view of the picture lies within VIEW_PAD_M of the path, a strip's
+        # overview within 20 m across it): a city's thousands of others cost drawing time and change no pixel
+        m = VIEW_PAD_M + LANE_MARGIN_M
+        self.lines = []
+        for lane in lane_graph.graph.nodes:
+            shape = np.asarray(lane_graph.shape_of(lane), dtype=float)
+            if len(shape) and shape[:, 0].max() >= x0 - m and shape[:, 0].min() <= x1 + m and \
+                    shape[:, 1].max() >= y0 - m and shape[:, 1].min() <= y1 + m:
+                self.lines.append(shape)
 
     def draw(self, ax, labels: bool, annotate: bool):
         """Lanes, reference, the driven path coloured by speed, markers; the speed scatter (or None)."""
@@ -249,6 +258,8 @@ def labels_inside(fig, margin_px: float = 4.0) -> None:
     its pointer; call once the figure's layout is final."""
     from matplotlib.text import Annotation, Text
 
+    if not any(isinstance(t, Annotation) for ax in fig.axes for t in ax.texts):
+        return  # nothing to move: no layout pass needed (it is a whole draw of the figure)
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
     to_points = 72.0 / fig.dpi
