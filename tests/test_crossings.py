@@ -1,7 +1,8 @@
-"""Pedestrians at a zebra crossing in real SUMO: a four-arm priority junction with sidewalks and two
+"""Pedestrians and bicycles at a four-arm priority junction in real SUMO. Pedestrians: sidewalks and two
 crossings that have priority over the cars (netconvert's ``priority="true"``), and two of SUMO's
 pedestrians crossing the ego's exit arm from either side as it arrives. SUMO's cars wait for them; before
-pedestrians were perceived, the ego ran one of them over (SUMO logged the collision, our check saw none)."""
+pedestrians were perceived, the ego ran one of them over (SUMO logged the collision, our check saw none).
+Bicycles: a bike lane beside the ego's lane, ridden straight on while the ego turns right across it."""
 
 from __future__ import annotations
 
@@ -80,3 +81,34 @@ def test_the_ego_waits_at_its_line_for_pedestrians_on_a_zebra_crossing(tmp_path)
     assert len(standing) > 0 and (standing["edge"] == "W_C").all()
     # ... and is not much later than SUMO's driver, who waits for them too
     assert sumo["arrived"] and ours["travel_time_s"] <= 1.10 * sumo["travel_time_s"]
+
+
+BIKE = """<routes>
+  <vType id="bike" vClass="bicycle"/>
+  <vehicle id="b0" type="bike" depart="0" departLane="0" departPos="40" departSpeed="max">
+    <route edges="W_C C_E"/>
+  </vehicle>
+</routes>"""
+
+
+def test_turning_right_across_a_bike_lane_the_ego_lets_the_bicycle_through(tmp_path):
+    """netconvert's bike lanes (``--bikelanes.guess``) on the same junction: the ego's right turn W -> S is
+    a minor link that yields to the straight link of the bike lane beside it (SUMO's request matrix), and
+    a bicycle rides it straight on as the ego arrives. The ego lets it through with room to spare (SUMO's
+    driver as the ego: PET 0.99 s, 0.88 m; 41.4 s against ours 43.6 s, seed 1)."""
+    (tmp_path / "x.nod.xml").write_text(four_arm_nodes("priority"))
+    (tmp_path / "x.edg.xml").write_text(FOUR_ARM_EDGES)
+    run_sumo_tool("netconvert", "--node-files", str(tmp_path / "x.nod.xml"), "--edge-files", str(tmp_path / "x.edg.xml"),
+                  "--bikelanes.guess", "--bikelanes.guess.max-speed", "20", "--no-turnarounds",
+                  "-o", str(tmp_path / "bikes.net.xml"))
+    (tmp_path / "bikes.rou.xml").write_text(BIKE)
+    (tmp_path / "bikes.sumocfg").write_text(CONFIG.replace("zebra.net.xml", "bikes.net.xml").replace(
+        "persons.rou.xml", "bikes.rou.xml"))
+    res = adrrt("run", "--sumocfg", "bikes.sumocfg", "--from", "W_C", "--to", "C_S", "--depart", "6", "--seed", "1",
+                "--out", "out", cwd=tmp_path)
+    assert res.returncode == 0, res.stdout + res.stderr
+    s = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert s["arrived"] and s["collisions"] == 0 and s["collisions_sumo"] == 0 and s["turns_made"] == 1
+    assert s["ssm_min_pet_s"] is None or s["ssm_min_pet_s"] >= 1.5
+    assert s["own_min_clearance_m"] is None or s["own_min_clearance_m"] >= 1.0
+    assert s["max_decel_mps2"] <= 3.0
