@@ -47,3 +47,20 @@ def test_the_first_pose_continues_from_where_sumo_inserted_the_vehicle(tmp_path,
         assert math.dist((x0, y0), (x1, y1)) <= 36.0 * dt + 0.5, (t0, t1)
     first_lanes = {lane for _, _, _, lane in track[:4]}
     assert len(first_lanes) == 1, track[:4]  # it stays on the lane SUMO inserted it on until a plan moves it
+
+
+def test_a_vehicle_inserted_on_another_lane_that_serves_its_route_keeps_that_lane(tmp_path):
+    """A10KW's veh_mw233 (departLane "free") enters lane 1 of a three-lane motorway whose route needs no lane
+    change from any lane; the route, planned before SUMO chose the lane, started on lane 0. Before: the ego
+    changed lanes at once, braking from 28 to 8 m/s to merge behind the cars in lane 0 and then standing in
+    front of a car closing in from behind (TTC 0.29 s). Now its lanes are planned again from lane 1."""
+    out = tmp_path / "run"
+    res = adrrt("run", "--sumocfg", str(GAME / "A10KW.sumocfg"), "--ego-id", "veh_mw233", "--seed", "1",
+                "--set", "planner.time_budget_s=10.0", "--set", "duration_s=176", "--out", str(out))
+    assert res.returncode in (0, 1), res.stderr[-2000:]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0, summary["collision_events"]
+    assert summary["lane_changes"] == 0
+    lanes = [lane for _, _, _, lane in ego_fcd(out, "veh_mw233")]
+    assert lanes[0] == "290296351_1" and len(lanes) > 15
+    assert {lane for lane in lanes if not lane.startswith(":")} <= {"290296351_1", "240042212_2"}, lanes

@@ -28,7 +28,7 @@ from adrrt_sumo.route.reference_path import blend_lanes, make_reference_path
 from adrrt_sumo.lane_path import LanePath
 from adrrt_sumo.route.snapping import DEFAULT_MAX_SNAP_M, Anchor, Place, resolve_place
 
-__all__ = ["Turn", "LaneChange", "Route", "plan_route", "TURN_WORDS"]
+__all__ = ["Turn", "LaneChange", "Route", "plan_route", "from_lane", "TURN_WORDS"]
 
 TURN_WORDS = {
     "s": "straight",
@@ -158,6 +158,31 @@ def plan_route(
     """
     o = resolve_place(lane_graph, origin, max_snap_m=max_snap_m)
     d = resolve_place(lane_graph, destination, max_snap_m=max_snap_m)
+    return _route_between(lane_graph, o, d, cost=cost, allow_u_turns=allow_u_turns, forbidden_edges=forbidden_edges,
+                          u_turn_penalty=u_turn_penalty)
+
+
+def from_lane(lane_graph: LaneGraph, route: Route, lane: str) -> Route | None:
+    """``route`` started from ``lane`` (a lane of its first edge) instead of its own first lane: the same
+    edges, origin and destination, its lanes planned again from there (its cost, lane changes as A* places
+    them); None when ``lane`` is no lane of its first edge or its edges cannot be driven from it."""
+    g = lane_graph.graph
+    if lane not in g or g.nodes[lane]["edge"] != route.edges[0]:
+        return None
+    keep = set(route.edges)
+    forbidden = [e for e in lane_graph.edge_lanes if e not in keep]
+    try:
+        alt = _route_between(lane_graph, replace(route.origin, lanes=(lane,)), route.destination,
+                             cost=route.cost_kind if route.cost_kind in COST_ATTRIBUTES else "distance",
+                             forbidden_edges=forbidden)
+    except RouteError:
+        return None
+    return alt if alt.edges == route.edges else None
+
+
+def _route_between(lane_graph: LaneGraph, o: Anchor, d: Anchor, *, cost, allow_u_turns: bool = False,
+                   forbidden_edges: Collection[str] = (), u_turn_penalty: float | None = None) -> Route:
+    """``plan_route`` between two resolved anchors."""
     forbidden = frozenset(forbidden_edges)
     for anchor, what in ((o, "origin"), (d, "destination")):
         if anchor.edge in forbidden:

@@ -14,7 +14,7 @@ import logging
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from adrrt_sumo.decision.right_of_way import Yield
 from adrrt_sumo.decision.stall import StallClock, red_ahead
@@ -87,9 +87,7 @@ class Driver(ABC):
                  *, trip: TripParams = TripParams(), say: Say = log.log) -> None:
         self.session, self.lg, self.setup, self.trip, self.say = session, lane_graph, setup, trip, say
         self.dt = setup.step_length_s
-        self.route = setup.route
-        self.corridor = RouteCorridor.from_route(lane_graph, setup.route)
-        self.ref = self.corridor.reference
+        self._set_route(setup.route)
         e = setup.ego
         self.ego = SumoEgo(session.traci, length_m=e.length_m, max_speed_mps=e.max_speed_mps,
                            step_length_s=self.dt, ego_id=setup.vehicle_id)
@@ -103,6 +101,13 @@ class Driver(ABC):
         self.depart_s: float | None = None
         self.last_yield = Yield()  # whom it yielded to at its last step (SUMO's driver: unknown, none)
         self._stall = StallClock(self.trip.stall_progress_m)  # time without progress, a red of its route not counted
+
+    def _set_route(self, route: Route) -> None:
+        """Follow ``route`` (at the start; or, at the departure, the same edges on other lanes)."""
+        self.setup = replace(self.setup, route=route)
+        self.route = route
+        self.corridor = RouteCorridor.from_route(self.lg, route)
+        self.ref = self.corridor.reference
 
     # what a loop sees --------------------------------------------------------------------------------------
     @property

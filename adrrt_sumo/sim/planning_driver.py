@@ -30,6 +30,7 @@ from adrrt_sumo.planner.names import split_driver
 from adrrt_sumo.planner.params import params_difference
 from adrrt_sumo.planner.result import Termination
 from adrrt_sumo.planner.warmup import warm_up
+from adrrt_sumo.route.route import from_lane
 from adrrt_sumo.sim.driver import Driver, DriverSetup, Say, TripParams, log
 from adrrt_sumo.sim.lane_speed import LaneSpeed
 from adrrt_sumo.sim.session import SumoSession
@@ -56,10 +57,7 @@ class PlanningDriver(Driver):
                  ledger: YieldLedger | None = None, trip: TripParams = TripParams(), say: Say = log.log) -> None:
         super().__init__(session, lane_graph, setup, summary, trip=trip, say=say)
         e, ps = setup.ego, setup.planner
-        self._drivable = DrivableArea(lane_graph, self.route.edges, self.corridor.junction_entries_m)
-        self.right_of_way = right_of_way or self._junction_rules(lane_graph)
-        if ledger is not None:
-            self.right_of_way = FleetRightOfWay(self.right_of_way, ledger)
+        self._given_rules, self._ledger = right_of_way, ledger
         self.trigger = trigger or (OnChange(ps.lookahead_m, self.dt, e.width_m) if ps.replan == "on-change"
                                    else ClockOrBlocked(ps.replan_hz, self.dt, e.width_m))
         warm_up()  # compile or load the planner core now, not inside the first plan
@@ -67,16 +65,43 @@ class PlanningDriver(Driver):
         planner = make_planner(setup.driver, params=dict(ps.ad_rrt_star) if ad else None)
         if ad:
             summary.planner_params = params_difference(planner.params)
-        limits = VehicleLimits(e.length_m, e.width_m, e.max_speed_mps, e.max_accel_mps2, e.comfort_decel_mps2,
-                               e.max_lat_accel_mps2, e.min_turn_radius_m)
-        self.replanner = Replanner(planner, self.corridor, lane_graph, limits, self.speed, ReplanParams(
+        self._planner = planner
+        self._limits = VehicleLimits(e.length_m, e.width_m, e.max_speed_mps, e.max_accel_mps2, e.comfort_decel_mps2,
+                                     e.max_lat_accel_mps2, e.min_turn_radius_m)
+        self._replan_params = ReplanParams(
             lookahead_m=ps.lookahead_m, problem=LocalProblemParams(prediction_horizon_s=ps.prediction_horizon_s),
             termination=Termination(time_budget_s=ps.time_budget_s, max_samples=ps.max_samples,
-                                    samples_after_first=ps.samples_after_first)))
+                                    samples_after_first=ps.samples_after_first))
+        self._bind_route()
         self.tracker: PathTracker | None = None  # from the departure on
-        self._lane_speed = LaneSpeed(session.traci.lane, self._route_lanes())
         self._last_plan_s = -math.inf
         self._leader_ids: frozenset[str] = frozenset()  # whom it followed at its last step
+
+    def _bind_route(self) -> None:
+        """What follows from the route's lanes: the drivable area, the junction rules (unless given), the
+        replanner, the lane speeds SUMO is told."""
+        lg = self.lg
+        self._drivable = DrivableArea(lg, self.route.edges, self.corridor.junction_entries_m)
+        self.right_of_way = self._given_rules or self._junction_rules(lg)
+        if self._ledger is not None:
+            self.right_of_way = FleetRightOfWay(self.right_of_way, self._ledger)
+        self.replanner = Replanner(self._planner, self.corridor, lg, self._limits, self.speed, self._replan_params)
+        self._lane_speed = LaneSpeed(self.session.traci.lane, self._route_lanes())
+
+    def _lanes_as_inserted(self) -> None:
+        """SUMO inserts a vehicle of the demand on the lane its ``departLane`` picks ("free", "best",
+        "random"...), which the route, planned before, may not start on. Where the route's edges can be
+        driven from that lane with no more lane changes, the lanes are planned again from it: else the
+        ego would change lanes at once for nothing (A10KW's veh_mw233, seed 1, inserted on lane 1 of a
+        three-lane motorway whose route needs none, braked from 28 to 8 m/s at once to merge into lane 0)."""
+        lane = self.session.traci.vehicle.getLaneID(self.vehicle_id)
+        if lane in self.route.lanes or self.setup.ego.vehicle_id is None:
+            return
+        alt = from_lane(self.lg, self.route, lane)
+        if alt is None or len(alt.lane_changes) > len(self.route.lane_changes):
+            return
+        self._set_route(alt)
+        self._bind_route()
 
     def _junction_rules(self, lane_graph: LaneGraph) -> JunctionRightOfWay:
         """The geometric rule, with SUMO's right of way at the route's junctions."""
@@ -108,6 +133,7 @@ class PlanningDriver(Driver):
         angle: 41 degrees on bs3d), or, when SUMO inserted it on another lane of its first edge than its
         route's, on that lane (``held_offset``) until a plan takes it across: the first pose would otherwise
         move it a lane sideways in one step, onto whoever departed beside it (bs3d, fkk_in)."""
+        self._lanes_as_inserted()
         self.ego.take_control()
         e = self.setup.ego
         cx, cy, _ = self.ego.centre_pose()
