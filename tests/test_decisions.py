@@ -44,6 +44,25 @@ def test_a_car_crossing_the_path_ahead_is_yielded_to_short_of_where_it_crosses()
 def test_a_car_merging_into_the_path_ahead_is_yielded_to():
     y = RULE.decide(ego_on(EAST), [car("m", 15.0, 3.5, -0.3, 10.0)], set())
     assert y.to == {"m"} and y.gap_m is not None
+    # it goes the ego's way: kept behind as a leader at its speed along the path, a crossing car at none
+    assert y.gap_speed_mps == pytest.approx(10.0 * math.cos(0.3), abs=1e-6)
+    crossing = RULE.decide(ego_on(EAST), [car("c", 20.0, -10.0, math.pi / 2, 8.0)], set())
+    assert abs(crossing.gap_speed_mps) < 1e-6
+
+
+def test_a_car_cutting_in_ahead_is_followed_not_braked_for_as_if_it_stood_at_the_point():
+    """A10KW veh_mw406, seed 4: a truck in the next lane, 48 m ahead and at the ego's speed, was predicted
+    to cut in; the ego braked at 8 m/s2 as if a car stood where the truck would enter its path."""
+    from adrrt_sumo.trajectory.speed import LongitudinalController
+
+    speed = LongitudinalController(length_m=4.5, width_m=1.8, max_accel_mps2=2.6, comfort_decel_mps2=4.5,
+                                   max_lat_accel_mps2=2.5)
+    ego = ego_on(EAST, speed_mps=23.4)
+    y = RULE.decide(ego, [car("truck", 40.0, 3.0, -0.12, 22.0)], set())
+    assert y.to == {"truck"} and y.gap_speed_mps > 20.0
+    a = speed.accel(EAST, ego.s_m, 23.4, 27.8, [], math.inf, y.gap_m, None, conflict_speed_mps=y.gap_speed_mps)
+    stood = speed.accel(EAST, ego.s_m, 23.4, 27.8, [], math.inf, y.gap_m, None)
+    assert a > -1.0 and stood <= -7.9
 
 
 def walker(vid, x, y, heading_rad, speed_mps=1.3) -> VehicleState:

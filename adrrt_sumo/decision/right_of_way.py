@@ -53,12 +53,15 @@ class Yield:
     """``gap_m``: from the ego's front to the first point of its path it yields at (None: no conflict);
     ``to``: the vehicles it yields to; ``line_m``: from the ego's front to a junction's stop line (or
     a point before it) that it must reach at no more than ``line_speed_mps`` (0: stop there; None: no
-    line)."""
+    line); ``gap_speed_mps``: the speed along the ego's path there of the vehicle that sets ``gap_m`` (0
+    for one that crosses it or comes the other way): one cutting in ahead is followed as a leader, not
+    braked for as if it stood there."""
 
     gap_m: float | None = None
     to: frozenset[str] = frozenset()
     line_m: float | None = None
     line_speed_mps: float = 0.0
+    gap_speed_mps: float = 0.0
 
 
 class RightOfWay(Protocol):
@@ -121,7 +124,7 @@ class GeometricRightOfWay:
         if not near:
             return Yield()
         line = shapely.LineString(ahead)
-        best, hits = None, []
+        best, best_speed, hits = None, 0.0, []
         centres_to_path = segments_distance(ahead, np.array([(v.x_m, v.y_m) for v in near]))
         for v, to_path in zip(near, centres_to_path):
             rel, left = in_frame(v.x_m, v.y_m, cx, cy, ch)
@@ -129,9 +132,12 @@ class GeometricRightOfWay:
                 continue
             first = self._first_contact(line, v, to_path, ego.width_m)
             if first is not None:
-                best = first if best is None else min(best, first)
                 hits.append(v.id)
-        return Yield(best, frozenset(hits))
+                if best is None or first < best:
+                    along = 0.0 if v.pedestrian else \
+                        v.speed_mps * math.cos(v.heading_rad - path.pose_at(front + first)[2])
+                    best, best_speed = first, max(along, 0.0)
+        return Yield(best, frozenset(hits), gap_speed_mps=best_speed)
 
     def _lets_in(self, v: VehicleState, rel_m: float, lateral_m: float, ego: EgoOnPath) -> bool:
         """Whether ``v``, behind the ego (``rel_m`` along its heading from its centre, ``lateral_m`` beside

@@ -195,7 +195,8 @@ class PlanningDriver(Driver):
         stop_gap = self.speed.red_light_gap(self.corridor.stop_lines, obstacles, s_route, ego.speed_mps)
         a = self.speed.accel(ego.path, ego.s_m, ego.speed_mps, v_limit, leaders, self._gap, y.gap_m, stop_gap,
                              curvature_now_per_m=ego.curvature_per_m,
-                             line=None if y.line_m is None else (y.line_m, y.line_speed_mps))
+                             line=None if y.line_m is None else (y.line_m, y.line_speed_mps),
+                             conflict_speed_mps=y.gap_speed_mps)
         ego.advance(a, self.dt, e.max_speed_mps)
         err = abs(ego.lateral_error_m)
         if rec.summary.max_tracking_error_m is None or err > rec.summary.max_tracking_error_m:

@@ -167,9 +167,11 @@ class LongitudinalController:
 
     def accel(self, path: LanePath, s_m: float, speed_mps: float, v_limit_mps: float, leaders: list[Leader],
               gap_m: float, conflict_m: float | None, stop_gap_m: float | None,
-              curvature_now_per_m: float = 0.0, line: tuple[float, float] | None = None) -> float:
+              curvature_now_per_m: float = 0.0, line: tuple[float, float] | None = None,
+              conflict_speed_mps: float = 0.0) -> float:
         """The acceleration (m/s^2): IDM towards min(limit, curve cap) behind the nearest leader
-        (``gap_m`` to it), no more than IDM short of a conflict, a constant deceleration that ends
+        (``gap_m`` to it), no more than IDM short of a conflict (behind it as behind a leader at
+        ``conflict_speed_mps``, its speed along the path), a constant deceleration that ends
         ``stop_before_m`` before a red light's stop line, and one that brings the speed down to
         ``line``'s (gap m, speed m/s; speed 0: a stop like a red light's; a lower speed from when it
         needs more than ``line_onset_mps2``)."""
@@ -183,8 +185,8 @@ class LongitudinalController:
         k_now = abs(curvature_now_per_m)
         if k_now > 1e-9 and v * v * k_now > self.max_lat_accel_mps2:  # turning now too fast: brake, comfortably
             a = min(a, -self.comfort_decel_mps2)
-        if conflict_m is not None:  # a vehicle predicted to cross or merge into the path: stop short of it
-            a = min(a, self.idm.accel(v, v_des, conflict_m, 0.0))
+        if conflict_m is not None:  # a vehicle predicted to cross or merge into the path: stay short of it
+            a = min(a, self.idm.accel(v, v_des, conflict_m, conflict_speed_mps))
         if line is not None:
             a = self._line_accel(a, v, *line)
         if stop_gap_m is not None:
