@@ -241,6 +241,28 @@ def test_tracker_closes_an_offset_without_exceeding_the_lateral_bound():
     assert abs(f.lateral_error_m) < 0.05
 
 
+@pytest.mark.parametrize("speed", [3.0, 5.0])
+def test_a_turn_replanned_every_step_is_driven_on_its_curvature_not_on_feedback_alone(speed):
+    """A left turn of 15 m radius replanned every step as the loop does (``stitch``: the committed stretch
+    from the ego on, then the plan, resampled at 1 m from the ego): the tracker turns by the curvature of
+    the stretch each step drives. Sampled at the step's middle, it read 0 whenever that point fell
+    between two vertices' spans, as it did on every new path here, and the ego ran wide on feedback
+    alone (1.4 m in fkk_in's double left turn at gneJ21)."""
+    radius, dt = 15.0, 0.2
+    arc = circle(radius, n=300, turn_rad=math.pi / 2)
+    f = PathTracker(arc, (radius, 0.0, math.pi / 2), speed)
+    f.curvature_per_m = 1.0 / radius  # already turning (the steering rate would make its first metres wide)
+    worst = 0.0
+    s_on_arc = 0.0
+    while s_on_arc < 0.8 * arc.length_m:
+        s_on_arc, _ = arc.local_coordinates(f.x_m, f.y_m)
+        plan = arc.piece(s_on_arc + speed * 0.3, s_on_arc + 25.0)
+        f.commit(stitch(f.path, f.s_m, f.s_m + speed * 0.3, plan, plan[-1], arc, arc))
+        f.advance(0.0, dt, speed)
+        worst = max(worst, abs(math.hypot(f.x_m, f.y_m) - radius))
+    assert worst < 0.25, worst
+
+
 # the SUMO boundary --------------------------------------------------------------------------------------------
 @pytest.mark.parametrize("seed", range(5))
 def test_angle_conversion_both_ways(seed):
