@@ -64,3 +64,18 @@ def test_a_vehicle_inserted_on_another_lane_that_serves_its_route_keeps_that_lan
     lanes = [lane for _, _, _, lane in ego_fcd(out, "veh_mw233")]
     assert lanes[0] == "290296351_1" and len(lanes) > 15
     assert {lane for lane in lanes if not lane.startswith(":")} <= {"290296351_1", "240042212_2"}, lanes
+
+
+def test_in_a_double_left_turn_the_ego_keeps_its_lane_beside_a_sumo_car(tmp_path):
+    """fkk_in's gneJ21 (two left-turn lanes side by side, as shipped), flow vehicle 4_left0.16 in the inner
+    lane with SUMO's 4_left0.17 turning beside it in the outer one. Before the tracker drove the stretch's
+    curvature, it ran 1.4 m wide into the outer lane and touched 4_left0.17 (our check; off its path by up
+    to 1.85 m)."""
+    out = tmp_path / "run"
+    res = adrrt("run", "--sumocfg", str(GAME / "fkk_in.sumocfg"), "--ego-id", "4_left0.16", "--seed", "1",
+                "--set", "planner.time_budget_s=10.0", "--set", "duration_s=212", "--out", str(out))
+    assert res.returncode in (0, 1), res.stderr[-2000:]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["turns_made"] == 1, summary["reason"]
+    assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0, summary["collision_events"]
+    assert summary["max_tracking_error_m"] < 0.6
