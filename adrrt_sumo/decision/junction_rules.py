@@ -287,8 +287,8 @@ def allway_command(link: JunctionLink, to_line_m: float, vehicles: Sequence[Vehi
     frozenset({'first'})
     >>> allway_command(link, 1.0, [at("later", 191.8, 0.0), at("slowing", 160.0, 8.0)], frozenset())
     (None, frozenset())
-    >>> allway_command(link, 1.0, [at("late", 185.0, 12.0), at("inside", 3.0, 4.0, ":C_10_0")], frozenset())[1]
-    frozenset({'inside', 'late'})
+    >>> sorted(allway_command(link, 1.0, [at("late", 185.0, 12.0), at("inside", 3.0, 4.0, ":C_10_0")], frozenset())[1])
+    ['inside', 'late']
     """
     waits = set()
     for f in link.foes:
