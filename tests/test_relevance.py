@@ -94,3 +94,17 @@ def test_an_overlap_on_the_bridge_and_beneath_it_is_no_collision():
     assert set(footprint_overlaps(ego, snap.obstacles_for("ego", None).vehicles)) >= {"mw"}
     seen = snap.obstacles_for("ego", None, meets=MeetingLanes.along(a10kw(), VEH185)).vehicles
     assert set(footprint_overlaps(ego, seen)) == {"on_bridge", "off_road"}
+
+
+def test_a_route_that_crosses_over_a_road_it_drove_before_meets_that_road_only_while_near_it():
+    """A10KW's veh39: the A10 (240042212), off at a ramp, then over the A10 on 308396219. The route's
+    edges as one set hold the motorway, so its cars beneath the bridge counted (26 overlaps by our check
+    on that trip, none seen by SUMO); edge by edge, the motorway counts only near the route's stretch on it."""
+    from adrrt_sumo.obstacles.relevance import RouteMeetings
+
+    route = "290296351 240042212 151495018 222448597#0 308396219 256366921#0 38234312 256366927".split()
+    meetings = RouteMeetings.along(a10kw(), route)
+    on_bridge = meetings.around(route.index("308396219"), route.index("308396219"))
+    on_motorway = meetings.around(route.index("240042212"), route.index("240042212"))
+    assert not on_bridge.keeps_lane("240042212_0") and on_motorway.keeps_lane("240042212_0")
+    assert on_bridge.keeps_lane("308396219_1") and meetings.around(0, len(route) - 1).keeps_lane("240042212_0")

@@ -79,3 +79,16 @@ def test_in_a_double_left_turn_the_ego_keeps_its_lane_beside_a_sumo_car(tmp_path
     assert summary["turns_made"] == 1, summary["reason"]
     assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0, summary["collision_events"]
     assert summary["max_tracking_error_m"] < 0.6
+
+
+def test_a_route_over_a_bridge_across_the_motorway_it_left_meets_no_car_beneath(tmp_path):
+    """A10KW's veh39 leaves the A10 (240042212) at a ramp and crosses over it on 308396219 (no junction
+    joins them). Before the obstacles were chosen by the route's stretch near the ego, the motorway's cars
+    beneath the bridge were its obstacles: our check counted 26 overlaps with them (SUMO none)."""
+    out = tmp_path / "run"
+    res = adrrt("run", "--sumocfg", str(GAME / "A10KW.sumocfg"), "--ego-id", "veh39", "--seed", "1",
+                "--set", "planner.time_budget_s=10.0", "--set", "duration_s=400", "--out", str(out))
+    assert res.returncode in (0, 1), res.stderr[-2000:]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["arrived"], summary["reason"]
+    assert summary["collisions_sumo"] == 0 and summary["collisions_own"] == 0, summary["collision_events"][:3]

@@ -12,7 +12,11 @@ counts when its lane is one of
   every edge's end), and those junctions' internal lanes,
 
 or when its lane is unknown (empty, off the road, not in the network): then it counts, to be safe.
-Built once per route; ``keeps`` is what ``StepSnapshot.obstacles_for`` filters with, so planning, right
+``RouteMeetings`` keeps that rule edge by edge, so that a vehicle counts only while the route's edge (or
+junction) it can be met on lies near the ego along the route: a route that leaves a motorway and then
+crosses it on a bridge would otherwise meet the motorway's cars beneath the bridge (A10KW's
+222448597#0 -> 308396219 over 240042212, which the same route drove before: fleet cars stopped on the
+bridge for them and our check counted overlaps with them). Built once per route; ``keeps`` is what ``StepSnapshot.obstacles_for`` filters with, so planning, right
 of way, the replan trigger, leaders and our own collision check all see the same vehicles.
 """
 
@@ -20,13 +24,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 import weakref
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import sumolib
 
 from adrrt_sumo.obstacles.obstacle_set import VehicleState
 
-__all__ = ["MeetingLanes"]
+__all__ = ["MeetingLanes", "RouteMeetings"]
 
 
 @dataclass(frozen=True)
@@ -76,6 +80,46 @@ class MeetingLanes:
     def filter(self, vehicles: Iterable[VehicleState]) -> tuple[VehicleState, ...]:
         """The vehicles of ``vehicles`` it keeps, in their order."""
         return tuple(v for v in vehicles if self.keeps_lane(v.lane_id))
+
+
+@dataclass
+class RouteMeetings:
+    """``MeetingLanes`` of a route edge by edge: ``steps[i]`` holds the lanes where a vehicle can meet the
+    route's vehicle on its edge i (that edge's road lanes and the junctions at its two ends)."""
+
+    steps: tuple[frozenset[str], ...]
+    known: frozenset[str]
+    _cache: dict = field(default_factory=dict, repr=False, compare=False)  # (first, last) -> MeetingLanes
+
+    @classmethod
+    def along(cls, net: sumolib.net.Net, route_edges: Sequence[str]) -> RouteMeetings:
+        """The rule (module docstring) for each edge of ``route_edges`` on ``net``.
+
+        >>> from adrrt_sumo.network.reading import read_network
+        >>> edges = ["A0A1", "A0A1.160.00", "A1B1", "A1B1.160.00"]
+        >>> route = RouteMeetings.along(read_network("grid"), edges)
+        >>> route.around(0, 1).keeps_lane("A1B1_0"), route.around(2, 3).keeps_lane("A0A1_0")
+        (True, False)
+        >>> route.around(0, 3).lanes == MeetingLanes.along(read_network("grid"), edges).lanes
+        True
+        """
+        known = _net_lanes(net)
+        steps = []
+        for e in route_edges:
+            edge = net.getEdge(e)
+            lanes = _road_lanes(edge)
+            for node in (edge.getFromNode(), edge.getToNode()):
+                lanes |= _junction_lanes(net, node)
+            steps.append(frozenset(lanes))
+        return cls(tuple(steps), known)
+
+    def around(self, first: int, last: int) -> MeetingLanes:
+        """The lanes of edges ``first`` to ``last`` (clamped to the route) as one ``MeetingLanes``."""
+        first, last = max(first, 0), min(last, len(self.steps) - 1)
+        key = (first, last)
+        if key not in self._cache:
+            self._cache[key] = MeetingLanes(frozenset().union(*self.steps[first:last + 1]), self.known)
+        return self._cache[key]
 
 
 _NET_LANES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # net -> every lane id of it

@@ -26,7 +26,7 @@ from adrrt_sumo.metrics.summary import RunSummary
 from adrrt_sumo.network.lane_graph import LaneGraph
 from adrrt_sumo.obstacles.drivable import DrivableArea
 from adrrt_sumo.obstacles.obstacle_set import ObstacleSet
-from adrrt_sumo.obstacles.relevance import MeetingLanes
+from adrrt_sumo.obstacles.relevance import MeetingLanes, RouteMeetings
 from adrrt_sumo.obstacles.snapshot import StepSnapshot
 from adrrt_sumo.route.route import Route
 from adrrt_sumo.scenario import EgoSpec, PlannerSpec
@@ -96,7 +96,7 @@ class Driver(ABC):
                                             max_lat_accel_mps2=e.max_lat_accel_mps2)
         self.rec = RunRecorder(summary, setup.vehicle_id, self.dt)
         self.tls_ids = tuple(dict.fromkeys(s.tls_id for s in self.corridor.stop_lines))
-        self.meets = MeetingLanes.along(lane_graph.net, setup.route.edges)  # whom it can meet: its obstacles
+        self._meetings = RouteMeetings.along(lane_graph.net, setup.route.edges)  # whom it can meet: its obstacles
         self.s_route_m = setup.s_start_m
         self.depart_s: float | None = None
         self.last_yield = Yield()  # whom it yielded to at its last step (SUMO's driver: unknown, none)
@@ -154,7 +154,7 @@ class Driver(ABC):
         trip has ended (``summary.outcome`` says how; on arrival ``hand_back`` has run)."""
         rec, setup = self.rec, self.setup
         rec.tick(t)
-        obstacles = snapshot.obstacles_for(self.vehicle_id, self.drivable(), self.tls_ids, self.meets)
+        obstacles = snapshot.obstacles_for(self.vehicle_id, self.drivable(), self.tls_ids, self.meets_near(self.s_route_m))
         rec.clock.lap("perception")
         rec.sumo_step(t, collisions, vehicle_count)
         if self.vehicle_id not in snapshot.present:
@@ -183,6 +183,15 @@ class Driver(ABC):
                                   f"{speed:.1f} m/s){self._waiting_at(obstacles, waited)}")
             return True
         return False
+
+    def meets_near(self, s_route_m: float) -> MeetingLanes:
+        """The lanes where it can meet others around ``s_route_m`` along its route: those of the route's
+        edges within its perception radius (plus its length) of that point along the route, and their
+        junctions (``obstacles.relevance.RouteMeetings``)."""
+        reach = self.setup.planner.perception_radius_m + self.setup.ego.length_m
+        first = self.corridor.route_step_at(max(s_route_m - reach, 0.0))[0]
+        last, inside = self.corridor.route_step_at(s_route_m + reach)
+        return self._meetings.around(first, last + 1 if inside else last)
 
     def hand_back(self) -> None:
         """On arrival: SUMO's odometer of the vehicle is read; SUMO's own driver has it from now on."""
