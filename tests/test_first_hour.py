@@ -181,6 +181,10 @@ def test_small_things(user, tmp_path):
     res = adrrt(user, "run", "--sumocfg", "game/fokr_bs_demo.sumocfg", "--ego-id", "1695567604691660",
                 "--set", "duration_s=40", "--out", "late")
     assert res.returncode == 2 and "duration_s=54060" in res.stderr and not (user / "late").exists(), res.stderr
+    # a flow's vehicle that departs at the configuration's end (fkk_in's end is 180 s): said in those words
+    res = adrrt(user, "run", "--sumocfg", "game/fkk_in.sumocfg", "--ego-id", "4_left0.16", "--out", "end")
+    assert res.returncode == 2 and "departs at 180 s" in res.stderr and "--set duration_s=" in res.stderr, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1 and not (user / "end").exists(), res.stderr
 
 
 def test_gzipped_inputs_and_flows_read_as_sumo_reads_them(tmp_path):

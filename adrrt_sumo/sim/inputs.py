@@ -106,6 +106,10 @@ def _take_over(scenario: Scenario, demand, route_files, where: str):
                             and not why else ""))
     if v.depart_s is None or not v.edges:
         raise ScenarioError(f"{where}: vehicle {vid!r} has no fixed departure time or no route to take over")
+    if v.depart_s >= scenario.duration_s:
+        raise ScenarioError(f"{where}: vehicle {vid!r} departs at {v.depart_s:g} s, not before the run ends "
+                            f"({scenario.duration_s:g} s on SUMO's clock: the configuration's end or duration_s); "
+                            f"give a later end, e.g. --set duration_s={v.depart_s + 300:g}")
     vt = demand.vtypes.get(v.type_id, {})
 
     def num(key: str, default: float) -> float:
