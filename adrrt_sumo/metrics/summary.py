@@ -27,6 +27,7 @@ class RunSummary:
     travel_time_s: float | None = None
     distance_m: float = 0.0
     route_length_m: float = 0.0
+    route_entry_m: float = 0.0  # where along its route it entered (a taken-over vehicle: where SUMO inserted it)
     lane_changes: int = 0
     turns_made: int = 0
     turns_on_route: int = 0

@@ -80,7 +80,9 @@ def print_summary(summary, out_dir, limits=None) -> None:
     s = summary
     print(f"{s.scenario} [{s.driver}, seed {s.seed}]: {s.outcome}{' (' + s.reason + ')' if s.reason else ''}")
     if s.travel_time_s is not None:
-        print(f"travel time {s.travel_time_s:.1f} s, distance {s.distance_m:.1f} m of {s.route_length_m:.1f} m")
+        ahead = s.route_length_m - s.route_entry_m
+        entered = f" from where it entered, {s.route_entry_m:.0f} m along its route" if s.route_entry_m > 0.5 else ""
+        print(f"travel time {s.travel_time_s:.1f} s, distance {s.distance_m:.1f} m of {ahead:.1f} m{entered}")
     gap = "-" if s.min_gap_m is None else f"{s.min_gap_m:g} m"
     if s.min_gap_leader:  # two measures, in general of two pairs: each names its own
         gap += f" (to {s.min_gap_leader}, its leader, at {s.min_gap_time_s:g} s)"

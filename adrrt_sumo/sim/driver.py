@@ -144,6 +144,7 @@ class Driver(ABC):
         if self.setup.s_start_m == 0.0 and v.getRoadID(self.vehicle_id) == self.route.edges[0]:
             # where on its first edge SUMO inserted it (A10KW's demand departs at "last": 1136 m along veh103's)
             self.s_route_m = max(0.0, v.getLanePosition(self.vehicle_id) - self.setup.ego.length_m / 2)
+        self.rec.summary.route_entry_m = round(self.s_route_m, 1)
         traffic.watch(self.vehicle_id, self.setup.planner.perception_radius_m, self.tls_ids)
         self._take(t)
         self._stall.start(t, self.s_route_m)
