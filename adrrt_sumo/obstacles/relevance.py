@@ -16,8 +16,9 @@ or when its lane is unknown (empty, off the road, not in the network): then it c
 junction) it can be met on lies near the ego along the route: a route that leaves a motorway and then
 crosses it on a bridge would otherwise meet the motorway's cars beneath the bridge (A10KW's
 222448597#0 -> 308396219 over 240042212, which the same route drove before: fleet cars stopped on the
-bridge for them and our check counted overlaps with them). Built once per route; ``keeps`` is what ``StepSnapshot.obstacles_for`` filters with, so planning, right
-of way, the replan trigger, leaders and our own collision check all see the same vehicles.
+bridge for them and our check counted overlaps with them). Built once per route; ``keeps`` is what
+``StepSnapshot.obstacles_for`` filters with, so planning, right of way, the replan trigger, leaders and
+our own collision check all see the same vehicles.
 """
 
 from __future__ import annotations
@@ -57,17 +58,7 @@ class MeetingLanes:
         >>> near.keeps_lane("C3D3_0"), near.keeps_lane(""), near.keeps_lane("not_a_lane")
         (False, True, True)
         """
-        edges = [net.getEdge(e) for e in route_edges]
-        known = _net_lanes(net)
-        if not edges:
-            return cls(frozenset(), known)
-        nodes = {edges[0].getFromNode(), *(e.getToNode() for e in edges)}
-        near: set[str] = set()
-        for edge in edges:
-            near.update(_road_lanes(edge))
-        for node in nodes:
-            near.update(_junction_lanes(net, node))
-        return cls(frozenset(near), known)
+        return RouteMeetings.along(net, route_edges).around(0, len(route_edges) - 1)
 
     def keeps_lane(self, lane_id: str) -> bool:
         """Whether a vehicle on ``lane_id`` can meet the route's vehicle (an unknown lane: yes)."""
@@ -100,8 +91,6 @@ class RouteMeetings:
         >>> route = RouteMeetings.along(read_network("grid"), edges)
         >>> route.around(0, 1).keeps_lane("A1B1_0"), route.around(2, 3).keeps_lane("A0A1_0")
         (True, False)
-        >>> route.around(0, 3).lanes == MeetingLanes.along(read_network("grid"), edges).lanes
-        True
         """
         known = _net_lanes(net)
         steps = []

@@ -164,50 +164,54 @@ class PathTracker:
 
     def _path_heading(self, s: float) -> float:
         """The path's heading at ``s`` as ``_path_curvature`` turns it: a segment's own heading, ramping
-        through each vertex's turn over its span, and from the path's start at its first vertex's rate
-        when the first segment is no longer than a span (a path the loop commits starts at the ego, mid-curve;
-        the first chord's heading leads the curve's tangent there by half its turn, and that lead biased
-        the feedback the same way at every step)."""
-        path = self.path
-        sv, hv = path.s_m, path.heading_rad
+        through each vertex's turn over its span (``_vertex_span``). A path the loop commits starts at the
+        ego, mid-curve: the first chord's heading leads the curve's tangent there by half its turn, and
+        that lead biased the feedback the same way at every step."""
+        sv, hv = self.path.s_m, self.path.heading_rad
         n = len(sv)
         if n < 3:
             return float(hv[0])
         j = min(max(int(np.searchsorted(sv, s, side="left")), 1), n - 2)  # the vertex at or after s
         if j > 1 and s - sv[j - 1] < sv[j] - s:
             j -= 1  # the nearer one
-        half = min(VERTEX_SPAN_M, 0.5 * (sv[j] - sv[j - 1]), 0.5 * (sv[j + 1] - sv[j]))
-        turn = _wrap(float(hv[j] - hv[j - 1]))
-        start = sv[0] if j == 1 and sv[1] - sv[0] <= 2.0 * VERTEX_SPAN_M + 1e-9 else sv[j] - half
-        if half <= 1e-9 or s < start or s > sv[j] + half:
+        span = self._vertex_span(j)
+        if span is None or not span[0] <= s <= span[1]:
             seg = min(max(int(np.searchsorted(sv, s, side="right")) - 1, 0), n - 2)
             return float(hv[seg])
+        _, _, turn, half = span
         return float(hv[j - 1]) + turn * (s - (sv[j] - half)) / (2.0 * half)
 
     def _path_curvature(self, s0: float, s1: float) -> float:
-        """The path's mean signed curvature over [``s0``, ``s1``]: each vertex's turn spread over
-        ``VERTEX_SPAN_M`` either side of it (or the half segments, when shorter), integrated over the
-        stretch the step drives. Sampled at one point instead, a step that falls between two vertices'
-        spans turns by nothing: on a path replanned every step, whose first vertex lay beyond the step's
-        middle, the ego drove a whole left turn on error feedback alone and ran 1.4 m wide into the
-        lane beside it (fkk_in's double left turn at gneJ21, 4_left0.16 seed 1). Every path the loop
-        commits begins at the ego, mid-curve: its stretch before its first vertex's span turns at that
-        vertex's rate."""
-        path = self.path
-        n = len(path.s_m)
+        """The path's mean signed curvature over [``s0``, ``s1``]: each vertex's turn spread over its span
+        (``_vertex_span``), integrated over the stretch the step drives. Sampled at one point instead, a
+        step that falls between two vertices' spans turns by nothing: on a path replanned every step,
+        whose first vertex lay beyond the step's middle, the ego drove a whole left turn on error feedback
+        alone and ran 1.4 m wide into the lane beside it (fkk_in's double left turn at gneJ21, 4_left0.16
+        seed 1)."""
+        sv = self.path.s_m
+        n = len(sv)
         if n < 3 or s1 <= s0:
             return 0.0
-        sv = path.s_m
         lo = max(int(np.searchsorted(sv, s0 - VERTEX_SPAN_M, side="left")), 1)
         hi = min(int(np.searchsorted(sv, s1 + VERTEX_SPAN_M, side="right")), n - 1)
         total = 0.0
         for j in range(lo, hi):
-            half = min(VERTEX_SPAN_M, 0.5 * (sv[j] - sv[j - 1]), 0.5 * (sv[j + 1] - sv[j]))
-            if half <= 1e-9:
-                continue
-            # a path begins mid-curve: its first stretch, up to one span long, turns as its first vertex
-            start = sv[0] if j == 1 and sv[1] - sv[0] <= 2.0 * VERTEX_SPAN_M + 1e-9 else sv[j] - half
-            inside = min(s1, sv[j] + half) - max(s0, start)
-            if inside > 0.0:
-                total += _wrap(float(path.heading_rad[j] - path.heading_rad[j - 1])) * inside / (2.0 * half)
+            span = self._vertex_span(j)
+            if span is not None:
+                inside = min(s1, span[1]) - max(s0, span[0])
+                if inside > 0.0:
+                    total += span[2] * inside / (2.0 * span[3])
         return total / (s1 - s0)
+
+    def _vertex_span(self, j: int) -> tuple[float, float, float, float] | None:
+        """(start, end, turn rad, half m) of inner vertex ``j``'s turn: spread over ``half`` either side of
+        it (``VERTEX_SPAN_M``, or the half segments when shorter), the heading ramping from ``j - half``
+        at ``turn / (2 half)``; the first vertex's span reaches back to the path's start when the first segment is
+        no longer than a span (a path the loop commits begins at the ego, mid-curve: its first stretch
+        turns as its first vertex). None for a vertex with no span (a zero-length segment beside it)."""
+        sv, hv = self.path.s_m, self.path.heading_rad
+        half = min(VERTEX_SPAN_M, 0.5 * (sv[j] - sv[j - 1]), 0.5 * (sv[j + 1] - sv[j]))
+        if half <= 1e-9:
+            return None
+        start = sv[0] if j == 1 and sv[1] - sv[0] <= 2.0 * VERTEX_SPAN_M + 1e-9 else sv[j] - half
+        return start, sv[j] + half, _wrap(float(hv[j] - hv[j - 1])), half
